@@ -1,0 +1,17 @@
+# Thin entry points: argument parsing and wiring only; the work lives in the libraries.
+add_executable(wltcl-cli
+  cli/main.cpp
+  cli/cli_command.cpp
+  cli/info_command.cpp
+)
+target_link_libraries(wltcl-cli PRIVATE wltcl::core wltcl::hardware Qt6::Core
+                      nlohmann_json::nlohmann_json wltcl::warnings)
+target_compile_definitions(wltcl-cli PRIVATE WLTCL_VERSION="${PROJECT_VERSION}")
+install(TARGETS wltcl-cli RUNTIME DESTINATION bin)
+
+if(WLTCL_BUILD_GUI)
+  add_executable(wltcl gui/main.cpp)
+  target_link_libraries(wltcl PRIVATE wltcl::ui wltcl::warnings)
+  target_compile_definitions(wltcl PRIVATE WLTCL_VERSION="${PROJECT_VERSION}")
+  install(TARGETS wltcl RUNTIME DESTINATION bin)
+endif()

@@ -1,0 +1,47 @@
+#include "cli_command.h"
+
+#include <cstdio>
+#include <iostream>
+
+#include "wltcl/core/io/atomic_file.h"
+
+namespace wltcl::cli {
+
+bool parseArguments(QCommandLineParser& parser, const QStringList& arguments,
+                    const QStringList& requiredOptions) {
+    parser.addHelpOption();
+    if (!parser.parse(arguments)) {
+        printError(parser.errorText().toStdString());
+        return false;
+    }
+    if (parser.isSet(QStringLiteral("help"))) {
+        std::cout << parser.helpText().toStdString();
+        return false;
+    }
+    for (const QString& option : requiredOptions) {
+        if (!parser.isSet(option)) {
+            printError("missing required option --" + option.toStdString());
+            return false;
+        }
+    }
+    if (!parser.positionalArguments().isEmpty()) {
+        printError("unexpected argument '" + parser.positionalArguments().constFirst().toStdString() +
+                   "'");
+        return false;
+    }
+    return true;
+}
+
+void printError(const std::string& message) {
+    std::fprintf(stderr, "wltcl-cli: %s\n", message.c_str());
+}
+
+void writeOutput(const QString& path, const std::string& text) {
+    if (path.isEmpty()) {
+        std::cout << text << '\n';
+        return;
+    }
+    core::writeTextAtomically(path.toStdString(), text + "\n");
+}
+
+}  // namespace wltcl::cli

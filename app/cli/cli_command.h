@@ -1,0 +1,34 @@
+#pragma once
+
+#include <QCommandLineParser>
+#include <QStringList>
+
+#include <functional>
+#include <string>
+
+namespace wltcl::cli {
+
+// Exit codes of wltcl-cli, a contract with the scripts that call it.
+enum ExitCode : int { kSuccess = 0, kFailure = 1, kBadInput = 2, kNotFound = 3 };
+
+struct CliCommand {
+    const char* name;
+    const char* summary;
+    // Receives the arguments after the command name; returns an ExitCode.
+    std::function<int(const QStringList& arguments)> run;
+};
+
+// Parses arguments (the command name first) with the options already added to parser. On a
+// parse error or a missing required option it prints one line to stderr and returns false.
+bool parseArguments(QCommandLineParser& parser, const QStringList& arguments,
+                    const QStringList& requiredOptions);
+
+// Prints "wltcl-cli: <message>" as one line on stderr.
+void printError(const std::string& message);
+
+// Writes text to the file atomically, or to stdout when path is empty.
+void writeOutput(const QString& path, const std::string& text);
+
+int runInfo(const QStringList& arguments);
+
+}  // namespace wltcl::cli

@@ -1,0 +1,60 @@
+// wltcl-cli: every job of the product without a GUI, JSON in and out.
+#include <QCoreApplication>
+#include <QStringList>
+
+#include <cstring>
+#include <iostream>
+#include <vector>
+
+#include "cli_command.h"
+#include "wltcl/hardware/publishing/register_codec.h"
+
+namespace {
+
+const std::vector<wltcl::cli::CliCommand>& commands() {
+    static const std::vector<wltcl::cli::CliCommand> all{
+        {"info", "describe a PCD/PLY cloud as JSON", wltcl::cli::runInfo},
+    };
+    return all;
+}
+
+void printUsage(std::ostream& out) {
+    out << "usage: wltcl-cli <command> [options]   (wltcl-cli <command> --help for details)\n\n"
+           "commands:\n";
+    for (const auto& command : commands())
+        out << "  " << command.name << std::string(12 - std::strlen(command.name), ' ')
+            << command.summary << '\n';
+    out << "\nexit codes: 0 success, 2 bad input or arguments, 3 no compartment found\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    QCoreApplication application(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("wltcl-cli"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(WLTCL_VERSION));
+    const QStringList arguments = QCoreApplication::arguments();
+    if (arguments.size() < 2) {
+        printUsage(std::cerr);
+        return wltcl::cli::kBadInput;
+    }
+    const QString name = arguments.at(1);
+    if (name == QLatin1String("--version") || name == QLatin1String("version")) {
+        std::cout << "wltcl-cli " << WLTCL_VERSION << " (libmodbus "
+                  << wltcl::hardware::modbusLibraryVersion() << ")\n";
+        return wltcl::cli::kSuccess;
+    }
+    if (name == QLatin1String("--help") || name == QLatin1String("-h")) {
+        printUsage(std::cout);
+        return wltcl::cli::kSuccess;
+    }
+    for (const auto& command : commands()) {
+        if (name == QLatin1String(command.name)) {
+            QStringList rest = arguments.mid(1);
+            rest[0] = QStringLiteral("wltcl-cli ") + name;
+            return command.run(rest);
+        }
+    }
+    wltcl::cli::printError("unknown command '" + name.toStdString() + "' (see wltcl-cli --help)");
+    return wltcl::cli::kBadInput;
+}

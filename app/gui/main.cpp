@@ -1,0 +1,75 @@
+// wltcl: the operator application.
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QTimer>
+
+#include <cstdio>
+#include <cstring>
+
+#include "wltcl/ui/view/cloud_view.h"
+#include "wltcl/ui/view/vtk_bridge_widget.h"
+#include "wltcl/ui/window/main_window.h"
+
+namespace {
+
+// The Qt platform must be chosen before QApplication exists, so --offscreen is looked at in
+// argv directly; QCommandLineParser documents it afterwards.
+void selectOffscreenPlatformIfAsked(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i)
+        if (std::strcmp(argv[i], "--offscreen") == 0) qputenv("QT_QPA_PLATFORM", "offscreen");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    selectOffscreenPlatformIfAsked(argc, argv);
+    wltcl::ui::VtkBridgeWidget::setDefaultSurfaceFormat();
+    QApplication application(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("wltcl"));
+    QApplication::setOrganizationName(QStringLiteral("WLTCL"));
+    QApplication::setApplicationVersion(QStringLiteral(WLTCL_VERSION));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        QStringLiteral("Locates fenced truck compartments with a rotating 2-D LiDAR."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addOption({QStringLiteral("offscreen"),
+                      QStringLiteral("Run without a display (Qt offscreen platform).")});
+    parser.addOption({QStringLiteral("screenshot"),
+                      QStringLiteral("Save the 3-D view to <png> once shown, then quit."),
+                      QStringLiteral("png")});
+    parser.addOption({QStringLiteral("quit-after"),
+                      QStringLiteral("Quit after <ms> milliseconds (smoke tests)."),
+                      QStringLiteral("ms")});
+    parser.addPositionalArgument(QStringLiteral("cloud"),
+                                 QStringLiteral("A PCD or PLY cloud to open."), QStringLiteral("[cloud]"));
+    parser.process(application);
+
+    wltcl::ui::MainWindow window;
+    window.show();
+    int status = 0;
+    if (!parser.positionalArguments().isEmpty() &&
+        !window.openCloudFile(parser.positionalArguments().constFirst()))
+        status = 2;
+
+    if (parser.isSet(QStringLiteral("screenshot"))) {
+        const QString target = parser.value(QStringLiteral("screenshot"));
+        QTimer::singleShot(300, &window, [&window, target, &status] {
+            const QImage frame = window.cloudView()->grabFrame();
+            if (frame.isNull() || !frame.save(target)) {
+                std::fprintf(stderr, "wltcl: cannot save a screenshot to %s (%s)\n",
+                             qPrintable(target),
+                             frame.isNull() ? "no OpenGL view" : "write failed");
+                status = 2;
+            }
+            QApplication::quit();
+        });
+    }
+    if (parser.isSet(QStringLiteral("quit-after")))
+        QTimer::singleShot(parser.value(QStringLiteral("quit-after")).toInt(), &application,
+                           &QApplication::quit);
+    if (status != 0 && !parser.isSet(QStringLiteral("screenshot"))) return status;
+    const int exitCode = application.exec();
+    return status != 0 ? status : exitCode;
+}

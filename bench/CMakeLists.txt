@@ -1,0 +1,2 @@
+add_executable(wltcl_bench_cloud_io cloud_io_bench.cpp)
+target_link_libraries(wltcl_bench_cloud_io PRIVATE wltcl::core benchmark::benchmark wltcl::warnings)

@@ -1,0 +1,20 @@
+# wltcl_core: every algorithm of the product. Eigen, PCL (no visualisation), Ceres; no Qt, no VTK.
+add_library(wltcl_core
+  src/io/atomic_file.cpp
+  src/io/cloud_io.cpp
+  src/io/pcd_header_check.cpp
+)
+add_library(wltcl::core ALIAS wltcl_core)
+
+target_include_directories(wltcl_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(wltcl_core
+  PUBLIC Eigen3::Eigen pcl_common
+  PRIVATE wltcl::warnings pcl_io pcl_kdtree pcl_search pcl_filters pcl_sample_consensus
+          pcl_segmentation Ceres::ceres nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+          embree)
+# PCL and Eigen headers dominate compile time; a precompiled header pays for itself.
+target_precompile_headers(wltcl_core PRIVATE
+  <vector> <string> <Eigen/Core> <Eigen/Geometry> <pcl/point_cloud.h> <pcl/point_types.h>)
+set_target_properties(wltcl_core PROPERTIES OUTPUT_NAME wltcl_core)

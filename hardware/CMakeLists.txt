@@ -1,0 +1,11 @@
+# wltcl_hardware: device drivers, simulated devices on the real protocols, result publishing.
+add_library(wltcl_hardware
+  src/publishing/register_codec.cpp
+)
+add_library(wltcl::hardware ALIAS wltcl_hardware)
+target_include_directories(wltcl_hardware PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(wltcl_hardware
+  PUBLIC wltcl::core Qt6::Core Qt6::Network
+  PRIVATE wltcl::warnings PkgConfig::MODBUS)

@@ -1,0 +1,62 @@
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli_runner.h"
+#include "wltcl/core/io/cloud_io.h"
+
+namespace wltcl::testing {
+namespace {
+
+TEST(CliTest, VersionPrintsTheProjectVersion) {
+    const auto run = runCli({"--version"});
+    EXPECT_EQ(run.exitCode, 0);
+    EXPECT_NE(run.standardOutput.find("wltcl-cli 0.1.0"), std::string::npos);
+}
+
+TEST(CliTest, UnknownCommandIsBadInputWithOneLine) {
+    const auto run = runCli({"teleport"});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_EQ(run.standardError, "wltcl-cli: unknown command 'teleport' (see wltcl-cli --help)\n");
+}
+
+TEST(CliTest, MissingRequiredOptionIsNamed) {
+    const auto run = runCli({"info"});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.standardError.find("--cloud"), std::string::npos);
+}
+
+TEST(CliTest, InfoDescribesACloudAsJson) {
+    core::Cloud cloud;
+    for (int i = 0; i < 10; ++i) {
+        core::Point point;
+        point.x = static_cast<float>(i);
+        point.y = 1.0f;
+        point.z = -2.0f;
+        point.intensity = 7.0f;
+        cloud.push_back(point);
+    }
+    const auto path = std::filesystem::temp_directory_path() / "wltcl_cli_info.pcd";
+    core::saveCloud(cloud, path);
+    const auto run = runCli({"info", "--cloud", path.string()});
+    std::filesystem::remove(path);
+    ASSERT_EQ(run.exitCode, 0) << run.standardError;
+    const auto info = nlohmann::json::parse(run.standardOutput);
+    EXPECT_EQ(info["points"], 10);
+    EXPECT_EQ(info["has_intensity"], true);
+    EXPECT_FLOAT_EQ(info["bounds"]["max"][0].get<float>(), 9.0f);
+}
+
+TEST(CliTest, CorruptCloudIsBadInputNamingTheFile) {
+    const auto path = std::filesystem::temp_directory_path() / "wltcl_cli_corrupt.pcd";
+    std::ofstream(path) << "VERSION .7\nFIELDS x y z\nnonsense\n";
+    const auto run = runCli({"info", "--cloud", path.string()});
+    std::filesystem::remove(path);
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.standardError.find("wltcl_cli_corrupt.pcd"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace wltcl::testing

@@ -1,0 +1,25 @@
+# wltcl_ui: Qt6 Widgets and the VTK 3-D view through our own Qt6 bridge widget.
+# Never link VTK::GUISupportQt: Debian 12 builds it for Qt5 (../shared/docs/qt6-vtk.md).
+set(CMAKE_AUTOMOC ON)
+add_library(wltcl_ui
+  include/wltcl/ui/view/vtk_bridge_widget.h
+  include/wltcl/ui/view/cloud_view.h
+  include/wltcl/ui/window/main_window.h
+  src/view/vtk_bridge_widget.cpp
+  src/view/cloud_actor.cpp
+  src/view/cloud_view.cpp
+  src/window/main_window.cpp
+)
+add_library(wltcl::ui ALIAS wltcl_ui)
+target_include_directories(wltcl_ui PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(wltcl_ui
+  PUBLIC wltcl::core wltcl::hardware Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+         ${WLTCL_VTK_TARGETS}
+  PRIVATE wltcl::warnings)
+# Qt's "#warning ... not compatible with GLEW" is expected in the bridge (see the file's header).
+set_source_files_properties(src/view/vtk_bridge_widget.cpp PROPERTIES COMPILE_OPTIONS -Wno-cpp)
+# VTK object factories (OpenGL renderer, interaction styles) register in the translation units
+# that create VTK objects, which live here; without this vtkRenderer::New() renders nothing.
+vtk_module_autoinit(TARGETS wltcl_ui MODULES ${WLTCL_VTK_TARGETS})

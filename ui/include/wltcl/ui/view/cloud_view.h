@@ -1,0 +1,45 @@
+#pragma once
+
+#include <QImage>
+#include <QWidget>
+#include <vtkSmartPointer.h>
+
+#include "wltcl/core/common/point_types.h"
+
+class QLabel;
+class vtkActor;
+class vtkRenderer;
+
+namespace wltcl::ui {
+
+class VtkBridgeWidget;
+
+// The 3-D view of the main window. Renders through VtkBridgeWidget when OpenGL is available;
+// on platforms without it (Qt's offscreen platform, for headless runs) it shows a placeholder
+// and everything else of the application keeps working.
+class CloudView : public QWidget {
+    Q_OBJECT
+public:
+    explicit CloudView(QWidget* parent = nullptr);
+    ~CloudView() override;
+
+    // False when the placeholder stands in for the 3-D view.
+    bool isRendering() const { return bridge_ != nullptr; }
+
+    // Shows the cloud coloured by height, replacing any previous one, and frames the camera.
+    void showCloud(const core::Cloud& cloud);
+    void resetCamera();
+
+    // The current frame as the user sees it; a null image when not rendering.
+    QImage grabFrame();
+
+    static bool platformSupportsOpenGl();
+
+private:
+    VtkBridgeWidget* bridge_ = nullptr;
+    QLabel* placeholder_ = nullptr;
+    vtkSmartPointer<vtkRenderer> renderer_;
+    vtkSmartPointer<vtkActor> cloudActor_;
+};
+
+}  // namespace wltcl::ui
