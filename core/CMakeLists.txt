@@ -3,6 +3,23 @@ add_library(wltcl_core
   src/io/atomic_file.cpp
   src/io/cloud_io.cpp
   src/io/pcd_header_check.cpp
+  src/line_detection/input_preparation.cpp
+  src/line_detection/point_features.cpp
+  src/line_detection/region_growing.cpp
+  src/line_detection/region_merging.cpp
+  src/line_detection/binary_image.cpp
+  src/line_detection/contour_segments.cpp
+  src/line_detection/plane_lines.cpp
+  src/line_detection/structural_filter.cpp
+  src/line_detection/line_detector.cpp
+  src/keypoints/line_fusion.cpp
+  src/keypoints/edge_selection.cpp
+  src/keypoints/contour_completion.cpp
+  src/keypoints/keypoint_labelling.cpp
+  src/keypoints/loadable_region.cpp
+  src/keypoints/locator_parameters.cpp
+  src/keypoints/compartment_locator.cpp
+  src/keypoints/locator_result_json.cpp
 )
 add_library(wltcl::core ALIAS wltcl_core)
 

@@ -30,5 +30,6 @@ void printError(const std::string& message);
 void writeOutput(const QString& path, const std::string& text);
 
 int runInfo(const QStringList& arguments);
+int runLocate(const QStringList& arguments);
 
 }  // namespace wltcl::cli

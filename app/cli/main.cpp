@@ -14,6 +14,7 @@ namespace {
 const std::vector<wltcl::cli::CliCommand>& commands() {
     static const std::vector<wltcl::cli::CliCommand> all{
         {"info", "describe a PCD/PLY cloud as JSON", wltcl::cli::runInfo},
+        {"locate", "find the 8 compartment key points in a vehicle cloud", wltcl::cli::runLocate},
     };
     return all;
 }

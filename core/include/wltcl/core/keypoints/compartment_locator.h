@@ -1,0 +1,27 @@
+#pragma once
+
+#include "wltcl/core/common/point_types.h"
+#include "wltcl/core/common/progress.h"
+#include "wltcl/core/keypoints/locator_parameters.h"
+#include "wltcl/core/keypoints/locator_result.h"
+
+namespace wltcl::core {
+
+// From a vehicle cloud in the world frame (z up, ground at 0, cropped to the vehicle) to the 8
+// key points of the compartment and its loadable region. The whole pipeline of algorithm.md,
+// sections 2-13. A cloud without a compartment gives status Failed with the reason; bad input
+// (too few usable points) throws InputError; a cancel throws Cancelled.
+class CompartmentLocator {
+public:
+    explicit CompartmentLocator(LocatorParameters parameters = {});
+
+    LocatorResult locate(const Cloud& vehicleCloud, Progress& progress) const;
+    LocatorResult locate(const Cloud& vehicleCloud) const;
+
+    const LocatorParameters& parameters() const { return parameters_; }
+
+private:
+    LocatorParameters parameters_;
+};
+
+}  // namespace wltcl::core

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "wltcl/core/keypoints/edge_selection.h"
+#include "wltcl/core/keypoints/line_fusion.h"
+#include "wltcl/core/keypoints/loadable_region.h"
+
+namespace wltcl::core {
+
+enum class CabDirection { Automatic, PlusX, MinusX };
+
+// Every tunable of the key-point localisation, defaults as in the paper (algorithm.md 14) or,
+// where the paper is silent, as documented there. Loaded from JSON with --params.
+struct LocatorParameters {
+    int neighbours = 33;                // k, the query point included
+    double regionAngleDegrees = 19.0;   // delta, for growing and merging
+    double voxelSize = 0.0;             // metres; 0 keeps every point
+    std::size_t minimumPoints = 200;    // below this the cloud is rejected as too small
+    bool fusion = true;                 // WLTCL in-plane fusion (off: the "No Optimize" ablation)
+    bool completion = true;             // contour completion (off: the raw line ends)
+    bool snapEnds = false;              // square the box ends after completion
+    LineFusionSettings fusionSettings;
+    EdgeSelectionSettings edgeSettings;
+    LoadableRegionSettings regionSettings;
+    CabDirection cabDirection = CabDirection::Automatic;
+};
+
+// Reads parameters from a JSON object of flat keys (see docs/parameters.md). Unknown keys,
+// wrong types and out-of-range values throw InputError naming the key and the file.
+LocatorParameters parseLocatorParameters(const std::string& jsonText, const std::string& source);
+LocatorParameters loadLocatorParameters(const std::filesystem::path& path);
+
+// The parameters as the same flat JSON object, for results and reproducibility.
+std::string locatorParametersToJson(const LocatorParameters& parameters);
+
+}  // namespace wltcl::core

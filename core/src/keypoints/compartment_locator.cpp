@@ -1,0 +1,166 @@
+#include "wltcl/core/keypoints/compartment_locator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "wltcl/core/common/stopwatch.h"
+#include "wltcl/core/keypoints/contour_completion.h"
+#include "wltcl/core/keypoints/edge_selection.h"
+#include "wltcl/core/line_detection/input_preparation.h"
+#include "wltcl/core/line_detection/line_detector.h"
+
+namespace wltcl::core {
+namespace {
+
+// Points this far beyond a compartment end, within its width, belong to what stands there.
+constexpr double kBeyondEndMargin = 0.3;
+constexpr std::size_t kMinimumCabPoints = 100;
+// The quality figure halves at this box residual.
+constexpr double kQualityResidual = 0.05;
+
+LineDetectionSettings detectionSettingsFrom(const LocatorParameters& p) {
+    LineDetectionSettings settings;
+    settings.neighbours = p.neighbours;
+    settings.growing.angleDegrees = p.regionAngleDegrees;
+    settings.merging.angleDegrees = p.regionAngleDegrees;
+    return settings;
+}
+
+std::vector<LineSegment> fuseAllPlanes(const std::vector<PlaneLines>& planes,
+                                       const LocatorParameters& p) {
+    std::vector<LineSegment> all;
+    for (const auto& plane : planes) {
+        std::vector<LineSegment> lines;
+        for (const auto& contour : plane.contours) lines.insert(lines.end(), contour.begin(), contour.end());
+        if (p.fusion) lines = fuseInPlaneLines(std::move(lines), plane.cellSize, p.fusionSettings);
+        all.insert(all.end(), lines.begin(), lines.end());
+    }
+    return all;
+}
+
+// The front is the cab side: the compartment end with clearly more vehicle points beyond it.
+// Returns +1 when the front is along +forward, -1 against it, 0 when it cannot be told.
+int cabSideFromPoints(const PointList& points, const EdgeQuad& edges, const Eigen::Vector3d& forward) {
+    const Eigen::Vector3d left = Eigen::Vector3d::UnitZ().cross(forward);
+    double low = 1e300, high = -1e300, sideLow = 1e300, sideHigh = -1e300;
+    for (const auto& line : edges)
+        for (const auto& p : {line.start, line.end}) {
+            low = std::min(low, p.dot(forward));
+            high = std::max(high, p.dot(forward));
+            sideLow = std::min(sideLow, p.dot(left));
+            sideHigh = std::max(sideHigh, p.dot(left));
+        }
+    std::size_t ahead = 0, behind = 0;
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        const double side = p.dot(left);
+        if (side < sideLow - kBeyondEndMargin || side > sideHigh + kBeyondEndMargin) continue;
+        const double along = p.dot(forward);
+        if (along > high + kBeyondEndMargin) ++ahead;
+        if (along < low - kBeyondEndMargin) ++behind;
+    }
+    if (std::max(ahead, behind) < kMinimumCabPoints) return 0;
+    if (ahead > 2 * behind) return 1;
+    if (behind > 2 * ahead) return -1;
+    return 0;
+}
+
+Eigen::Vector3d frontHint(const PointList& points, const EdgeQuad& edges, CabDirection setting,
+                          LocatorResult& result) {
+    Eigen::Vector3d forward(edges[0].direction().x(), edges[0].direction().y(), 0.0);
+    forward.normalize();
+    if (forward.x() < 0.0) forward = -forward;
+    const int fromPoints = cabSideFromPoints(points, edges, forward);
+    if (setting != CabDirection::Automatic) {
+        const int configured = setting == CabDirection::PlusX ? 1 : -1;
+        result.frontEvidence = "site setting";
+        if (fromPoints != 0 && fromPoints != configured)
+            result.warnings.push_back("the cab appears to be at the other end than the site setting says");
+        return configured * forward;
+    }
+    if (fromPoints != 0) {
+        result.frontEvidence = "cab points beyond the compartment end";
+        return fromPoints * forward;
+    }
+    // Cannot be told from the data: the end nearer the world origin is the front.
+    const Eigen::Vector3d a = edges[0].start, b = edges[0].end;
+    result.frontEvidence = "end nearer the world origin";
+    const Eigen::Vector3d nearer = a.head<2>().norm() < b.head<2>().norm() ? a : b;
+    const Eigen::Vector3d farther = nearer == a ? b : a;
+    return (nearer - farther).normalized();
+}
+
+void describeForDisplay(const std::vector<PlaneLines>& planes, LocatorResult& result) {
+    for (const auto& plane : planes) result.planes.push_back({plane.centroid, plane.normal, plane.pointCount});
+}
+
+}  // namespace
+
+CompartmentLocator::CompartmentLocator(LocatorParameters parameters)
+    : parameters_(std::move(parameters)) {}
+
+LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud) const {
+    NullProgress progress;
+    return locate(vehicleCloud, progress);
+}
+
+LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud, Progress& progress) const {
+    LocatorResult result;
+    Stopwatch watch;
+    progress.report(0.0, "checking the cloud");
+    const PreparedInput input =
+        prepareInput(vehicleCloud, parameters_.minimumPoints, parameters_.voxelSize);
+    result.pointsIn = input.pointsIn;
+    result.pointsUsed = input.points.size();
+    result.timingMs["input"] = watch.lapMs();
+
+    progress.report(0.1, "detecting planes and lines");
+    const LineDetection detection = detectLines(input.points, detectionSettingsFrom(parameters_), progress);
+    for (const auto& [stage, ms] : detection.timingMs) result.timingMs[stage] = ms;
+    watch.lapMs();
+    describeForDisplay(detection.planes, result);
+
+    progress.report(0.8, "locating the compartment");
+    result.segments = fuseAllPlanes(detection.planes, parameters_);
+    result.timingMs["fusion"] = watch.lapMs();
+    auto finish = [&](LocatorResult& r) -> LocatorResult& {
+        r.timingMs["keypoints"] = watch.lapMs();
+        r.timingMs["total"] = watch.totalMs();
+        progress.report(1.0, r.located() ? "located" : "no compartment found");
+        return r;
+    };
+    if (detection.planes.empty()) {
+        result.reason = "no plane found";
+        return finish(result);
+    }
+
+    EdgeSelectionSettings edgeSettings = parameters_.edgeSettings;
+    edgeSettings.duplicateDistance = std::max(edgeSettings.duplicateDistance, 10.0 * detection.globalScale);
+    const EdgeSelection selection = selectLongitudinalEdges(result.segments, edgeSettings);
+    if (!selection.edges) {
+        result.reason = selection.failure;
+        return finish(result);
+    }
+    const EdgeQuad edges = parameters_.completion
+                               ? completeContour(*selection.edges, parameters_.snapEnds)
+                               : *selection.edges;
+    result.contourLines = edges;
+
+    const Eigen::Vector3d hint = frontHint(input.points, edges, parameters_.cabDirection, result);
+    result.vehicleAxes = vehicleAxesFrom(edges[0].direction(), hint);
+    const LabelledKeyPoints labelled = labelKeyPoints(edges, result.vehicleAxes);
+    if (!labelled.points) {
+        result.reason = labelled.failure;
+        return finish(result);
+    }
+    result.keyPoints = *labelled.points;
+    const LoadableRegion box = loadableRegionOf(result.keyPoints, result.vehicleAxes, {});
+    result.boxResidual = boxResidual(result.keyPoints, box, result.vehicleAxes);
+    result.quality = 1.0 / (1.0 + result.boxResidual / kQualityResidual);
+    result.loadableRegion =
+        loadableRegionOf(result.keyPoints, result.vehicleAxes, parameters_.regionSettings);
+    result.status = LocateStatus::Located;
+    return finish(result);
+}
+
+}  // namespace wltcl::core

@@ -1,0 +1,150 @@
+#include "wltcl/core/keypoints/locator_parameters.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include "wltcl/core/common/input_error.h"
+
+namespace wltcl::core {
+namespace {
+
+using Json = nlohmann::json;
+
+struct Field {
+    std::function<void(const Json&, LocatorParameters&, const std::string& where)> read;
+    std::function<Json(const LocatorParameters&)> write;
+};
+
+[[noreturn]] void badValue(const std::string& where, const std::string& expected) {
+    throw InputError(where + ": expected " + expected);
+}
+
+Field number(double LocatorParameters::*member, double low, double high) {
+    return {[=](const Json& value, LocatorParameters& p, const std::string& where) {
+                if (!value.is_number()) badValue(where, "a number");
+                const double v = value.get<double>();
+                if (!(v >= low && v <= high))
+                    badValue(where, "a value in [" + Json(low).dump() + ", " + Json(high).dump() +
+                                        "], got " + value.dump());
+                p.*member = v;
+            },
+            [=](const LocatorParameters& p) { return Json(p.*member); }};
+}
+
+template <typename Group>
+Field nestedNumber(Group LocatorParameters::*group, double Group::*member, double low, double high) {
+    return {[=](const Json& value, LocatorParameters& p, const std::string& where) {
+                if (!value.is_number()) badValue(where, "a number");
+                const double v = value.get<double>();
+                if (!(v >= low && v <= high))
+                    badValue(where, "a value in [" + Json(low).dump() + ", " + Json(high).dump() +
+                                        "], got " + value.dump());
+                (p.*group).*member = v;
+            },
+            [=](const LocatorParameters& p) { return Json((p.*group).*member); }};
+}
+
+Field flag(bool LocatorParameters::*member) {
+    return {[=](const Json& value, LocatorParameters& p, const std::string& where) {
+                if (!value.is_boolean()) badValue(where, "true or false");
+                p.*member = value.get<bool>();
+            },
+            [=](const LocatorParameters& p) { return Json(p.*member); }};
+}
+
+const std::map<std::string, Field>& fields() {
+    static const std::map<std::string, Field> all = {
+        {"neighbours",
+         {[](const Json& value, LocatorParameters& p, const std::string& where) {
+              if (!value.is_number_integer()) badValue(where, "an integer");
+              const int v = value.get<int>();
+              if (v < 8 || v > 100) badValue(where, "an integer in [8, 100], got " + value.dump());
+              p.neighbours = v;
+          },
+          [](const LocatorParameters& p) { return Json(p.neighbours); }}},
+        {"minimum_points",
+         {[](const Json& value, LocatorParameters& p, const std::string& where) {
+              if (!value.is_number_integer() || value.get<long long>() < 50)
+                  badValue(where, "an integer of at least 50");
+              p.minimumPoints = value.get<std::size_t>();
+          },
+          [](const LocatorParameters& p) { return Json(p.minimumPoints); }}},
+        {"region_angle_deg", number(&LocatorParameters::regionAngleDegrees, 1.0, 60.0)},
+        {"voxel_size_m", number(&LocatorParameters::voxelSize, 0.0, 0.2)},
+        {"fusion", flag(&LocatorParameters::fusion)},
+        {"completion", flag(&LocatorParameters::completion)},
+        {"snap_ends", flag(&LocatorParameters::snapEnds)},
+        {"fusion_distance_ratio",
+         nestedNumber(&LocatorParameters::fusionSettings, &LineFusionSettings::distanceRatio, 0.0, 1.0)},
+        {"fusion_perpendicular_factor",
+         nestedNumber(&LocatorParameters::fusionSettings, &LineFusionSettings::perpendicularFactor,
+                      0.0, 100.0)},
+        {"fusion_magnitude_m",
+         nestedNumber(&LocatorParameters::fusionSettings, &LineFusionSettings::magnitude, 0.5, 100.0)},
+        {"edge_angle_deg",
+         nestedNumber(&LocatorParameters::edgeSettings, &EdgeSelectionSettings::angleDegrees, 0.5, 45.0)},
+        {"edge_distance_m",
+         nestedNumber(&LocatorParameters::edgeSettings, &EdgeSelectionSettings::maximumDistance, 0.5, 10.0)},
+        {"duplicate_distance_m",
+         nestedNumber(&LocatorParameters::edgeSettings, &EdgeSelectionSettings::duplicateDistance, 0.0, 2.0)},
+        {"inward_margin_m",
+         nestedNumber(&LocatorParameters::regionSettings, &LoadableRegionSettings::inwardMargin, 0.0, 1.0)},
+        {"maximum_stack_height_m",
+         nestedNumber(&LocatorParameters::regionSettings, &LoadableRegionSettings::maximumStackHeight,
+                      0.0, 5.0)},
+        {"cab_direction",
+         {[](const Json& value, LocatorParameters& p, const std::string& where) {
+              const std::string text = value.is_string() ? value.get<std::string>() : "";
+              if (text == "auto") p.cabDirection = CabDirection::Automatic;
+              else if (text == "+x") p.cabDirection = CabDirection::PlusX;
+              else if (text == "-x") p.cabDirection = CabDirection::MinusX;
+              else badValue(where, "\"auto\", \"+x\" or \"-x\"");
+          },
+          [](const LocatorParameters& p) {
+              return Json(p.cabDirection == CabDirection::Automatic ? "auto"
+                          : p.cabDirection == CabDirection::PlusX   ? "+x"
+                                                                    : "-x");
+          }}},
+    };
+    return all;
+}
+
+}  // namespace
+
+LocatorParameters parseLocatorParameters(const std::string& jsonText, const std::string& source) {
+    Json document;
+    try {
+        document = Json::parse(jsonText);
+    } catch (const Json::parse_error& error) {
+        throw InputError(source + ": not valid JSON (" + error.what() + ")");
+    }
+    if (!document.is_object()) throw InputError(source + ": expected a JSON object of parameters");
+    LocatorParameters parameters;
+    for (const auto& [key, value] : document.items()) {
+        const auto field = fields().find(key);
+        if (field == fields().end())
+            throw InputError(source + ": unknown parameter '" + key + "'");
+        field->second.read(value, parameters, source + ": parameter '" + key + "'");
+    }
+    return parameters;
+}
+
+LocatorParameters loadLocatorParameters(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path.string() + ": cannot open the parameter file");
+    std::stringstream text;
+    text << in.rdbuf();
+    return parseLocatorParameters(text.str(), path.string());
+}
+
+std::string locatorParametersToJson(const LocatorParameters& parameters) {
+    Json document = Json::object();
+    for (const auto& [key, field] : fields()) document[key] = field.write(parameters);
+    return document.dump(2);
+}
+
+}  // namespace wltcl::core

@@ -1,0 +1,60 @@
+#include "wltcl/core/keypoints/locator_result_json.h"
+
+#include <nlohmann/json.hpp>
+
+namespace wltcl::core {
+namespace {
+
+using Json = nlohmann::json;
+
+Json toJson(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+Json toJson(const LineSegment& line) {
+    return Json{{"start", toJson(line.start)}, {"end", toJson(line.end)}};
+}
+
+}  // namespace
+
+std::string locatorResultToJson(const LocatorResult& result, bool includeSegments) {
+    Json document;
+    document["status"] = result.located() ? "ok" : "failed";
+    document["reason"] = result.reason;
+    document["frame"] = "world";
+    document["body_type"] = result.bodyType;
+    document["keypoints"] = Json::array();
+    document["keypoint_labels"] = Json::array();
+    document["lines"] = Json::array();
+    if (result.located()) {
+        for (std::size_t i = 0; i < result.keyPoints.size(); ++i) {
+            document["keypoints"].push_back(toJson(result.keyPoints[i]));
+            document["keypoint_labels"].push_back(kKeyPointLabels[i]);
+        }
+        for (const auto& line : result.contourLines) document["lines"].push_back(toJson(line));
+        const auto& box = result.loadableRegion;
+        document["loadable_region"] = {{"centre", toJson(box.centre)}, {"length", box.length},
+                                       {"width", box.width},           {"height", box.height},
+                                       {"yaw_deg", box.yawDegrees},    {"volume", box.volume}};
+        document["front_evidence"] = result.frontEvidence;
+        document["quality"] = result.quality;
+        document["box_residual_m"] = result.boxResidual;
+    } else {
+        document["loadable_region"] = nullptr;
+    }
+    if (includeSegments) {
+        document["segments"] = Json::array();
+        for (const auto& line : result.segments) document["segments"].push_back(toJson(line));
+        document["planes"] = Json::array();
+        for (const auto& plane : result.planes)
+            document["planes"].push_back({{"centroid", toJson(plane.centroid)},
+                                          {"normal", toJson(plane.normal)},
+                                          {"points", plane.pointCount}});
+    }
+    document["timing_ms"] = Json::object();
+    for (const auto& [stage, ms] : result.timingMs) document["timing_ms"][stage] = ms;
+    document["points_in"] = result.pointsIn;
+    document["points_used"] = result.pointsUsed;
+    document["warnings"] = result.warnings;
+    return document.dump(2);
+}
+
+}  // namespace wltcl::core

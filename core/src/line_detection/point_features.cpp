@@ -1,0 +1,92 @@
+#include "wltcl/core/line_detection/point_features.h"
+
+#include <Eigen/Eigenvalues>
+#include <nanoflann.hpp>
+
+#include <algorithm>
+#include <numeric>
+
+namespace wltcl::core {
+namespace {
+
+struct PointListAdaptor {
+    const PointList& points;
+    std::size_t kdtree_get_point_count() const { return points.size(); }
+    float kdtree_get_pt(std::size_t index, std::size_t dimension) const {
+        return points[index][static_cast<Eigen::Index>(dimension)];
+    }
+    template <class Box>
+    bool kdtree_get_bbox(Box&) const {
+        return false;
+    }
+};
+
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<
+    nanoflann::L2_Simple_Adaptor<float, PointListAdaptor>, PointListAdaptor, 3, std::uint32_t>;
+
+// Normal and curvature of the neighbourhood; divides by the number actually found (the
+// reference divides by k, section 16.1).
+void analyseNeighbourhood(const PointList& points, const std::uint32_t* rows, int found,
+                          Eigen::Vector3f& normal, float& curvature) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int j = 0; j < found; ++j) mean += points[rows[j]].cast<double>();
+    mean /= found;
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (int j = 0; j < found; ++j) {
+        const Eigen::Vector3d d = points[rows[j]].cast<double>() - mean;
+        covariance.noalias() += d * d.transpose();
+    }
+    covariance /= found;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    solver.computeDirect(covariance);
+    const Eigen::Vector3d values = solver.eigenvalues().cwiseMax(0.0);  // ascending
+    normal = solver.eigenvectors().col(0).cast<float>().normalized();
+    const double total = values.sum();
+    curvature = total > 0.0 ? static_cast<float>(values[0] / total) : 0.0f;
+}
+
+}  // namespace
+
+PointFeatures computePointFeatures(const PointList& points, int k, const Progress& progress) {
+    const std::size_t count = points.size();
+    PointFeatures features;
+    features.neighbourCount = k;
+    features.neighbours.resize(count * static_cast<std::size_t>(k));
+    features.found.resize(count);
+    features.normals.resize(count);
+    features.curvature.resize(count);
+    features.scale.resize(count);
+
+    const PointListAdaptor adaptor{points};
+    KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(12));
+    tree.buildIndex();
+
+    const std::int64_t total = static_cast<std::int64_t>(count);
+    bool cancelled = false;
+#pragma omp parallel
+    {
+        std::vector<float> distances(static_cast<std::size_t>(k));
+#pragma omp for schedule(dynamic, 2048)
+        for (std::int64_t i = 0; i < total; ++i) {
+            if (cancelled) continue;
+            if ((i & 0xFFFF) == 0 && progress.cancelRequested()) cancelled = true;
+            std::uint32_t* row = features.neighbours.data() + i * k;
+            const auto found = static_cast<int>(
+                tree.knnSearch(points[static_cast<std::size_t>(i)].data(),
+                               static_cast<std::size_t>(k), row, distances.data()));
+            std::fill(row + found, row + k, row[0]);
+            features.found[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(found);
+            analyseNeighbourhood(points, row, found, features.normals[static_cast<std::size_t>(i)],
+                                 features.curvature[static_cast<std::size_t>(i)]);
+            const int third = std::min(3, found - 1);
+            features.scale[static_cast<std::size_t>(i)] =
+                std::max(1e-6f, std::sqrt(distances[static_cast<std::size_t>(third)]));
+        }
+    }
+    throwIfCancelled(progress);
+    features.globalScale =
+        std::accumulate(features.scale.begin(), features.scale.end(), 0.0) / std::max<std::size_t>(1, count);
+    return features;
+}
+
+}  // namespace wltcl::core

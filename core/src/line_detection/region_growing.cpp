@@ -1,0 +1,67 @@
+#include "wltcl/core/line_detection/region_growing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace wltcl::core {
+namespace {
+
+// Flattest first; the index breaks ties instead of the reference's random epsilon.
+std::vector<std::uint32_t> starterOrder(const PointFeatures& features) {
+    std::vector<std::uint32_t> order(features.curvature.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return features.curvature[a] < features.curvature[b];
+    });
+    return order;
+}
+
+}  // namespace
+
+std::vector<Region> growRegions(const PointList& points, const PointFeatures& features,
+                                const RegionGrowingSettings& settings, const Progress& progress) {
+    const double cosAngle = std::cos(settings.angleDegrees * M_PI / 180.0);
+    const std::vector<std::uint32_t> order = starterOrder(features);
+    const auto starters = static_cast<std::size_t>(settings.starterFraction * order.size());
+    std::vector<std::uint8_t> used(points.size(), 0);
+    std::vector<Region> regions;
+    Region region;
+
+    for (std::size_t rank = 0; rank < starters; ++rank) {
+        if ((rank & 0x3FFF) == 0) throwIfCancelled(progress);
+        const std::uint32_t starter = order[rank];
+        if (used[starter]) continue;
+        used[starter] = 1;
+        region.assign(1, starter);
+        const Eigen::Vector3f& starterPoint = points[starter];
+        const Eigen::Vector3f& starterNormal = features.normals[starter];
+        const float radius = static_cast<float>(settings.radiusFactor) * features.scale[starter];
+        const float radiusSquared = radius * radius;
+
+        for (std::size_t next = 0; next < region.size(); ++next) {
+            const std::uint32_t seed = region[next];
+            const float seedScale = features.scale[seed];
+            const std::uint32_t* neighbours = features.neighboursOf(seed);
+            for (int j = 1; j < features.found[seed]; ++j) {
+                const std::uint32_t candidate = neighbours[j];
+                if (used[candidate]) continue;
+                const Eigen::Vector3f& normal = features.normals[candidate];
+                if (std::abs(normal.dot(starterNormal)) < cosAngle) continue;
+                const Eigen::Vector3f offset = points[candidate] - starterPoint;
+                if (std::abs(offset.dot(normal)) > seedScale) continue;
+                if (offset.squaredNorm() > radiusSquared) continue;
+                used[candidate] = 1;
+                region.push_back(candidate);
+            }
+        }
+        if (region.size() >= settings.minimumSize) {
+            regions.push_back(region);
+        } else {
+            for (const std::uint32_t member : region) used[member] = 0;
+        }
+    }
+    return regions;
+}
+
+}  // namespace wltcl::core

@@ -1,0 +1,152 @@
+#include "wltcl/core/line_detection/region_merging.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+namespace wltcl::core {
+namespace {
+
+struct PatchStatistics {
+    Eigen::Vector3d normal;
+    Eigen::Vector3d centroid;
+    double scale = 0.0;
+    std::vector<std::uint32_t> inliers;
+};
+
+PatchStatistics describePatch(const PointList& points, const PointFeatures& features,
+                              const Region& patch) {
+    PatchStatistics stats;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto index : patch) mean += points[index].cast<double>();
+    mean /= static_cast<double>(patch.size());
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (const auto index : patch) {
+        const Eigen::Vector3d d = points[index].cast<double>() - mean;
+        covariance.noalias() += d * d.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    solver.computeDirect(covariance / static_cast<double>(patch.size()));
+    stats.normal = solver.eigenvectors().col(0).normalized();
+    stats.centroid = mean;
+
+    // Robust inliers by the median absolute deviation of the orthogonal distances (MCMD).
+    std::vector<double> distances(patch.size());
+    for (std::size_t j = 0; j < patch.size(); ++j)
+        distances[j] = std::abs((points[patch[j]].cast<double>() - mean).dot(stats.normal));
+    std::vector<double> work = distances;
+    const double middle = median(work);
+    for (auto& value : work) value = std::abs(value - middle);
+    const double spread = 1.4826 * median(work) + 1e-6;
+    double scaleSum = 0.0;
+    for (std::size_t j = 0; j < patch.size(); ++j) {
+        if (std::abs(distances[j] - middle) / spread < 2.5) {
+            stats.inliers.push_back(patch[j]);
+            scaleSum += features.scale[patch[j]];
+        }
+    }
+    stats.scale = stats.inliers.empty() ? 0.0 : 5.0 * scaleSum / stats.inliers.size();
+    return stats;
+}
+
+bool isNeighbourOf(const PointFeatures& features, std::uint32_t point, std::uint32_t of) {
+    const std::uint32_t* row = features.neighboursOf(of);
+    return std::find(row, row + features.found[of], point) != row + features.found[of];
+}
+
+// For each patch, the patches that share at least minimumAdjacency unique mutual neighbours.
+std::vector<std::vector<int>> findAdjacency(const PointFeatures& features,
+                                            const std::vector<PatchStatistics>& stats,
+                                            const std::vector<int>& label,
+                                            std::size_t minimumAdjacency) {
+    const auto patchCount = static_cast<std::int64_t>(stats.size());
+    std::vector<std::vector<int>> adjacent(stats.size());
+#pragma omp parallel for schedule(dynamic, 16)
+    for (std::int64_t i = 0; i < patchCount; ++i) {
+        std::vector<std::pair<int, std::uint32_t>> touching;  // (patch, point)
+        for (const std::uint32_t p : stats[static_cast<std::size_t>(i)].inliers) {
+            const std::uint32_t* row = features.neighboursOf(p);
+            for (int j = 1; j < features.found[p]; ++j) {
+                const std::uint32_t q = row[j];
+                const int other = label[q];
+                if (other < 0 || other == i) continue;
+                if (isNeighbourOf(features, p, q)) touching.emplace_back(other, q);
+            }
+        }
+        std::sort(touching.begin(), touching.end());
+        touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
+        for (std::size_t a = 0; a < touching.size();) {
+            std::size_t b = a;
+            while (b < touching.size() && touching[b].first == touching[a].first) ++b;
+            if (b - a >= minimumAdjacency)
+                adjacent[static_cast<std::size_t>(i)].push_back(touching[a].first);
+            a = b;
+        }
+    }
+    return adjacent;
+}
+
+}  // namespace
+
+double median(std::vector<double>& values) {
+    if (values.empty()) return 0.0;
+    const std::size_t half = values.size() / 2;
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(half), values.end());
+    const double upper = values[half];
+    if (values.size() % 2 == 1) return upper;
+    const double lower = *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(half));
+    return 0.5 * (lower + upper);
+}
+
+std::vector<Region> mergeRegions(const PointList& points, const PointFeatures& features,
+                                 const std::vector<Region>& patches,
+                                 const RegionMergingSettings& settings, const Progress& progress) {
+    std::vector<PatchStatistics> stats(patches.size());
+    const auto patchCount = static_cast<std::int64_t>(patches.size());
+#pragma omp parallel for schedule(dynamic, 16)
+    for (std::int64_t i = 0; i < patchCount; ++i)
+        stats[static_cast<std::size_t>(i)] =
+            describePatch(points, features, patches[static_cast<std::size_t>(i)]);
+    throwIfCancelled(progress);
+
+    std::vector<int> label(points.size(), -1);
+    for (std::size_t i = 0; i < patches.size(); ++i)
+        for (const auto index : patches[i]) label[index] = static_cast<int>(i);
+    const auto adjacent = findAdjacency(features, stats, label, settings.minimumAdjacency);
+    throwIfCancelled(progress);
+
+    const double cosAngle = std::cos(settings.angleDegrees * M_PI / 180.0);
+    std::vector<std::uint8_t> merged(patches.size(), 0);
+    std::vector<Region> planes;
+    for (std::size_t starter = 0; starter < patches.size(); ++starter) {
+        if (merged[starter]) continue;
+        merged[starter] = 1;  // at once, so it can never join its own cluster (section 16.6)
+        const PatchStatistics& reference = stats[starter];
+        std::vector<std::size_t> cluster{starter};
+        std::size_t clusterPoints = patches[starter].size();
+        for (std::size_t next = 0; next < cluster.size(); ++next) {
+            if (clusterPoints > settings.maximumPlanePoints) break;
+            const std::size_t seed = cluster[next];
+            for (const int candidate : adjacent[seed]) {
+                if (merged[static_cast<std::size_t>(candidate)]) continue;
+                const PatchStatistics& other = stats[static_cast<std::size_t>(candidate)];
+                const double cosine = std::min(1.0, std::abs(reference.normal.dot(other.normal)));
+                const double offset = std::abs(reference.normal.dot(other.centroid - reference.centroid));
+                if (cosine <= cosAngle || offset >= stats[seed].scale) continue;
+                merged[static_cast<std::size_t>(candidate)] = 1;
+                cluster.push_back(static_cast<std::size_t>(candidate));
+                clusterPoints += patches[static_cast<std::size_t>(candidate)].size();
+            }
+        }
+        if (clusterPoints <= settings.minimumPlanePoints) continue;
+        Region plane;
+        plane.reserve(clusterPoints);
+        for (const auto member : cluster) plane.insert(plane.end(), patches[member].begin(), patches[member].end());
+        planes.push_back(std::move(plane));
+    }
+    return planes;
+}
+
+}  // namespace wltcl::core
