@@ -20,6 +20,14 @@ add_library(wltcl_core
   src/keypoints/locator_parameters.cpp
   src/keypoints/compartment_locator.cpp
   src/keypoints/locator_result_json.cpp
+  src/simulation/triangle_mesh.cpp
+  src/simulation/ray_caster.cpp
+  src/simulation/truck_model.cpp
+  src/simulation/rotating_scanner.cpp
+  src/simulation/truck_scene.cpp
+  src/evaluation/add_metric.cpp
+  src/evaluation/evaluation_report.cpp
+  src/evaluation/dataset.cpp
 )
 add_library(wltcl::core ALIAS wltcl_core)
 

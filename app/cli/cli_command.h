@@ -31,5 +31,7 @@ void writeOutput(const QString& path, const std::string& text);
 
 int runInfo(const QStringList& arguments);
 int runLocate(const QStringList& arguments);
+int runDataset(const QStringList& arguments);
+int runEval(const QStringList& arguments);
 
 }  // namespace wltcl::cli

@@ -15,6 +15,8 @@ const std::vector<wltcl::cli::CliCommand>& commands() {
     static const std::vector<wltcl::cli::CliCommand> all{
         {"info", "describe a PCD/PLY cloud as JSON", wltcl::cli::runInfo},
         {"locate", "find the 8 compartment key points in a vehicle cloud", wltcl::cli::runLocate},
+        {"dataset", "generate a synthetic truck dataset (PCD + truth JSON)", wltcl::cli::runDataset},
+        {"eval", "evaluate the locator on a dataset (ADD tables)", wltcl::cli::runEval},
     };
     return all;
 }

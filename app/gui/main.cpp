@@ -39,6 +39,9 @@ int main(int argc, char** argv) {
     parser.addOption({QStringLiteral("screenshot"),
                       QStringLiteral("Save the 3-D view to <png> once shown, then quit."),
                       QStringLiteral("png")});
+    parser.addOption({QStringLiteral("view"),
+                      QStringLiteral("Camera preset: top, side, front or iso (default)."),
+                      QStringLiteral("preset")});
     parser.addOption({QStringLiteral("quit-after"),
                       QStringLiteral("Quit after <ms> milliseconds (smoke tests)."),
                       QStringLiteral("ms")});
@@ -52,6 +55,12 @@ int main(int argc, char** argv) {
     if (!parser.positionalArguments().isEmpty() &&
         !window.openCloudFile(parser.positionalArguments().constFirst()))
         status = 2;
+
+    const QString view = parser.value(QStringLiteral("view"));
+    using Preset = wltcl::ui::CloudView::CameraPreset;
+    if (view == QLatin1String("top")) window.cloudView()->setCameraPreset(Preset::Top);
+    if (view == QLatin1String("side")) window.cloudView()->setCameraPreset(Preset::Side);
+    if (view == QLatin1String("front")) window.cloudView()->setCameraPreset(Preset::Front);
 
     if (parser.isSet(QStringLiteral("screenshot"))) {
         const QString target = parser.value(QStringLiteral("screenshot"));

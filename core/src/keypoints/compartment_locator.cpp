@@ -145,6 +145,7 @@ LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud, Progress& pr
                                ? completeContour(*selection.edges, parameters_.snapEnds)
                                : *selection.edges;
     result.contourLines = edges;
+    result.hasContourLines = true;
 
     const Eigen::Vector3d hint = frontHint(input.points, edges, parameters_.cabDirection, result);
     result.vehicleAxes = vehicleAxesFrom(edges[0].direction(), hint);

@@ -29,7 +29,6 @@ std::string locatorResultToJson(const LocatorResult& result, bool includeSegment
             document["keypoints"].push_back(toJson(result.keyPoints[i]));
             document["keypoint_labels"].push_back(kKeyPointLabels[i]);
         }
-        for (const auto& line : result.contourLines) document["lines"].push_back(toJson(line));
         const auto& box = result.loadableRegion;
         document["loadable_region"] = {{"centre", toJson(box.centre)}, {"length", box.length},
                                        {"width", box.width},           {"height", box.height},
@@ -40,6 +39,8 @@ std::string locatorResultToJson(const LocatorResult& result, bool includeSegment
     } else {
         document["loadable_region"] = nullptr;
     }
+    if (result.hasContourLines)
+        for (const auto& line : result.contourLines) document["lines"].push_back(toJson(line));
     if (includeSegments) {
         document["segments"] = Json::array();
         for (const auto& line : result.segments) document["segments"].push_back(toJson(line));

@@ -48,12 +48,31 @@ void CloudView::showCloud(const core::Cloud& cloud) {
     resetCamera();
 }
 
-void CloudView::resetCamera() {
+void CloudView::resetCamera() { setCameraPreset(preset_); }
+
+void CloudView::setCameraPreset(CameraPreset preset) {
+    preset_ = preset;
     if (!bridge_) return;
     vtkCamera* camera = renderer_->GetActiveCamera();
-    camera->SetViewUp(0.0, 0.0, 1.0);
-    camera->SetPosition(-1.0, -1.5, 1.0);
     camera->SetFocalPoint(0.0, 0.0, 0.0);
+    switch (preset) {
+        case CameraPreset::Top:
+            camera->SetPosition(0.0, 0.0, 1.0);
+            camera->SetViewUp(0.0, 1.0, 0.0);
+            break;
+        case CameraPreset::Side:
+            camera->SetPosition(0.0, -1.0, 0.0);
+            camera->SetViewUp(0.0, 0.0, 1.0);
+            break;
+        case CameraPreset::Front:
+            camera->SetPosition(1.0, 0.0, 0.0);
+            camera->SetViewUp(0.0, 0.0, 1.0);
+            break;
+        case CameraPreset::Iso:
+            camera->SetPosition(-1.0, -1.5, 1.0);
+            camera->SetViewUp(0.0, 0.0, 1.0);
+            break;
+    }
     renderer_->ResetCamera();
     bridge_->update();
 }

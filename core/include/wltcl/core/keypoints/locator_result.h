@@ -24,6 +24,7 @@ struct LocatorResult {
     std::string bodyType = "fence";         // "fence" (open compartment) or "box" (van body)
     KeyPoints keyPoints{};                  // K1..K8, kKeyPointLabels order, world frame
     EdgeQuad contourLines{};                // the 4 completed longitudinal edges l1..l4
+    bool hasContourLines = false;           // also on a failure after the edges were found
     std::vector<LineSegment> segments;      // every 3-D segment after fusion, for display
     std::vector<DetectedPlane> planes;      // every plane kept, for display
     LoadableRegion loadableRegion;

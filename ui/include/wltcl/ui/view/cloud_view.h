@@ -30,6 +30,11 @@ public:
     void showCloud(const core::Cloud& cloud);
     void resetCamera();
 
+    enum class CameraPreset { Top, Side, Front, Iso };
+    // Looks at the whole scene from above, from the vehicle's side (-y), from the front (+x) or
+    // obliquely, z up on screen except from above.
+    void setCameraPreset(CameraPreset preset);
+
     // The current frame as the user sees it; a null image when not rendering.
     QImage grabFrame();
 
@@ -40,6 +45,7 @@ private:
     QLabel* placeholder_ = nullptr;
     vtkSmartPointer<vtkRenderer> renderer_;
     vtkSmartPointer<vtkActor> cloudActor_;
+    CameraPreset preset_ = CameraPreset::Iso;
 };
 
 }  // namespace wltcl::ui

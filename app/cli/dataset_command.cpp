@@ -1,0 +1,137 @@
+// wltcl-cli dataset / eval: the synthetic truck benchmark.
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+
+#include "cli_command.h"
+#include "wltcl/core/common/input_error.h"
+#include "wltcl/core/evaluation/dataset.h"
+
+namespace wltcl::cli {
+namespace {
+
+// Progress on stderr for long runs, one line per tenth.
+class StderrProgress final : public core::Progress {
+public:
+    void report(double fraction, std::string_view stage) override {
+        const int tenth = static_cast<int>(fraction * 10.0);
+        if (tenth == lastTenth_) return;
+        lastTenth_ = tenth;
+        std::cerr << "  " << stage << ": " << tenth * 10 << " %\n";
+    }
+    bool cancelRequested() const override { return false; }
+
+private:
+    int lastTenth_ = -1;
+};
+
+bool readUnsigned(const QCommandLineParser& parser, const QString& name, std::uint64_t& value) {
+    if (!parser.isSet(name)) return true;
+    bool ok = false;
+    value = parser.value(name).toULongLong(&ok);
+    if (!ok) printError("--" + name.toStdString() + " must be a non-negative integer");
+    return ok;
+}
+
+nlohmann::json evaluationsToJson(const std::vector<core::TruckEvaluation>& trucks,
+                                 const std::map<std::string, core::ClassSummary>& summary) {
+    nlohmann::json document;
+    for (const auto& [name, s] : summary)
+        document["summary"][name] = {
+            {"trucks", s.trucks},           {"failures", s.failures},
+            {"add_5", s.correct5},          {"add_7", s.correct7},
+            {"add_10", s.correct10},        {"mean_error_pct", s.meanError},
+            {"sd_error_pct", s.sdError},    {"min_error_pct", s.minError},
+            {"median_error_pct", s.medianError}, {"max_error_pct", s.maxError},
+            {"mean_runtime_ms", s.meanRuntimeMs}, {"max_runtime_ms", s.maxRuntimeMs},
+            {"label_mismatches", s.labelMismatches}};
+    for (const auto& t : trucks)
+        document["trucks"].push_back({{"id", t.id},
+                                      {"size_class", t.sizeClass},
+                                      {"located", t.located},
+                                      {"reason", t.reason},
+                                      {"add_m", t.score.add},
+                                      {"best_add_m", t.score.bestAdd},
+                                      {"error_pct", t.score.relativeError},
+                                      {"labels_valid", t.score.labelsValid},
+                                      {"runtime_ms", t.runtimeMs},
+                                      {"points", t.points}});
+    return document;
+}
+
+}  // namespace
+
+int runDataset(const QStringList& arguments) {
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Generate a synthetic truck dataset: procedural trucks scanned by the rotating-LiDAR "
+        "model, one vehicle cloud (PCD) and one truth file (JSON) per truck."));
+    parser.addOption({QStringLiteral("out"), QStringLiteral("Output folder."), QStringLiteral("dir")});
+    parser.addOption({QStringLiteral("count"), QStringLiteral("Number of trucks (default 106)."),
+                      QStringLiteral("n")});
+    parser.addOption({QStringLiteral("seed"), QStringLiteral("Seed (default 1)."), QStringLiteral("s")});
+    parser.addOption({QStringLiteral("variant"),
+                      QStringLiteral("standard (default), no-ends (no front/rear faces, uneven "
+                                     "density) or box (vans)."),
+                      QStringLiteral("name")});
+    if (!parseArguments(parser, arguments, {QStringLiteral("out")})) return kBadInput;
+    core::DatasetSettings settings;
+    std::uint64_t count = settings.count;
+    if (!readUnsigned(parser, QStringLiteral("count"), count) ||
+        !readUnsigned(parser, QStringLiteral("seed"), settings.seed))
+        return kBadInput;
+    if (count == 0 || count > 100000) {
+        printError("--count must be between 1 and 100000");
+        return kBadInput;
+    }
+    settings.count = static_cast<std::size_t>(count);
+    try {
+        if (parser.isSet(QStringLiteral("variant")))
+            settings.variant = core::scanVariantFromString(parser.value(QStringLiteral("variant")).toStdString());
+        StderrProgress progress;
+        core::writeDataset(parser.value(QStringLiteral("out")).toStdString(), settings, progress);
+    } catch (const core::InputError& error) {
+        printError(error.what());
+        return kBadInput;
+    } catch (const std::filesystem::filesystem_error& error) {
+        printError(error.what());
+        return kBadInput;
+    }
+    return kSuccess;
+}
+
+int runEval(const QStringList& arguments) {
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Locate every truck of a dataset folder and print the paper's tables: ADD accuracy at "
+        "5/7/10 % of (l+w+h)/3 per class, relative error statistics, failures and runtime."));
+    parser.addOption({QStringLiteral("data"), QStringLiteral("Dataset folder."), QStringLiteral("dir")});
+    parser.addOption({QStringLiteral("params"), QStringLiteral("Locator parameters (JSON)."),
+                      QStringLiteral("file")});
+    parser.addOption({QStringLiteral("no-optimize"),
+                      QStringLiteral("Switch fusion and completion off (the paper's ablation).")});
+    parser.addOption({QStringLiteral("output"), QStringLiteral("Also write per-truck results (JSON)."),
+                      QStringLiteral("file")});
+    if (!parseArguments(parser, arguments, {QStringLiteral("data")})) return kBadInput;
+    try {
+        core::LocatorParameters parameters;
+        if (parser.isSet(QStringLiteral("params")))
+            parameters = core::loadLocatorParameters(parser.value(QStringLiteral("params")).toStdString());
+        if (parser.isSet(QStringLiteral("no-optimize"))) parameters.fusion = parameters.completion = false;
+        const auto entries = core::readDataset(parser.value(QStringLiteral("data")).toStdString());
+        StderrProgress progress;
+        const auto trucks = core::evaluateDataset(entries, parameters, progress);
+        const auto summary = core::summarise(trucks);
+        std::cout << core::formatReport(summary);
+        for (const auto& t : trucks)
+            if (!t.located) std::cout << "failed: " << t.id << " (" << t.sizeClass << "): " << t.reason << '\n';
+        if (parser.isSet(QStringLiteral("output")))
+            writeOutput(parser.value(QStringLiteral("output")), evaluationsToJson(trucks, summary).dump(2));
+    } catch (const core::InputError& error) {
+        printError(error.what());
+        return kBadInput;
+    }
+    return kSuccess;
+}
+
+}  // namespace wltcl::cli

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "wltcl/core/common/progress.h"
+#include "wltcl/core/evaluation/evaluation_report.h"
+#include "wltcl/core/keypoints/locator_parameters.h"
+#include "wltcl/core/simulation/truck_scene.h"
+
+namespace wltcl::core {
+
+// One scanned truck of a dataset folder: <id>.pcd (the vehicle cloud) and <id>.json (truth).
+struct DatasetEntry {
+    std::string id;
+    std::filesystem::path cloud;
+    std::string sizeClass;
+    std::string bodyType;
+    KeyPointSet keyPoints;
+    Eigen::Vector3d forward = Eigen::Vector3d::UnitX();
+    double length = 0.0, width = 0.0, height = 0.0;
+};
+
+struct DatasetSettings {
+    std::size_t count = 106;
+    std::uint64_t seed = 1;
+    ScanVariant variant = ScanVariant::Standard;
+    // Class shares as in the paper's split (37 large, 40 medium, 29 small of 106).
+    double largeShare = 37.0 / 106.0;
+    double mediumShare = 40.0 / 106.0;
+    YardSettings yard;
+    ScannerSettings scanner;
+};
+
+// The size class of scene `index` of `count`: large, medium, small blocks in the shares.
+SizeClass sizeClassForIndex(std::size_t index, const DatasetSettings& settings);
+
+// Generates, scans and writes every scene (atomically, one PCD and one JSON per truck); scene i
+// depends only on (seed, i), so a dataset can be extended or regenerated piecewise.
+void writeDataset(const std::filesystem::path& folder, const DatasetSettings& settings,
+                  Progress& progress);
+
+// Reads every <id>.json in the folder, sorted by id. Throws InputError naming the file and field.
+std::vector<DatasetEntry> readDataset(const std::filesystem::path& folder);
+
+// Locates every truck and scores it against its truth.
+std::vector<TruckEvaluation> evaluateDataset(const std::vector<DatasetEntry>& entries,
+                                             const LocatorParameters& parameters, Progress& progress);
+
+}  // namespace wltcl::core

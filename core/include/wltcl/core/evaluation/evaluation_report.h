@@ -1,0 +1,39 @@
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "wltcl/core/evaluation/add_metric.h"
+
+namespace wltcl::core {
+
+// One evaluated truck.
+struct TruckEvaluation {
+    std::string id;
+    std::string sizeClass;   // small, medium, large
+    bool located = false;
+    std::string reason;      // why locating failed
+    AddScore score;          // meaningful when located
+    double runtimeMs = 0.0;  // loaded cloud to result
+    std::size_t points = 0;
+};
+
+struct ClassSummary {
+    std::size_t trucks = 0;
+    std::size_t failures = 0;
+    double correct5 = 0.0, correct7 = 0.0, correct10 = 0.0;  // fractions, truncated to 0.01
+    double meanError = 0.0, sdError = 0.0, minError = 0.0, medianError = 0.0, maxError = 0.0;
+    double meanRuntimeMs = 0.0, maxRuntimeMs = 0.0;
+    double meanPoints = 0.0;
+    std::size_t labelMismatches = 0;  // label-matched ADD differs from the permissive bound
+};
+
+// Summaries per class ("small", "medium", "large") and "all", as the paper's tables report
+// them: failures count as incorrect and are left out of the error statistics.
+std::map<std::string, ClassSummary> summarise(const std::vector<TruckEvaluation>& trucks);
+
+// The paper's tables for our data, as Markdown.
+std::string formatReport(const std::map<std::string, ClassSummary>& summary);
+
+}  // namespace wltcl::core

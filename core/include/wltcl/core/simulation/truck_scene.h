@@ -1,0 +1,53 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <random>
+#include <string>
+
+#include "wltcl/core/simulation/rotating_scanner.h"
+#include "wltcl/core/simulation/truck_model.h"
+
+namespace wltcl::core {
+
+// How a dataset scene is scanned.
+enum class ScanVariant {
+    Standard,  // fence trucks, every face visible to the scanner
+    NoEnds,    // fence trucks without front and rear faces and with uneven density, like the
+               // public data the paper evaluated on
+    Box,       // box-body trucks (vans)
+};
+
+const char* toString(ScanVariant variant);
+// Throws InputError for an unknown name.
+ScanVariant scanVariantFromString(const std::string& name);
+
+// The loading bay: a parking area on flat ground with round reflective boards at its corners
+// P1 (origin), P2 (along the length), P3, P4 (along the width), the scanner beside it.
+struct YardSettings {
+    double parkingLength = 16.0;   // X_max
+    double parkingWidth = 4.5;     // Y_max
+    double reflectorRadius = 0.2;
+    double cropLowest = 0.3;       // Z_min of the parking-area crop
+    double cropHighest = 3.0;      // Z_max: 0.3 m below the 3.3 m scanner
+    bool clutter = true;           // people and pallets beside the truck, a pole outside
+};
+
+struct TruckScene {
+    TruckSpec spec;
+    SizeClass size = SizeClass::Medium;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    TruckTruth truth;
+    std::array<Eigen::Vector3d, 4> reflectorCentres;
+    TriangleMesh mesh;  // ground, boards, truck, clutter
+};
+
+// A random truck of the class, parked with a small offset and yaw, cab towards +x or -x.
+TruckScene makeTruckScene(SizeClass size, BodyType body, const YardSettings& yard,
+                          std::mt19937_64& random);
+
+// Scans the scene and cuts the result to the parking area (the vehicle cloud of the paper).
+Cloud scanVehicle(const TruckScene& scene, ScanVariant variant, const YardSettings& yard,
+                  const ScannerSettings& scanner, std::uint64_t seed);
+
+}  // namespace wltcl::core

@@ -1,0 +1,178 @@
+#include "wltcl/core/evaluation/dataset.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "wltcl/core/common/input_error.h"
+#include "wltcl/core/io/atomic_file.h"
+#include "wltcl/core/io/cloud_io.h"
+#include "wltcl/core/keypoints/compartment_locator.h"
+
+namespace wltcl::core {
+namespace {
+
+using Json = nlohmann::json;
+
+Json toJson(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+std::string sceneId(std::size_t index) {
+    char name[32];
+    std::snprintf(name, sizeof name, "truck_%04zu", index);
+    return name;
+}
+
+Json truthDocument(const std::string& id, const TruckScene& scene, ScanVariant variant,
+                   std::uint64_t seed, std::size_t points) {
+    Json keyPoints = Json::array();
+    for (const auto& p : scene.truth.keyPoints) keyPoints.push_back(toJson(p));
+    const auto& s = scene.spec;
+    return Json{{"id", id},
+                {"cloud", id + ".pcd"},
+                {"size_class", toString(scene.size)},
+                {"body_type", toString(s.body)},
+                {"variant", toString(variant)},
+                {"seed", seed},
+                {"points", points},
+                {"frame", "world"},
+                {"keypoints", keyPoints},
+                {"keypoint_labels", {"front-left-bottom", "front-right-bottom", "rear-right-bottom",
+                                     "rear-left-bottom", "front-left-top", "front-right-top",
+                                     "rear-right-top", "rear-left-top"}},
+                {"length", scene.truth.length},
+                {"width", scene.truth.width},
+                {"height", scene.truth.height},
+                {"forward", toJson(scene.truth.forward)},
+                {"reflector_centres", {toJson(scene.reflectorCentres[0]), toJson(scene.reflectorCentres[1]),
+                                       toJson(scene.reflectorCentres[2]), toJson(scene.reflectorCentres[3])}},
+                {"truck", {{"floor_height", s.floorHeight}, {"wall_thickness", s.wallThickness},
+                           {"slatted", s.slatted}, {"rear_gate", s.rearGate},
+                           {"headboard_extra", s.headboardExtra}, {"cargo_items", s.cargoItems},
+                           {"cab_length", s.cabLength}, {"cab_height", s.cabHeight}}}};
+}
+
+Eigen::Vector3d readVector(const Json& value, const std::string& where) {
+    if (!value.is_array() || value.size() != 3 || !value[0].is_number() || !value[1].is_number() ||
+        !value[2].is_number())
+        throw InputError(where + ": expected [x, y, z]");
+    return {value[0].get<double>(), value[1].get<double>(), value[2].get<double>()};
+}
+
+double readNumber(const Json& document, const std::string& key, const std::string& file) {
+    if (!document.contains(key) || !document[key].is_number())
+        throw InputError(file + ": field '" + key + "' must be a number");
+    return document[key].get<double>();
+}
+
+DatasetEntry readEntry(const std::filesystem::path& path) {
+    const std::string file = path.string();
+    std::ifstream in(path);
+    Json document;
+    try {
+        document = Json::parse(in);
+    } catch (const Json::exception& error) {
+        throw InputError(file + ": not valid JSON (" + error.what() + ")");
+    }
+    if (!document.is_object()) throw InputError(file + ": expected a JSON object");
+    DatasetEntry entry;
+    entry.id = path.stem().string();
+    const std::string cloud = document.value("cloud", entry.id + ".pcd");
+    entry.cloud = path.parent_path() / cloud;
+    entry.sizeClass = document.value("size_class", "");
+    if (entry.sizeClass != "small" && entry.sizeClass != "medium" && entry.sizeClass != "large")
+        throw InputError(file + ": field 'size_class' must be small, medium or large");
+    entry.bodyType = document.value("body_type", "fence");
+    if (!document.contains("keypoints") || !document["keypoints"].is_array() ||
+        document["keypoints"].size() != 8)
+        throw InputError(file + ": field 'keypoints' must hold 8 points");
+    for (std::size_t i = 0; i < 8; ++i)
+        entry.keyPoints[i] = readVector(document["keypoints"][i], file + ": keypoints[" + std::to_string(i) + "]");
+    entry.forward = readVector(document.value("forward", Json()), file + ": field 'forward'");
+    entry.length = readNumber(document, "length", file);
+    entry.width = readNumber(document, "width", file);
+    entry.height = readNumber(document, "height", file);
+    return entry;
+}
+
+}  // namespace
+
+SizeClass sizeClassForIndex(std::size_t index, const DatasetSettings& settings) {
+    // Contiguous blocks in the shares: large first, then medium, then small.
+    const double position = (static_cast<double>(index) + 0.5) / static_cast<double>(std::max<std::size_t>(1, settings.count));
+    if (position < settings.largeShare) return SizeClass::Large;
+    if (position < settings.largeShare + settings.mediumShare) return SizeClass::Medium;
+    return SizeClass::Small;
+}
+
+void writeDataset(const std::filesystem::path& folder, const DatasetSettings& settings,
+                  Progress& progress) {
+    std::filesystem::create_directories(folder);
+    const BodyType body = settings.variant == ScanVariant::Box ? BodyType::Box : BodyType::Fence;
+    for (std::size_t i = 0; i < settings.count; ++i) {
+        throwIfCancelled(progress);
+        progress.report(static_cast<double>(i) / static_cast<double>(settings.count), "scanning trucks");
+        const std::uint64_t sceneSeed = settings.seed * 1'000'003ull + i;
+        std::mt19937_64 random(sceneSeed);
+        const TruckScene scene = makeTruckScene(sizeClassForIndex(i, settings), body, settings.yard, random);
+        const Cloud cloud = scanVehicle(scene, settings.variant, settings.yard, settings.scanner, sceneSeed);
+        const std::string id = sceneId(i);
+        saveCloud(cloud, folder / (id + ".pcd"));
+        writeTextAtomically(folder / (id + ".json"),
+                            truthDocument(id, scene, settings.variant, sceneSeed, cloud.size()).dump(2) + "\n");
+    }
+    progress.report(1.0, "dataset written");
+}
+
+std::vector<DatasetEntry> readDataset(const std::filesystem::path& folder) {
+    std::error_code error;
+    if (!std::filesystem::is_directory(folder, error))
+        throw InputError(folder.string() + ": no such folder");
+    std::vector<std::filesystem::path> files;
+    for (const auto& item : std::filesystem::directory_iterator(folder))
+        if (item.path().extension() == ".json") files.push_back(item.path());
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw InputError(folder.string() + ": no truth files (*.json) in the folder");
+    std::vector<DatasetEntry> entries;
+    for (const auto& file : files) entries.push_back(readEntry(file));
+    return entries;
+}
+
+std::vector<TruckEvaluation> evaluateDataset(const std::vector<DatasetEntry>& entries,
+                                             const LocatorParameters& parameters, Progress& progress) {
+    const CompartmentLocator locator(parameters);
+    std::vector<TruckEvaluation> evaluations;
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        throwIfCancelled(progress);
+        progress.report(static_cast<double>(i) / entries.size(), "evaluating trucks");
+        const DatasetEntry& entry = entries[i];
+        const auto loaded = loadCloud(entry.cloud);
+        TruckEvaluation evaluation;
+        evaluation.id = entry.id;
+        evaluation.sizeClass = entry.sizeClass;
+        evaluation.points = loaded.cloud->size();
+        const auto start = std::chrono::steady_clock::now();
+        LocatorResult result;
+        try {
+            result = locator.locate(*loaded.cloud);
+        } catch (const InputError& error) {
+            result.reason = error.what();
+        }
+        evaluation.runtimeMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        evaluation.located = result.located();
+        evaluation.reason = result.reason;
+        if (evaluation.located)
+            evaluation.score = scoreKeyPoints(result.keyPoints, entry.keyPoints, entry.forward,
+                                              entry.length, entry.width, entry.height);
+        evaluations.push_back(evaluation);
+    }
+    progress.report(1.0, "evaluation done");
+    return evaluations;
+}
+
+}  // namespace wltcl::core

@@ -1,0 +1,88 @@
+#include "wltcl/core/evaluation/evaluation_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "wltcl/core/line_detection/region_merging.h"
+
+namespace wltcl::core {
+namespace {
+
+double truncateToHundredths(double fraction) { return std::floor(100.0 * fraction + 1e-9) / 100.0; }
+
+ClassSummary summariseGroup(const std::vector<const TruckEvaluation*>& group) {
+    ClassSummary s;
+    s.trucks = group.size();
+    if (group.empty()) return s;
+    std::size_t c5 = 0, c7 = 0, c10 = 0;
+    std::vector<double> errors;
+    double runtime = 0.0, points = 0.0;
+    for (const auto* truck : group) {
+        runtime += truck->runtimeMs;
+        s.maxRuntimeMs = std::max(s.maxRuntimeMs, truck->runtimeMs);
+        points += static_cast<double>(truck->points);
+        if (!truck->located) {
+            ++s.failures;
+            continue;
+        }
+        c5 += truck->score.correctAt(0.05);
+        c7 += truck->score.correctAt(0.07);
+        c10 += truck->score.correctAt(0.10);
+        if (std::abs(truck->score.add - truck->score.bestAdd) > 1e-6) ++s.labelMismatches;
+        errors.push_back(truck->score.relativeError);
+    }
+    const double n = static_cast<double>(group.size());
+    s.correct5 = truncateToHundredths(c5 / n);
+    s.correct7 = truncateToHundredths(c7 / n);
+    s.correct10 = truncateToHundredths(c10 / n);
+    s.meanRuntimeMs = runtime / n;
+    s.meanPoints = points / n;
+    if (!errors.empty()) {
+        double sum = 0.0;
+        for (double e : errors) sum += e;
+        s.meanError = sum / errors.size();
+        double squares = 0.0;
+        for (double e : errors) squares += (e - s.meanError) * (e - s.meanError);
+        s.sdError = errors.size() > 1 ? std::sqrt(squares / (errors.size() - 1)) : 0.0;
+        s.minError = *std::min_element(errors.begin(), errors.end());
+        s.maxError = *std::max_element(errors.begin(), errors.end());
+        s.medianError = median(errors);
+    }
+    return s;
+}
+
+}  // namespace
+
+std::map<std::string, ClassSummary> summarise(const std::vector<TruckEvaluation>& trucks) {
+    std::map<std::string, std::vector<const TruckEvaluation*>> groups;
+    for (const auto& truck : trucks) {
+        groups[truck.sizeClass].push_back(&truck);
+        groups["all"].push_back(&truck);
+    }
+    std::map<std::string, ClassSummary> summary;
+    for (const auto& [name, group] : groups) summary[name] = summariseGroup(group);
+    return summary;
+}
+
+std::string formatReport(const std::map<std::string, ClassSummary>& summary) {
+    std::ostringstream out;
+    char line[512];
+    out << "| size | trucks | ADD 5 % | ADD 7 % | ADD 10 % | failures | mean e % | SD | min | median | max | runtime ms (mean / max) | points (mean) |\n"
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const char* name : {"large", "medium", "small", "all"}) {
+        const auto found = summary.find(name);
+        if (found == summary.end()) continue;
+        const ClassSummary& s = found->second;
+        std::snprintf(line, sizeof line,
+                      "| %s | %zu | %.2f | %.2f | %.2f | %zu | %.2f | %.2f | %.2f | %.2f | %.2f | %.0f / %.0f | %.0f |\n",
+                      name, s.trucks, s.correct5, s.correct7, s.correct10, s.failures, s.meanError,
+                      s.sdError, s.minError, s.medianError, s.maxError, s.meanRuntimeMs,
+                      s.maxRuntimeMs, s.meanPoints);
+        out << line;
+    }
+    return out.str();
+}
+
+}  // namespace wltcl::core

@@ -1,0 +1,113 @@
+#include "wltcl/core/simulation/truck_scene.h"
+
+#include <cmath>
+
+#include "wltcl/core/common/input_error.h"
+
+namespace wltcl::core {
+namespace {
+
+double uniform(std::mt19937_64& random, double low, double high) {
+    return std::uniform_real_distribution<double>(low, high)(random);
+}
+
+void addGroundAndBoards(TruckScene& scene, const YardSettings& yard) {
+    const double margin = 20.0;
+    const Eigen::Vector3f a(-margin, -margin, 0), b(yard.parkingLength + margin, -margin, 0),
+        c(yard.parkingLength + margin, yard.parkingWidth + margin, 0), d(-margin, yard.parkingWidth + margin, 0);
+    scene.mesh.addTriangle(a, b, c, Material::Asphalt, kPartNone);
+    scene.mesh.addTriangle(a, c, d, Material::Asphalt, kPartNone);
+    scene.reflectorCentres = {Eigen::Vector3d(0, 0, 0.004), Eigen::Vector3d(yard.parkingLength, 0, 0.004),
+                              Eigen::Vector3d(yard.parkingLength, yard.parkingWidth, 0.004),
+                              Eigen::Vector3d(0, yard.parkingWidth, 0.004)};
+    for (const auto& centre : scene.reflectorCentres) {
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        pose.translate(centre);
+        scene.mesh.addDisc(pose, yard.reflectorRadius, Material::Reflector);
+    }
+}
+
+void addClutter(TruckScene& scene, const YardSettings& yard, std::mt19937_64& random) {
+    auto box = [&](double x, double y, double sx, double sy, double sz, Material material) {
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        pose.translate(Eigen::Vector3d(x, y, 0.5 * sz));
+        scene.mesh.addBox(pose, {sx, sy, sz}, material);
+    };
+    // A lamp post and a shiny sign outside the parking area.
+    box(uniform(random, 2, 14), -1.5, 0.15, 0.15, 6.0, Material::Metal);
+    box(uniform(random, 2, 14), yard.parkingWidth + 3.0, 0.6, 0.05, 1.2, Material::Reflector);
+    // Inside: a person beside the truck's near side, a pallet at an end, now and then.
+    const Eigen::Vector3d centre = scene.pose.translation();
+    const double sideGap = 0.5 * scene.spec.width + 0.6;
+    if (uniform(random, 0, 1) < 0.5)
+        box(centre.x() + uniform(random, -3, 3), std::min(yard.parkingWidth - 0.3, centre.y() + sideGap + 0.3),
+            0.45, 0.35, 1.75, Material::Tarp);
+    if (uniform(random, 0, 1) < 0.4)
+        box(uniform(random, 0.7, 1.2), uniform(random, 0.8, yard.parkingWidth - 0.8), 1.2, 1.0,
+            uniform(random, 0.4, 1.2), Material::Wood);
+}
+
+}  // namespace
+
+const char* toString(ScanVariant variant) {
+    switch (variant) {
+        case ScanVariant::Standard: return "standard";
+        case ScanVariant::NoEnds: return "no-ends";
+        case ScanVariant::Box: return "box";
+    }
+    return "standard";
+}
+
+ScanVariant scanVariantFromString(const std::string& name) {
+    if (name == "standard") return ScanVariant::Standard;
+    if (name == "no-ends") return ScanVariant::NoEnds;
+    if (name == "box") return ScanVariant::Box;
+    throw InputError("unknown variant '" + name + "' (expected standard, no-ends or box)");
+}
+
+TruckScene makeTruckScene(SizeClass size, BodyType body, const YardSettings& yard,
+                          std::mt19937_64& random) {
+    TruckScene scene;
+    scene.size = size;
+    scene.spec = randomTruck(size, body, random);
+    const auto& s = scene.spec;
+    const double cabSide = uniform(random, 0, 1) < 0.5 ? 1.0 : -1.0;
+    const double yaw = uniform(random, -4.0, 4.0) * M_PI / 180.0;
+    // Centre the whole vehicle (compartment and cab) in the parking area, give or take.
+    const double frontOverhang = s.wallThickness + s.cabGap + s.cabLength;
+    const double vehicleCentre = 0.5 * yard.parkingLength + uniform(random, -0.4, 0.4);
+    const double compartmentCentre = vehicleCentre - cabSide * 0.5 * frontOverhang;
+    scene.pose = Eigen::Isometry3d::Identity();
+    scene.pose.translate(Eigen::Vector3d(compartmentCentre, 0.5 * yard.parkingWidth + uniform(random, -0.3, 0.3), 0));
+    scene.pose.rotate(Eigen::AngleAxisd(yaw + (cabSide > 0 ? 0.0 : M_PI), Eigen::Vector3d::UnitZ()));
+    scene.truth = truckTruth(s, scene.pose);
+    addGroundAndBoards(scene, yard);
+    scene.mesh.append(buildTruckMesh(s, scene.pose));
+    if (yard.clutter) addClutter(scene, yard, random);
+    return scene;
+}
+
+Cloud scanVehicle(const TruckScene& scene, ScanVariant variant, const YardSettings& yard,
+                  const ScannerSettings& scanner, std::uint64_t seed) {
+    const RayCaster caster(scene.mesh);
+    const Eigen::Vector3f forward = scene.truth.forward.cast<float>();
+    const bool noEnds = variant == ScanVariant::NoEnds;
+    std::mt19937_64 random(seed ^ 0xD1B54A32D192ED03ull);
+    // Uneven density: a smooth random field over the ground keeps 15-100 % of the points.
+    const double phaseX = uniform(random, 0, 2 * M_PI), phaseY = uniform(random, 0, 2 * M_PI);
+    const double waveX = uniform(random, 0.4, 1.2), waveY = uniform(random, 0.6, 1.6);
+    const HitFilter keep = [&](const ScanHit& hit, std::uint64_t bits) {
+        const Eigen::Vector3f& p = hit.point;
+        if (p.x() < 0 || p.x() > yard.parkingLength || p.y() < 0 || p.y() > yard.parkingWidth ||
+            p.z() < yard.cropLowest || p.z() > yard.cropHighest)
+            return false;
+        if (!noEnds) return true;
+        if (std::abs(hit.normal.dot(forward)) > 0.7) return false;
+        const double field = 0.5 + 0.25 * (std::sin(waveX * p.x() + phaseX) + std::sin(waveY * p.z() * 3 + phaseY));
+        const double u = static_cast<double>(bits & 0xFFFF) / 65535.0;
+        return u < 0.15 + 0.85 * field;
+    };
+    return scanSweep(caster, scene.mesh, scanner, seed, keep);
+}
+
+}  // namespace wltcl::core
