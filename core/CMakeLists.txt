@@ -18,6 +18,7 @@ add_library(wltcl_core
   src/keypoints/keypoint_labelling.cpp
   src/keypoints/loadable_region.cpp
   src/keypoints/locator_parameters.cpp
+  src/keypoints/cross_section_fit.cpp
   src/keypoints/compartment_locator.cpp
   src/keypoints/locator_result_json.cpp
   src/simulation/triangle_mesh.cpp

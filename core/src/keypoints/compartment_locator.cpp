@@ -5,6 +5,7 @@
 
 #include "wltcl/core/common/stopwatch.h"
 #include "wltcl/core/keypoints/contour_completion.h"
+#include "wltcl/core/keypoints/cross_section_fit.h"
 #include "wltcl/core/keypoints/edge_selection.h"
 #include "wltcl/core/line_detection/input_preparation.h"
 #include "wltcl/core/line_detection/line_detector.h"
@@ -99,6 +100,27 @@ void describeForDisplay(const std::vector<PlaneLines>& planes, LocatorResult& re
 CompartmentLocator::CompartmentLocator(LocatorParameters parameters)
     : parameters_(std::move(parameters)) {}
 
+std::optional<EdgeQuad> CompartmentLocator::findEdges(LocatorResult& result, double globalScale) const {
+    if (parameters_.edgeMethod == EdgeMethod::CrossSection) {
+        CrossSectionSettings settings = parameters_.crossSectionSettings;
+        settings.angleDegrees = parameters_.edgeSettings.angleDegrees;
+        settings.maximumDistance = parameters_.edgeSettings.maximumDistance;
+        const CrossSectionFit fit = fitCrossSection(result.segments, result.planes, settings);
+        result.reason = fit.failure;
+        result.bodyType = fit.bodyType;
+        return fit.edges;
+    }
+    EdgeSelectionSettings settings = parameters_.edgeSettings;
+    settings.duplicateDistance = std::max(settings.duplicateDistance, 10.0 * globalScale);
+    const EdgeSelection selection = selectLongitudinalEdges(result.segments, settings);
+    if (!selection.edges) {
+        result.reason = selection.failure;
+        return std::nullopt;
+    }
+    return parameters_.completion ? completeContour(*selection.edges, parameters_.snapEnds)
+                                  : *selection.edges;
+}
+
 LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud) const {
     NullProgress progress;
     return locate(vehicleCloud, progress);
@@ -134,16 +156,9 @@ LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud, Progress& pr
         return finish(result);
     }
 
-    EdgeSelectionSettings edgeSettings = parameters_.edgeSettings;
-    edgeSettings.duplicateDistance = std::max(edgeSettings.duplicateDistance, 10.0 * detection.globalScale);
-    const EdgeSelection selection = selectLongitudinalEdges(result.segments, edgeSettings);
-    if (!selection.edges) {
-        result.reason = selection.failure;
-        return finish(result);
-    }
-    const EdgeQuad edges = parameters_.completion
-                               ? completeContour(*selection.edges, parameters_.snapEnds)
-                               : *selection.edges;
+    std::optional<EdgeQuad> found = findEdges(result, detection.globalScale);
+    if (!found) return finish(result);
+    const EdgeQuad edges = *found;
     result.contourLines = edges;
     result.hasContourLines = true;
 

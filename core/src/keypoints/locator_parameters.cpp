@@ -96,6 +96,19 @@ const std::map<std::string, Field>& fields() {
         {"maximum_stack_height_m",
          nestedNumber(&LocatorParameters::regionSettings, &LoadableRegionSettings::maximumStackHeight,
                       0.0, 5.0)},
+        {"edge_method",
+         {[](const Json& value, LocatorParameters& p, const std::string& where) {
+              const std::string text = value.is_string() ? value.get<std::string>() : "";
+              if (text == "cross-section") p.edgeMethod = EdgeMethod::CrossSection;
+              else if (text == "paper") p.edgeMethod = EdgeMethod::Paper;
+              else badValue(where, "\"cross-section\" or \"paper\"");
+          },
+          [](const LocatorParameters& p) {
+              return Json(p.edgeMethod == EdgeMethod::CrossSection ? "cross-section" : "paper");
+          }}},
+        {"edge_length_fraction",
+         nestedNumber(&LocatorParameters::crossSectionSettings,
+                      &CrossSectionSettings::minimumLengthFraction, 0.05, 1.0)},
         {"cab_direction",
          {[](const Json& value, LocatorParameters& p, const std::string& where) {
               const std::string text = value.is_string() ? value.get<std::string>() : "";

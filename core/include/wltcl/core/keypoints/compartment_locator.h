@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include "wltcl/core/common/point_types.h"
 #include "wltcl/core/common/progress.h"
 #include "wltcl/core/keypoints/locator_parameters.h"
@@ -21,6 +23,9 @@ public:
     const LocatorParameters& parameters() const { return parameters_; }
 
 private:
+    // The four edges by the configured method; on failure sets result.reason.
+    std::optional<EdgeQuad> findEdges(LocatorResult& result, double globalScale) const;
+
     LocatorParameters parameters_;
 };
 

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <string>
 
+#include "wltcl/core/keypoints/cross_section_fit.h"
 #include "wltcl/core/keypoints/edge_selection.h"
 #include "wltcl/core/keypoints/line_fusion.h"
 #include "wltcl/core/keypoints/loadable_region.h"
@@ -11,6 +12,10 @@ namespace wltcl::core {
 
 enum class CabDirection { Automatic, PlusX, MinusX };
 
+// How the four longitudinal edges are found: our cross-section box fit (default), or the
+// paper's clustering around the longest line, grouping and contour completion.
+enum class EdgeMethod { CrossSection, Paper };
+
 // Every tunable of the key-point localisation, defaults as in the paper (algorithm.md 14) or,
 // where the paper is silent, as documented there. Loaded from JSON with --params.
 struct LocatorParameters {
@@ -18,11 +23,13 @@ struct LocatorParameters {
     double regionAngleDegrees = 19.0;   // delta, for growing and merging
     double voxelSize = 0.0;             // metres; 0 keeps every point
     std::size_t minimumPoints = 200;    // below this the cloud is rejected as too small
+    EdgeMethod edgeMethod = EdgeMethod::CrossSection;
     bool fusion = true;                 // WLTCL in-plane fusion (off: the "No Optimize" ablation)
-    bool completion = true;             // contour completion (off: the raw line ends)
+    bool completion = true;             // paper method: contour completion (off: raw line ends)
     bool snapEnds = false;              // square the box ends after completion
     LineFusionSettings fusionSettings;
     EdgeSelectionSettings edgeSettings;
+    CrossSectionSettings crossSectionSettings;
     LoadableRegionSettings regionSettings;
     CabDirection cabDirection = CabDirection::Automatic;
 };

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "wltcl/core/keypoints/edge_selection.h"
+#include "wltcl/core/keypoints/locator_result.h"
+
+namespace wltcl::core {
+
+struct CrossSectionSettings {
+    double angleDegrees = 10.0;           // edges run within this of the longest line
+    double maximumDistance = 3.5;         // and within this of it (Th_b)
+    double minimumLengthFraction = 0.5;   // of the longest line, after fusion
+    double levelTolerance = 0.15;         // two top edges differ by less than this in height
+    double minimumWidth = 1.0;            // a compartment is at least this wide
+    double surfaceTolerance = 0.25;       // a wall or end plane this close to an edge refines it
+    double endTolerance = 0.5;
+};
+
+struct CrossSectionFit {
+    std::optional<EdgeQuad> edges;  // top-left, bottom-left, bottom-right, top-right (cyclic)
+    std::string bodyType = "fence";
+    std::string failure;
+    std::vector<std::string> evidence;  // which surfaces fixed which side, for the log
+};
+
+// Our replacement for the paper's clustering, grouping and completion (algorithm.md 11-13),
+// built for what a scanner 3.3 m up actually sees: the two fence tops are always visible, the
+// near fence's inner foot and often the far one are not. The compartment is modelled as a box
+// whose cross-section is fixed by the best evidence for each side: the top edges for the top
+// and the sides, the floor plane for the bottom (the lowest long edges when no floor is seen),
+// inner wall and end planes to refine the sides and ends, and the line extents for the ends.
+// A roof plane between the top edges marks a box body (van), whose outer box is returned.
+CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
+                                const std::vector<DetectedPlane>& planes,
+                                const CrossSectionSettings& settings);
+
+}  // namespace wltcl::core

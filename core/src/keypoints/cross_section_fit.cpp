@@ -1,0 +1,254 @@
+#include "wltcl/core/keypoints/cross_section_fit.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wltcl::core {
+namespace {
+
+// A level truck: the longest edge is taken among lines within this of the horizontal.
+const double kLevelSine = std::sin(15.0 * M_PI / 180.0);
+// Normals this close to an axis make a plane a floor, wall or end face.
+constexpr double kAxisCosine = 0.97;
+constexpr std::size_t kMinimumSurfacePoints = 50;
+
+// The vehicle's own frame: forward along the edges on the ground, left, and up.
+struct Frame {
+    Eigen::Vector3d forward, left, up = Eigen::Vector3d::UnitZ();
+    double along(const Eigen::Vector3d& p) const { return p.dot(forward); }
+    double side(const Eigen::Vector3d& p) const { return p.dot(left); }
+    Eigen::Vector3d point(double a, double s, double h) const { return a * forward + s * left + h * up; }
+};
+
+// Collinear pieces of one compartment edge, pooled across planes: occluders split a fence into
+// several planes, so in-plane fusion alone leaves an edge in pieces.
+struct Edge {
+    double side = 0, height = 0, first = 0, last = 0, covered = 0;
+};
+
+struct Box {
+    double left = 0, right = 0, bottom = 0, topLeft = 0, topRight = 0, rear = 0, front = 0;
+};
+
+// A piece joins an edge whose position in the cross-section is within this.
+constexpr double kCollinearTolerance = 0.08;
+
+std::vector<Edge> candidateEdges(const std::vector<LineSegment>& lines, const LineSegment& longest,
+                                 const Frame& frame, const CrossSectionSettings& settings) {
+    const double cosLimit = std::cos(settings.angleDegrees * M_PI / 180.0);
+    std::vector<const LineSegment*> parallel;
+    for (const auto& line : lines)
+        if (std::abs(line.direction().dot(longest.direction())) >= cosLimit &&
+            distanceToLine(line.midpoint(), longest) <= settings.maximumDistance)
+            parallel.push_back(&line);
+    std::stable_sort(parallel.begin(), parallel.end(), [](const LineSegment* a, const LineSegment* b) {
+        return a->length() > b->length();
+    });
+    std::vector<Edge> edges;
+    for (const LineSegment* line : parallel) {
+        const double side = frame.side(line->midpoint()), height = line->midpoint().z();
+        const double a = frame.along(line->start), b = frame.along(line->end);
+        auto same = std::find_if(edges.begin(), edges.end(), [&](const Edge& e) {
+            return std::hypot(e.side - side, e.height - height) < kCollinearTolerance;
+        });
+        if (same == edges.end()) {
+            edges.push_back({side, height, std::min(a, b), std::max(a, b), line->length()});
+            continue;
+        }
+        const double weight = line->length() / (same->covered + line->length());
+        same->side += weight * (side - same->side);
+        same->height += weight * (height - same->height);
+        same->first = std::min(same->first, std::min(a, b));
+        same->last = std::max(same->last, std::max(a, b));
+        same->covered += line->length();
+    }
+    double longestCover = 0.0;
+    for (const auto& e : edges) longestCover = std::max(longestCover, std::min(e.covered, e.last - e.first));
+    std::vector<Edge> kept;
+    for (const auto& e : edges)
+        if (std::min(e.covered, e.last - e.first) >= settings.minimumLengthFraction * longestCover)
+            kept.push_back(e);
+    return kept;
+}
+
+// The highest pair of edges at one level, a compartment's width apart, with every other
+// candidate between them sideways: the fence tops (or a van's roof edges).
+bool findTopPair(const std::vector<Edge>& edges, const CrossSectionSettings& settings, Box& box,
+                 const Edge*& leftTop, const Edge*& rightTop) {
+    double bestHeight = -1e300;
+    for (const auto& a : edges)
+        for (const auto& b : edges) {
+            if (a.side - b.side < settings.minimumWidth) continue;
+            if (std::abs(a.height - b.height) > settings.levelTolerance) continue;
+            const bool enclosesAll = std::all_of(edges.begin(), edges.end(), [&](const Edge& e) {
+                return e.side <= a.side + settings.levelTolerance &&
+                       e.side >= b.side - settings.levelTolerance;
+            });
+            const double height = 0.5 * (a.height + b.height);
+            if (!enclosesAll || height <= bestHeight + 1e-9) continue;
+            bestHeight = height;
+            leftTop = &a;
+            rightTop = &b;
+        }
+    if (!leftTop) return false;
+    box.left = leftTop->side;
+    box.right = rightTop->side;
+    box.topLeft = leftTop->height;
+    box.topRight = rightTop->height;
+    box.rear = std::min(leftTop->first, rightTop->first);
+    box.front = std::max(leftTop->last, rightTop->last);
+    return true;
+}
+
+bool isInside(const Box& box, const Frame& frame, const Eigen::Vector3d& p, double margin) {
+    const double s = frame.side(p), a = frame.along(p);
+    return s < box.left - margin && s > box.right + margin && a > box.rear && a < box.front;
+}
+
+const DetectedPlane* findRoof(const std::vector<DetectedPlane>& planes, const Box& box,
+                              const Frame& frame, const CrossSectionSettings& settings) {
+    const double top = std::min(box.topLeft, box.topRight);
+    for (const auto& plane : planes)
+        if (std::abs(plane.normal.z()) > kAxisCosine && plane.pointCount >= kMinimumSurfacePoints &&
+            plane.centroid.z() > top - settings.levelTolerance && isInside(box, frame, plane.centroid, 0.3))
+            return &plane;
+    return nullptr;
+}
+
+// The floor lies at most this far above the foot of the walls (the floor's thickness); a
+// horizontal plane higher up is the top of the cargo.
+constexpr double kMaximumFloorAboveFoot = 0.35;
+
+const DetectedPlane* findFloor(const std::vector<DetectedPlane>& planes, const Box& box,
+                               const Frame& frame, const CrossSectionSettings& settings,
+                               const double* wallFoot) {
+    const double top = std::min(box.topLeft, box.topRight);
+    const DetectedPlane* floor = nullptr;
+    for (const auto& plane : planes) {
+        if (std::abs(plane.normal.z()) < kAxisCosine || plane.pointCount < kMinimumSurfacePoints) continue;
+        if (plane.centroid.z() > top - settings.levelTolerance) continue;
+        if (!isInside(box, frame, plane.centroid, 0.1)) continue;
+        if (wallFoot && plane.centroid.z() > *wallFoot + kMaximumFloorAboveFoot) continue;
+        if (!floor || plane.centroid.z() < floor->centroid.z()) floor = &plane;
+    }
+    return floor;
+}
+
+// Lowest long edge below the top: the foot of the near wall when no floor is seen.
+bool findBottomEdge(const std::vector<Edge>& edges, const Box& box, double& bottom) {
+    const double top = std::min(box.topLeft, box.topRight);
+    bool found = false;
+    for (const auto& e : edges)
+        if (e.height < top - 0.2 && (!found || e.height < bottom)) {
+            bottom = e.height;
+            found = true;
+        }
+    return found;
+}
+
+// Moves a side or end onto the plane nearest the box centre (an inner face) or farthest from
+// it (a van's outer face) among the planes facing along `axis` close to its current position.
+struct Span {
+    Eigen::Vector3d axis;
+    double low, high;
+};
+
+void refineWithPlanes(const std::vector<DetectedPlane>& planes, const Eigen::Vector3d& axis,
+                      const Span& across, double& position, double centre, bool inner,
+                      double tolerance, double bottom, double top, const char* name,
+                      std::vector<std::string>& evidence) {
+    double best = position;
+    bool found = false;
+    for (const auto& plane : planes) {
+        if (std::abs(plane.normal.dot(axis)) < kAxisCosine || plane.pointCount < kMinimumSurfacePoints) continue;
+        const double h = plane.centroid.z();
+        if (h < bottom || h > top + 0.05) continue;
+        const double spread = plane.centroid.dot(across.axis);
+        if (spread < across.low || spread > across.high) continue;
+        const double p = plane.centroid.dot(axis);
+        if (std::abs(p - position) > tolerance) continue;
+        const bool better = !found || (inner ? std::abs(p - centre) < std::abs(best - centre)
+                                             : std::abs(p - centre) > std::abs(best - centre));
+        if (better) {
+            best = p;
+            found = true;
+        }
+    }
+    if (found) {
+        position = best;
+        evidence.push_back(std::string(name) + " from a plane");
+    }
+}
+
+}  // namespace
+
+CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
+                                const std::vector<DetectedPlane>& planes,
+                                const CrossSectionSettings& settings) {
+    CrossSectionFit fit;
+    const LineSegment* longest = nullptr;
+    for (const auto& line : lines)
+        if (std::abs(line.direction().z()) < kLevelSine && (!longest || line.length() > longest->length()))
+            longest = &line;
+    if (!longest) {
+        fit.failure = "no level line segment found";
+        return fit;
+    }
+    Frame frame;
+    frame.forward = Eigen::Vector3d(longest->direction().x(), longest->direction().y(), 0).normalized();
+    if (frame.forward.x() < 0) frame.forward = -frame.forward;
+    frame.left = frame.up.cross(frame.forward);
+
+    const auto edges = candidateEdges(lines, *longest, frame, settings);
+    Box box;
+    const Edge* leftTop = nullptr;
+    const Edge* rightTop = nullptr;
+    if (!findTopPair(edges, settings, box, leftTop, rightTop)) {
+        fit.failure = "fewer than 4 longitudinal edges found (no pair of top edges)";
+        return fit;
+    }
+    const double top = std::min(box.topLeft, box.topRight);
+    const double sideCentre = 0.5 * (box.left + box.right);
+    const double endCentre = 0.5 * (box.front + box.rear);
+    const bool isBox = findRoof(planes, box, frame, settings) != nullptr;
+    fit.bodyType = isBox ? "box" : "fence";
+
+    double foot = 0.0;
+    const bool hasFoot = findBottomEdge(edges, box, foot);
+    const DetectedPlane* floor =
+        isBox ? nullptr : findFloor(planes, box, frame, settings, hasFoot ? &foot : nullptr);
+    if (floor) {
+        box.bottom = floor->centroid.z();
+        fit.evidence.push_back("bottom from the floor plane");
+    } else if (hasFoot) {
+        box.bottom = foot;
+        fit.evidence.push_back("bottom from the lowest edge");
+    } else {
+        fit.failure = "fewer than 4 longitudinal edges found (no floor and no bottom edge)";
+        return fit;
+    }
+    const bool inner = !isBox;
+    const Span alongBox{frame.forward, box.rear, box.front};
+    const Span acrossBox{frame.left, box.right, box.left};
+    refineWithPlanes(planes, frame.left, alongBox, box.left, sideCentre, inner,
+                     settings.surfaceTolerance, box.bottom, top, "left side", fit.evidence);
+    refineWithPlanes(planes, frame.left, alongBox, box.right, sideCentre, inner,
+                     settings.surfaceTolerance, box.bottom, top, "right side", fit.evidence);
+    refineWithPlanes(planes, frame.forward, acrossBox, box.front, endCentre, inner,
+                     settings.endTolerance, box.bottom, top, "front end", fit.evidence);
+    refineWithPlanes(planes, frame.forward, acrossBox, box.rear, endCentre, inner,
+                     settings.endTolerance, box.bottom, top, "rear end", fit.evidence);
+    if (box.left - box.right < settings.minimumWidth || box.front - box.rear <= 0.0 ||
+        box.topLeft <= box.bottom || box.topRight <= box.bottom) {
+        fit.failure = "degenerate cross-section";
+        return fit;
+    }
+    auto edge = [&](double side, double height) {
+        return LineSegment{frame.point(box.rear, side, height), frame.point(box.front, side, height)};
+    };
+    fit.edges = EdgeQuad{edge(box.left, box.topLeft), edge(box.left, box.bottom),
+                         edge(box.right, box.bottom), edge(box.right, box.topRight)};
+    return fit;
+}
+
+}  // namespace wltcl::core
