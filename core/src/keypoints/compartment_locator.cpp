@@ -92,7 +92,9 @@ Eigen::Vector3d frontHint(const PointList& points, const EdgeQuad& edges, CabDir
 }
 
 void describeForDisplay(const std::vector<PlaneLines>& planes, LocatorResult& result) {
-    for (const auto& plane : planes) result.planes.push_back({plane.centroid, plane.normal, plane.pointCount});
+    for (const auto& plane : planes)
+        result.planes.push_back({plane.centroid, plane.normal, plane.axisX, plane.extentX,
+                                 plane.extentY, plane.pointCount});
 }
 
 }  // namespace

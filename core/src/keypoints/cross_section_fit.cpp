@@ -108,9 +108,12 @@ bool isInside(const Box& box, const Frame& frame, const Eigen::Vector3d& p, doub
 const DetectedPlane* findRoof(const std::vector<DetectedPlane>& planes, const Box& box,
                               const Frame& frame, const CrossSectionSettings& settings) {
     const double top = std::min(box.topLeft, box.topRight);
+    // A roof spans most of the box; the top of tall cargo does not.
     for (const auto& plane : planes)
         if (std::abs(plane.normal.z()) > kAxisCosine && plane.pointCount >= kMinimumSurfacePoints &&
-            plane.centroid.z() > top - settings.levelTolerance && isInside(box, frame, plane.centroid, 0.3))
+            plane.centroid.z() > top - settings.levelTolerance && isInside(box, frame, plane.centroid, 0.3) &&
+            std::abs(plane.principalAxis.dot(frame.forward)) > 0.9 &&
+            plane.length > 0.7 * (box.front - box.rear) && plane.width > 0.6 * (box.left - box.right))
             return &plane;
     return nullptr;
 }
@@ -153,6 +156,15 @@ struct Span {
     double low, high;
 };
 
+// How far a plane reaches along an axis, from its in-plane extents.
+double extentAlong(const DetectedPlane& plane, const Eigen::Vector3d& axis) {
+    const Eigen::Vector3d across = plane.normal.cross(plane.principalAxis);
+    return std::abs(plane.principalAxis.dot(axis)) * plane.length + std::abs(across.dot(axis)) * plane.width;
+}
+
+// Walls and ends span most of the box; cargo faces near them do not.
+constexpr double kMinimumWallCover = 0.6;
+
 void refineWithPlanes(const std::vector<DetectedPlane>& planes, const Eigen::Vector3d& axis,
                       const Span& across, double& position, double centre, bool inner,
                       double tolerance, double bottom, double top, const char* name,
@@ -165,6 +177,7 @@ void refineWithPlanes(const std::vector<DetectedPlane>& planes, const Eigen::Vec
         if (h < bottom || h > top + 0.05) continue;
         const double spread = plane.centroid.dot(across.axis);
         if (spread < across.low || spread > across.high) continue;
+        if (extentAlong(plane, across.axis) < kMinimumWallCover * (across.high - across.low)) continue;
         const double p = plane.centroid.dot(axis);
         if (std::abs(p - position) > tolerance) continue;
         const bool better = !found || (inner ? std::abs(p - centre) < std::abs(best - centre)
@@ -178,6 +191,16 @@ void refineWithPlanes(const std::vector<DetectedPlane>& planes, const Eigen::Vec
         position = best;
         evidence.push_back(std::string(name) + " from a plane");
     }
+}
+
+// Far from the scanner the fence tops thin out and their lines stop short; the floor seen up to
+// an end moves that end out (never in).
+void extendToFloorEnds(const DetectedPlane& floor, const Frame& frame, double tolerance, Box& box) {
+    if (std::abs(floor.principalAxis.dot(frame.forward)) < 0.9) return;
+    const double centre = frame.along(floor.centroid);
+    const double front = centre + 0.5 * floor.length, rear = centre - 0.5 * floor.length;
+    if (front > box.front && front < box.front + tolerance) box.front = front;
+    if (rear < box.rear && rear > box.rear - tolerance) box.rear = rear;
 }
 
 }  // namespace
@@ -220,6 +243,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     if (floor) {
         box.bottom = floor->centroid.z();
         fit.evidence.push_back("bottom from the floor plane");
+        extendToFloorEnds(*floor, frame, settings.endTolerance, box);
     } else if (hasFoot) {
         box.bottom = foot;
         fit.evidence.push_back("bottom from the lowest edge");

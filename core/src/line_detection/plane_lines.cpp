@@ -56,6 +56,8 @@ bool extractPlaneLines(const PointList& points, const PointFeatures& features,
     }
     double cell = cellSizeOf(features, plane);
     const Eigen::Vector2d extent = highest - lowest;
+    result.extentX = extent.x();
+    result.extentY = extent.y();
     if (extent.x() * extent.y() / (cell * cell) > kMaxPlanePixels)
         cell = std::sqrt(extent.x() * extent.y() / kMaxPlanePixels);
     result.cellSize = cell;

@@ -16,7 +16,7 @@ struct CrossSectionSettings {
     double levelTolerance = 0.15;         // two top edges differ by less than this in height
     double minimumWidth = 1.0;            // a compartment is at least this wide
     double surfaceTolerance = 0.25;       // a wall or end plane this close to an edge refines it
-    double endTolerance = 0.5;
+    double endTolerance = 1.0;
 };
 
 struct CrossSectionFit {

@@ -15,6 +15,9 @@ enum class LocateStatus { Located, Failed };
 struct DetectedPlane {
     Eigen::Vector3d centroid;
     Eigen::Vector3d normal;
+    Eigen::Vector3d principalAxis;  // in the plane, along its longest extent
+    double length = 0.0;            // extent along principalAxis
+    double width = 0.0;             // extent across it, in the plane
     std::size_t pointCount = 0;
 };
 

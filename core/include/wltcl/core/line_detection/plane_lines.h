@@ -16,6 +16,8 @@ struct PlaneLines {
     Eigen::Vector3d axisX = Eigen::Vector3d::UnitX();  // principal direction in the plane
     Eigen::Vector3d axisY = Eigen::Vector3d::UnitY();
     double cellSize = 0.0;  // g, also the plane scale s_k
+    double extentX = 0.0;   // size of the point set along axisX and axisY, metres
+    double extentY = 0.0;
     std::size_t pointCount = 0;
     std::vector<std::vector<LineSegment>> contours;
 };
