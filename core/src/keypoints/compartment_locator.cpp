@@ -102,12 +102,13 @@ void describeForDisplay(const std::vector<PlaneLines>& planes, LocatorResult& re
 CompartmentLocator::CompartmentLocator(LocatorParameters parameters)
     : parameters_(std::move(parameters)) {}
 
-std::optional<EdgeQuad> CompartmentLocator::findEdges(LocatorResult& result, double globalScale) const {
+std::optional<EdgeQuad> CompartmentLocator::findEdges(LocatorResult& result, const PointList& points,
+                                                      double globalScale) const {
     if (parameters_.edgeMethod == EdgeMethod::CrossSection) {
         CrossSectionSettings settings = parameters_.crossSectionSettings;
         settings.angleDegrees = parameters_.edgeSettings.angleDegrees;
         settings.maximumDistance = parameters_.edgeSettings.maximumDistance;
-        const CrossSectionFit fit = fitCrossSection(result.segments, result.planes, settings);
+        const CrossSectionFit fit = fitCrossSection(result.segments, result.planes, points, settings);
         result.reason = fit.failure;
         result.bodyType = fit.bodyType;
         return fit.edges;
@@ -158,7 +159,7 @@ LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud, Progress& pr
         return finish(result);
     }
 
-    std::optional<EdgeQuad> found = findEdges(result, detection.globalScale);
+    std::optional<EdgeQuad> found = findEdges(result, input.points, detection.globalScale);
     if (!found) return finish(result);
     const EdgeQuad edges = *found;
     result.contourLines = edges;

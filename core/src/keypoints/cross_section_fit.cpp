@@ -11,6 +11,7 @@ const double kLevelSine = std::sin(15.0 * M_PI / 180.0);
 // Normals this close to an axis make a plane a floor, wall or end face.
 constexpr double kAxisCosine = 0.97;
 constexpr std::size_t kMinimumSurfacePoints = 50;
+constexpr double kMinimumRoofLength = 2.5;
 
 // The vehicle's own frame: forward along the edges on the ground, left, and up.
 struct Frame {
@@ -105,17 +106,58 @@ bool isInside(const Box& box, const Frame& frame, const Eigen::Vector3d& p, doub
     return s < box.left - margin && s > box.right + margin && a > box.rear && a < box.front;
 }
 
-const DetectedPlane* findRoof(const std::vector<DetectedPlane>& planes, const Box& box,
+// A van's roof: the largest level plane, long and wide, with no long edge above it. The top of
+// cargo is too small and a fence truck's floor lies below its fence tops.
+const DetectedPlane* findRoof(const std::vector<DetectedPlane>& planes, const std::vector<Edge>& edges,
                               const Frame& frame, const CrossSectionSettings& settings) {
-    const double top = std::min(box.topLeft, box.topRight);
-    // A roof spans most of the box; the top of tall cargo does not.
-    for (const auto& plane : planes)
-        if (std::abs(plane.normal.z()) > kAxisCosine && plane.pointCount >= kMinimumSurfacePoints &&
-            plane.centroid.z() > top - settings.levelTolerance && isInside(box, frame, plane.centroid, 0.3) &&
-            std::abs(plane.principalAxis.dot(frame.forward)) > 0.9 &&
-            plane.length > 0.7 * (box.front - box.rear) && plane.width > 0.6 * (box.left - box.right))
-            return &plane;
-    return nullptr;
+    double highestEdge = -1e300;
+    for (const auto& e : edges) highestEdge = std::max(highestEdge, e.height);
+    const DetectedPlane* roof = nullptr;
+    for (const auto& plane : planes) {
+        if (std::abs(plane.normal.z()) < kAxisCosine || plane.pointCount < kMinimumSurfacePoints) continue;
+        if (std::abs(plane.principalAxis.dot(frame.forward)) < 0.9) continue;
+        if (plane.length < kMinimumRoofLength || plane.width < settings.minimumWidth) continue;
+        if (plane.centroid.z() < highestEdge - settings.levelTolerance) continue;
+        if (!roof || plane.length * plane.width > roof->length * roof->width) roof = &plane;
+    }
+    return roof;
+}
+
+// Points this close to the roof's height belong to the roof.
+constexpr double kRoofThickness = 0.04;
+
+double quantile(std::vector<double>& values, double q) {
+    const auto rank = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1));
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(rank), values.end());
+    return values[rank];
+}
+
+// The roof's outline from every point at its height within its plane's footprint (plus a
+// margin for the far edge, which the plane region misses at grazing incidence).
+void boxFromRoof(const DetectedPlane& roof, const PointList& points, const Frame& frame, Box& box) {
+    const double along = frame.along(roof.centroid), side = frame.side(roof.centroid);
+    const double margin = 0.5;
+    std::vector<double> alongs, sides;
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        if (std::abs(p.z() - roof.centroid.z()) > kRoofThickness) continue;
+        const double a = frame.along(p) - along, s = frame.side(p) - side;
+        if (std::abs(a) > 0.5 * roof.length + margin || std::abs(s) > 0.5 * roof.width + margin) continue;
+        alongs.push_back(a);
+        sides.push_back(s);
+    }
+    box.topLeft = box.topRight = roof.centroid.z();
+    if (alongs.size() < kMinimumSurfacePoints) {
+        box.front = along + 0.5 * roof.length;
+        box.rear = along - 0.5 * roof.length;
+        box.left = side + 0.5 * roof.width;
+        box.right = side - 0.5 * roof.width;
+        return;
+    }
+    box.front = along + quantile(alongs, 0.998);
+    box.rear = along + quantile(alongs, 0.002);
+    box.left = side + quantile(sides, 0.998);
+    box.right = side + quantile(sides, 0.002);
 }
 
 // The floor lies at most this far above the foot of the walls (the floor's thickness); a
@@ -203,10 +245,23 @@ void extendToFloorEnds(const DetectedPlane& floor, const Frame& frame, double to
     if (rear < box.rear && rear > box.rear - tolerance) box.rear = rear;
 }
 
+// The ends reach at least as far as the long edges along the box's sides at the given height:
+// at the far end the roof or fence tops thin out before the side's own edges do.
+void extendToEdges(const std::vector<Edge>& edges, double height, Box& box) {
+    constexpr double kTolerance = 0.1;
+    for (const auto& e : edges) {
+        if (std::abs(e.height - height) > kTolerance) continue;
+        if (std::abs(e.side - box.left) > 1.5 * kTolerance && std::abs(e.side - box.right) > 1.5 * kTolerance)
+            continue;
+        box.front = std::max(box.front, e.last);
+        box.rear = std::min(box.rear, e.first);
+    }
+}
+
 }  // namespace
 
 CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
-                                const std::vector<DetectedPlane>& planes,
+                                const std::vector<DetectedPlane>& planes, const PointList& points,
                                 const CrossSectionSettings& settings) {
     CrossSectionFit fit;
     const LineSegment* longest = nullptr;
@@ -224,17 +279,22 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
 
     const auto edges = candidateEdges(lines, *longest, frame, settings);
     Box box;
+    const DetectedPlane* roof = findRoof(planes, edges, frame, settings);
+    const bool isBox = roof != nullptr;
+    fit.bodyType = isBox ? "box" : "fence";
     const Edge* leftTop = nullptr;
     const Edge* rightTop = nullptr;
-    if (!findTopPair(edges, settings, box, leftTop, rightTop)) {
+    if (isBox) {
+        boxFromRoof(*roof, points, frame, box);
+        fit.evidence.push_back("top, sides and ends from the roof plane");
+    } else if (!findTopPair(edges, settings, box, leftTop, rightTop)) {
         fit.failure = "fewer than 4 longitudinal edges found (no pair of top edges)";
         return fit;
     }
+    if (isBox) extendToEdges(edges, box.topLeft, box);
     const double top = std::min(box.topLeft, box.topRight);
     const double sideCentre = 0.5 * (box.left + box.right);
     const double endCentre = 0.5 * (box.front + box.rear);
-    const bool isBox = findRoof(planes, box, frame, settings) != nullptr;
-    fit.bodyType = isBox ? "box" : "fence";
 
     double foot = 0.0;
     const bool hasFoot = findBottomEdge(edges, box, foot);
@@ -247,6 +307,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     } else if (hasFoot) {
         box.bottom = foot;
         fit.evidence.push_back("bottom from the lowest edge");
+        if (isBox) extendToEdges(edges, box.bottom, box);
     } else {
         fit.failure = "fewer than 4 longitudinal edges found (no floor and no bottom edge)";
         return fit;

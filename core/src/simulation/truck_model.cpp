@@ -122,10 +122,12 @@ TruckSpec randomTruck(SizeClass size, BodyType body, std::mt19937_64& random) {
         s.headboardExtra = uniform(random, 0, 1) < 0.3 ? uniform(random, 0.1, 0.5) : 0.0;
         s.cargoItems = static_cast<int>(uniform(random, 0, 4));
     } else {
-        s.height = std::min(uniform(random, 1.6, 2.3), 3.25 - s.floorHeight);
+        // The roof must stay below the parking-area crop (3.0 m) to be seen from 3.3 m.
+        s.height = std::min(uniform(random, 1.4, 2.1), 2.9 - s.floorHeight);
         s.wallThickness = 0.05;
         s.rearGate = true;
-        s.cabHeight = std::min(s.cabHeight, s.floorHeight + s.height);
+        // Van bodies stand above the cab roof.
+        s.cabHeight = std::min(s.cabHeight, s.floorHeight + s.height - uniform(random, 0.25, 0.6));
     }
     s.cargoSeed = static_cast<std::uint32_t>(random());
     return s;

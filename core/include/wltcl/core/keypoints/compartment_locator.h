@@ -6,6 +6,7 @@
 #include "wltcl/core/common/progress.h"
 #include "wltcl/core/keypoints/locator_parameters.h"
 #include "wltcl/core/keypoints/locator_result.h"
+#include "wltcl/core/line_detection/input_preparation.h"
 
 namespace wltcl::core {
 
@@ -24,7 +25,8 @@ public:
 
 private:
     // The four edges by the configured method; on failure sets result.reason.
-    std::optional<EdgeQuad> findEdges(LocatorResult& result, double globalScale) const;
+    std::optional<EdgeQuad> findEdges(LocatorResult& result, const PointList& points,
+                                      double globalScale) const;
 
     LocatorParameters parameters_;
 };

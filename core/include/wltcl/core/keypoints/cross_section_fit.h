@@ -6,6 +6,7 @@
 
 #include "wltcl/core/keypoints/edge_selection.h"
 #include "wltcl/core/keypoints/locator_result.h"
+#include "wltcl/core/line_detection/input_preparation.h"
 
 namespace wltcl::core {
 
@@ -33,8 +34,10 @@ struct CrossSectionFit {
 // and the sides, the floor plane for the bottom (the lowest long edges when no floor is seen),
 // inner wall and end planes to refine the sides and ends, and the line extents for the ends.
 // A roof plane between the top edges marks a box body (van), whose outer box is returned.
+// points (the vehicle cloud) lets a van's roof be measured from all its points, including the
+// sparse far ones that no plane region takes.
 CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
-                                const std::vector<DetectedPlane>& planes,
+                                const std::vector<DetectedPlane>& planes, const PointList& points,
                                 const CrossSectionSettings& settings);
 
 }  // namespace wltcl::core
