@@ -94,7 +94,7 @@ Eigen::Vector3d frontHint(const PointList& points, const EdgeQuad& edges, CabDir
 void describeForDisplay(const std::vector<PlaneLines>& planes, LocatorResult& result) {
     for (const auto& plane : planes)
         result.planes.push_back({plane.centroid, plane.normal, plane.axisX, plane.extentX,
-                                 plane.extentY, plane.pointCount});
+                                 plane.extentY, plane.extentCentre, plane.pointCount});
 }
 
 }  // namespace
@@ -111,6 +111,7 @@ std::optional<EdgeQuad> CompartmentLocator::findEdges(LocatorResult& result, con
         const CrossSectionFit fit = fitCrossSection(result.segments, result.planes, points, settings);
         result.reason = fit.failure;
         result.bodyType = fit.bodyType;
+        result.evidence = fit.evidence;
         return fit.edges;
     }
     EdgeSelectionSettings settings = parameters_.edgeSettings;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace wltcl::core {
 namespace {
@@ -135,7 +136,7 @@ double quantile(std::vector<double>& values, double q) {
 // The roof's outline from every point at its height within its plane's footprint (plus a
 // margin for the far edge, which the plane region misses at grazing incidence).
 void boxFromRoof(const DetectedPlane& roof, const PointList& points, const Frame& frame, Box& box) {
-    const double along = frame.along(roof.centroid), side = frame.side(roof.centroid);
+    const double along = frame.along(roof.extentCentre), side = frame.side(roof.extentCentre);
     const double margin = 0.5;
     std::vector<double> alongs, sides;
     for (const auto& point : points) {
@@ -236,13 +237,27 @@ void refineWithPlanes(const std::vector<DetectedPlane>& planes, const Eigen::Vec
 }
 
 // Far from the scanner the fence tops thin out and their lines stop short; the floor seen up to
-// an end moves that end out (never in).
-void extendToFloorEnds(const DetectedPlane& floor, const Frame& frame, double tolerance, Box& box) {
-    if (std::abs(floor.principalAxis.dot(frame.forward)) < 0.9) return;
-    const double centre = frame.along(floor.centroid);
-    const double front = centre + 0.5 * floor.length, rear = centre - 0.5 * floor.length;
+// an end moves that end out (never in). The floor's points are measured directly: its plane's
+// rectangle leans with the plane's principal axis.
+void extendToFloorEnds(const DetectedPlane& floor, const PointList& points, const Frame& frame,
+                       double tolerance, Box& box) {
+    std::vector<double> alongs;
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        const double s = frame.side(p);
+        if (std::abs(p.z() - floor.centroid.z()) < kRoofThickness && s < box.left - 0.05 && s > box.right + 0.05)
+            alongs.push_back(frame.along(p));
+    }
+    if (alongs.size() < kMinimumSurfacePoints) return;
+    const double front = quantile(alongs, 0.998), rear = quantile(alongs, 0.002);
     if (front > box.front && front < box.front + tolerance) box.front = front;
     if (rear < box.rear && rear > box.rear - tolerance) box.rear = rear;
+}
+
+std::string describe(const char* what, double before, double after) {
+    char text[128];
+    std::snprintf(text, sizeof text, "%s moved %+.3f m", what, after - before);
+    return text;
 }
 
 // The ends reach at least as far as the long edges along the box's sides at the given height:
@@ -256,6 +271,31 @@ void extendToEdges(const std::vector<Edge>& edges, double height, Box& box) {
         box.front = std::max(box.front, e.last);
         box.rear = std::min(box.rear, e.first);
     }
+}
+
+// The points along one top edge (a fence's top rail), as positions along the box.
+std::vector<double> topBand(const PointList& points, const Frame& frame, double side, double height) {
+    constexpr double kHalfBand = 0.06;
+    std::vector<double> alongs;
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        if (std::abs(frame.side(p) - side) < kHalfBand && std::abs(p.z() - height) < kHalfBand)
+            alongs.push_back(frame.along(p));
+    }
+    return alongs;
+}
+
+// Far from the scanner the top edges break up before the rails' points end. Each end moves out
+// to where the rail points of both sides still reach: the far rail never continues into the
+// cab, which the scanner sees only from the near side.
+void extendToTopBands(const PointList& points, const Frame& frame, Box& box) {
+    auto left = topBand(points, frame, box.left, box.topLeft);
+    auto right = topBand(points, frame, box.right, box.topRight);
+    if (left.size() < kMinimumSurfacePoints || right.size() < kMinimumSurfacePoints) return;
+    const double front = std::min(quantile(left, 0.999), quantile(right, 0.999));
+    const double rear = std::max(quantile(left, 0.001), quantile(right, 0.001));
+    box.front = std::max(box.front, front);
+    box.rear = std::min(box.rear, rear);
 }
 
 }  // namespace
@@ -287,7 +327,12 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     if (isBox) {
         boxFromRoof(*roof, points, frame, box);
         fit.evidence.push_back("top, sides and ends from the roof plane");
-    } else if (!findTopPair(edges, settings, box, leftTop, rightTop)) {
+    } else if (findTopPair(edges, settings, box, leftTop, rightTop)) {
+        const Box before = box;
+        extendToTopBands(points, frame, box);
+        fit.evidence.push_back(describe("front end to the top rails", before.front, box.front));
+        fit.evidence.push_back(describe("rear end to the top rails", before.rear, box.rear));
+    } else {
         fit.failure = "fewer than 4 longitudinal edges found (no pair of top edges)";
         return fit;
     }
@@ -303,7 +348,10 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     if (floor) {
         box.bottom = floor->centroid.z();
         fit.evidence.push_back("bottom from the floor plane");
-        extendToFloorEnds(*floor, frame, settings.endTolerance, box);
+        const Box before = box;
+        extendToFloorEnds(*floor, points, frame, settings.endTolerance, box);
+        fit.evidence.push_back(describe("front end to the floor's end", before.front, box.front));
+        fit.evidence.push_back(describe("rear end to the floor's end", before.rear, box.rear));
     } else if (hasFoot) {
         box.bottom = foot;
         fit.evidence.push_back("bottom from the lowest edge");

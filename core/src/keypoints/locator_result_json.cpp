@@ -55,6 +55,7 @@ std::string locatorResultToJson(const LocatorResult& result, bool includeSegment
     document["points_in"] = result.pointsIn;
     document["points_used"] = result.pointsUsed;
     document["warnings"] = result.warnings;
+    document["evidence"] = result.evidence;
     return document.dump(2);
 }
 

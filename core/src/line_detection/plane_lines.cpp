@@ -37,6 +37,26 @@ double cellSizeOf(const PointFeatures& features, const Region& plane) {
     return 0.75 * scales[rank];
 }
 
+// The plane's footprint as a rectangle in its PCA frame, from robust quantiles: a few stray
+// points (noise, a neighbouring surface) must not stretch it.
+void describeExtent(const std::vector<Eigen::Vector2d>& planar, PlaneLines& result) {
+    std::vector<double> xs(planar.size()), ys(planar.size());
+    for (std::size_t i = 0; i < planar.size(); ++i) {
+        xs[i] = planar[i].x();
+        ys[i] = planar[i].y();
+    }
+    auto quantile = [](std::vector<double>& values, double q) {
+        const auto rank = static_cast<std::ptrdiff_t>(q * static_cast<double>(values.size() - 1));
+        std::nth_element(values.begin(), values.begin() + rank, values.end());
+        return values[static_cast<std::size_t>(rank)];
+    };
+    const double x0 = quantile(xs, 0.002), x1 = quantile(xs, 0.998);
+    const double y0 = quantile(ys, 0.002), y1 = quantile(ys, 0.998);
+    result.extentX = x1 - x0;
+    result.extentY = y1 - y0;
+    result.extentCentre = result.centroid + 0.5 * (x0 + x1) * result.axisX + 0.5 * (y0 + y1) * result.axisY;
+}
+
 }  // namespace
 
 bool extractPlaneLines(const PointList& points, const PointFeatures& features,
@@ -56,8 +76,7 @@ bool extractPlaneLines(const PointList& points, const PointFeatures& features,
     }
     double cell = cellSizeOf(features, plane);
     const Eigen::Vector2d extent = highest - lowest;
-    result.extentX = extent.x();
-    result.extentY = extent.y();
+    describeExtent(planar, result);
     if (extent.x() * extent.y() / (cell * cell) > kMaxPlanePixels)
         cell = std::sqrt(extent.x() * extent.y() / kMaxPlanePixels);
     result.cellSize = cell;

@@ -18,6 +18,7 @@ struct DetectedPlane {
     Eigen::Vector3d principalAxis;  // in the plane, along its longest extent
     double length = 0.0;            // extent along principalAxis
     double width = 0.0;             // extent across it, in the plane
+    Eigen::Vector3d extentCentre;   // centre of the length x width rectangle
     std::size_t pointCount = 0;
 };
 
@@ -39,6 +40,7 @@ struct LocatorResult {
     std::size_t pointsIn = 0;
     std::size_t pointsUsed = 0;
     std::vector<std::string> warnings;
+    std::vector<std::string> evidence;      // which surfaces fixed which side of the box
 
     bool located() const { return status == LocateStatus::Located; }
 };

@@ -18,6 +18,8 @@ struct PlaneLines {
     double cellSize = 0.0;  // g, also the plane scale s_k
     double extentX = 0.0;   // size of the point set along axisX and axisY, metres
     double extentY = 0.0;
+    Eigen::Vector3d extentCentre = Eigen::Vector3d::Zero();  // centre of that rectangle: the
+                                                             // centroid leans to the dense side
     std::size_t pointCount = 0;
     std::vector<std::vector<LineSegment>> contours;
 };
