@@ -1,2 +1,5 @@
 add_executable(wltcl_bench_cloud_io cloud_io_bench.cpp)
 target_link_libraries(wltcl_bench_cloud_io PRIVATE wltcl::core benchmark::benchmark wltcl::warnings)
+
+add_executable(wltcl_bench_locator locator_bench.cpp heap_counter.cpp)
+target_link_libraries(wltcl_bench_locator PRIVATE wltcl::core benchmark::benchmark wltcl::warnings)

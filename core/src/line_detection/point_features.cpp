@@ -1,6 +1,9 @@
 #include "wltcl/core/line_detection/point_features.h"
 
 #include <Eigen/Eigenvalues>
+// Equal distances go to the lower index, so neighbour lists do not depend on the tree's
+// visiting order.
+#define NANOFLANN_FIRST_MATCH
 #include <nanoflann.hpp>
 
 #include <algorithm>
@@ -56,9 +59,10 @@ PointFeatures computePointFeatures(const PointList& points, int k, const Progres
     features.normals.resize(count);
     features.curvature.resize(count);
     features.scale.resize(count);
+    features.reach.resize(count);
 
     const PointListAdaptor adaptor{points};
-    KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(12));
+    KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
     tree.buildIndex();
 
     const std::int64_t total = static_cast<std::int64_t>(count);
@@ -81,6 +85,7 @@ PointFeatures computePointFeatures(const PointList& points, int k, const Progres
             const int third = std::min(3, found - 1);
             features.scale[static_cast<std::size_t>(i)] =
                 std::max(1e-6f, std::sqrt(distances[static_cast<std::size_t>(third)]));
+            features.reach[static_cast<std::size_t>(i)] = distances[static_cast<std::size_t>(found - 1)];
         }
     }
     throwIfCancelled(progress);

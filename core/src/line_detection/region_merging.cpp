@@ -51,13 +51,15 @@ PatchStatistics describePatch(const PointList& points, const PointFeatures& feat
     return stats;
 }
 
-bool isNeighbourOf(const PointFeatures& features, std::uint32_t point, std::uint32_t of) {
-    const std::uint32_t* row = features.neighboursOf(of);
-    return std::find(row, row + features.found[of], point) != row + features.found[of];
+// point is among the k nearest of `of` exactly when it is no farther than of's last neighbour
+// (ties aside), which avoids scanning of's neighbour list (section 16.13).
+bool isNeighbourOf(const PointList& points, const PointFeatures& features, std::uint32_t point,
+                   std::uint32_t of) {
+    return (points[point] - points[of]).squaredNorm() <= features.reach[of];
 }
 
 // For each patch, the patches that share at least minimumAdjacency unique mutual neighbours.
-std::vector<std::vector<int>> findAdjacency(const PointFeatures& features,
+std::vector<std::vector<int>> findAdjacency(const PointList& points, const PointFeatures& features,
                                             const std::vector<PatchStatistics>& stats,
                                             const std::vector<int>& label,
                                             std::size_t minimumAdjacency) {
@@ -72,7 +74,7 @@ std::vector<std::vector<int>> findAdjacency(const PointFeatures& features,
                 const std::uint32_t q = row[j];
                 const int other = label[q];
                 if (other < 0 || other == i) continue;
-                if (isNeighbourOf(features, p, q)) touching.emplace_back(other, q);
+                if (isNeighbourOf(points, features, p, q)) touching.emplace_back(other, q);
             }
         }
         std::sort(touching.begin(), touching.end());
@@ -114,7 +116,7 @@ std::vector<Region> mergeRegions(const PointList& points, const PointFeatures& f
     std::vector<int> label(points.size(), -1);
     for (std::size_t i = 0; i < patches.size(); ++i)
         for (const auto index : patches[i]) label[index] = static_cast<int>(i);
-    const auto adjacent = findAdjacency(features, stats, label, settings.minimumAdjacency);
+    const auto adjacent = findAdjacency(points, features, stats, label, settings.minimumAdjacency);
     throwIfCancelled(progress);
 
     const double cosAngle = std::cos(settings.angleDegrees * M_PI / 180.0);

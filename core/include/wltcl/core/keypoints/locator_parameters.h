@@ -21,7 +21,7 @@ enum class EdgeMethod { CrossSection, Paper };
 struct LocatorParameters {
     int neighbours = 33;                // k, the query point included
     double regionAngleDegrees = 19.0;   // delta, for growing and merging
-    double voxelSize = 0.0;             // metres; 0 keeps every point
+    double voxelSize = 0.015;           // metres; 0 keeps every point
     std::size_t minimumPoints = 200;    // below this the cloud is rejected as too small
     EdgeMethod edgeMethod = EdgeMethod::CrossSection;
     bool fusion = true;                 // WLTCL in-plane fusion (off: the "No Optimize" ablation)

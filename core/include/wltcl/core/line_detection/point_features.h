@@ -16,6 +16,7 @@ struct PointFeatures {
     PointList normals;                       // unit, unoriented
     std::vector<float> curvature;            // lambda3 / (lambda1 + lambda2 + lambda3)
     std::vector<float> scale;                // distance to the 3rd true neighbour, >= 1e-6 m
+    std::vector<float> reach;                // squared distance to the last neighbour found
     double globalScale = 0.0;                // mean point scale S
 
     const std::uint32_t* neighboursOf(std::size_t point) const {
