@@ -59,32 +59,37 @@ bool isNeighbourOf(const PointList& points, const PointFeatures& features, std::
 }
 
 // For each patch, the patches that share at least minimumAdjacency unique mutual neighbours.
+// A per-thread stamp per point counts each neighbour once per patch without sorting.
 std::vector<std::vector<int>> findAdjacency(const PointList& points, const PointFeatures& features,
                                             const std::vector<PatchStatistics>& stats,
                                             const std::vector<int>& label,
                                             std::size_t minimumAdjacency) {
     const auto patchCount = static_cast<std::int64_t>(stats.size());
     std::vector<std::vector<int>> adjacent(stats.size());
-#pragma omp parallel for schedule(dynamic, 16)
-    for (std::int64_t i = 0; i < patchCount; ++i) {
-        std::vector<std::pair<int, std::uint32_t>> touching;  // (patch, point)
-        for (const std::uint32_t p : stats[static_cast<std::size_t>(i)].inliers) {
-            const std::uint32_t* row = features.neighboursOf(p);
-            for (int j = 1; j < features.found[p]; ++j) {
-                const std::uint32_t q = row[j];
-                const int other = label[q];
-                if (other < 0 || other == i) continue;
-                if (isNeighbourOf(points, features, p, q)) touching.emplace_back(other, q);
+#pragma omp parallel
+    {
+        std::vector<int> stamp(points.size(), -1);
+        std::vector<std::pair<int, std::size_t>> counts;  // (patch, unique neighbours)
+#pragma omp for schedule(dynamic, 16)
+        for (std::int64_t i = 0; i < patchCount; ++i) {
+            counts.clear();
+            for (const std::uint32_t p : stats[static_cast<std::size_t>(i)].inliers) {
+                const std::uint32_t* row = features.neighboursOf(p);
+                for (int j = 1; j < features.found[p]; ++j) {
+                    const std::uint32_t q = row[j];
+                    const int other = label[q];
+                    if (other < 0 || other == i || stamp[q] == i) continue;
+                    if (!isNeighbourOf(points, features, p, q)) continue;
+                    stamp[q] = static_cast<int>(i);
+                    auto entry = std::find_if(counts.begin(), counts.end(),
+                                              [other](const auto& c) { return c.first == other; });
+                    if (entry == counts.end()) counts.emplace_back(other, 1);
+                    else ++entry->second;
+                }
             }
-        }
-        std::sort(touching.begin(), touching.end());
-        touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
-        for (std::size_t a = 0; a < touching.size();) {
-            std::size_t b = a;
-            while (b < touching.size() && touching[b].first == touching[a].first) ++b;
-            if (b - a >= minimumAdjacency)
-                adjacent[static_cast<std::size_t>(i)].push_back(touching[a].first);
-            a = b;
+            std::sort(counts.begin(), counts.end());
+            for (const auto& [other, unique] : counts)
+                if (unique >= minimumAdjacency) adjacent[static_cast<std::size_t>(i)].push_back(other);
         }
     }
     return adjacent;
