@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "wltcl/core/common/stopwatch.h"
 #include "wltcl/core/keypoints/contour_completion.h"
@@ -91,6 +92,31 @@ Eigen::Vector3d frontHint(const PointList& points, const EdgeQuad& edges, CabDir
     return (nearer - farther).normalized();
 }
 
+// Empty when the box can be a truck compartment, else why not.
+std::string implausibility(const LoadableRegion& box, const KeyPoints& points, const PlausibilityLimits& limits) {
+    char text[160];
+    auto outside = [&](const char* what, double value, double low, double high) {
+        std::snprintf(text, sizeof text, "no truck compartment: %s %.2f m is outside %.2f-%.2f m", what,
+                      value, low, high);
+        return std::string(text);
+    };
+    if (box.length < limits.minimumLength || box.length > limits.maximumLength)
+        return outside("length", box.length, limits.minimumLength, limits.maximumLength);
+    if (box.width < limits.minimumWidth || box.width > limits.maximumWidth)
+        return outside("width", box.width, limits.minimumWidth, limits.maximumWidth);
+    if (box.height < limits.minimumHeight || box.height > limits.maximumHeight)
+        return outside("height", box.height, limits.minimumHeight, limits.maximumHeight);
+    const double bottom = 0.25 * (points[0].z() + points[1].z() + points[2].z() + points[3].z());
+    if (bottom < limits.minimumFloorHeight) {
+        std::snprintf(text, sizeof text,
+                      "no truck compartment: its bottom is %.2f m above the ground, below %.2f m "
+                      "(is the cloud in the world frame?)",
+                      bottom, limits.minimumFloorHeight);
+        return text;
+    }
+    return {};
+}
+
 void describeForDisplay(const std::vector<PlaneLines>& planes, LocatorResult& result) {
     for (const auto& plane : planes)
         result.planes.push_back({plane.centroid, plane.normal, plane.axisX, plane.extentX,
@@ -176,6 +202,10 @@ LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud, Progress& pr
     result.keyPoints = *labelled.points;
     const LoadableRegion box = loadableRegionOf(result.keyPoints, result.vehicleAxes, {});
     result.boxResidual = boxResidual(result.keyPoints, box, result.vehicleAxes);
+    if (const std::string why = implausibility(box, result.keyPoints, parameters_.limits); !why.empty()) {
+        result.reason = why;
+        return finish(result);
+    }
     result.quality = 1.0 / (1.0 + result.boxResidual / kQualityResidual);
     result.loadableRegion =
         loadableRegionOf(result.keyPoints, result.vehicleAxes, parameters_.regionSettings);

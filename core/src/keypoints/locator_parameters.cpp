@@ -109,6 +109,14 @@ const std::map<std::string, Field>& fields() {
         {"edge_length_fraction",
          nestedNumber(&LocatorParameters::crossSectionSettings,
                       &CrossSectionSettings::minimumLengthFraction, 0.05, 1.0)},
+        {"min_length_m", nestedNumber(&LocatorParameters::limits, &PlausibilityLimits::minimumLength, 0.5, 30.0)},
+        {"max_length_m", nestedNumber(&LocatorParameters::limits, &PlausibilityLimits::maximumLength, 0.5, 30.0)},
+        {"min_width_m", nestedNumber(&LocatorParameters::limits, &PlausibilityLimits::minimumWidth, 0.3, 5.0)},
+        {"max_width_m", nestedNumber(&LocatorParameters::limits, &PlausibilityLimits::maximumWidth, 0.3, 5.0)},
+        {"min_height_m", nestedNumber(&LocatorParameters::limits, &PlausibilityLimits::minimumHeight, 0.0, 5.0)},
+        {"max_height_m", nestedNumber(&LocatorParameters::limits, &PlausibilityLimits::maximumHeight, 0.0, 5.0)},
+        {"min_floor_height_m",
+         nestedNumber(&LocatorParameters::limits, &PlausibilityLimits::minimumFloorHeight, -100.0, 5.0)},
         {"cab_direction",
          {[](const Json& value, LocatorParameters& p, const std::string& where) {
               const std::string text = value.is_string() ? value.get<std::string>() : "";

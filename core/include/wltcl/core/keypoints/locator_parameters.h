@@ -16,6 +16,15 @@ enum class CabDirection { Automatic, PlusX, MinusX };
 // paper's clustering around the longest line, grouping and contour completion.
 enum class EdgeMethod { CrossSection, Paper };
 
+// What a truck compartment can measure; a box outside these is something else (a car, a wall,
+// a pallet stack) and is reported as "no compartment" rather than handed to the robot.
+struct PlausibilityLimits {
+    double minimumLength = 3.0, maximumLength = 14.0;
+    double minimumWidth = 1.4, maximumWidth = 2.8;
+    double minimumHeight = 0.2, maximumHeight = 3.0;
+    double minimumFloorHeight = 0.4;  // compartment bottom above the ground (world z = 0)
+};
+
 // Every tunable of the key-point localisation, defaults as in the paper (algorithm.md 14) or,
 // where the paper is silent, as documented there. Loaded from JSON with --params.
 struct LocatorParameters {
@@ -31,6 +40,7 @@ struct LocatorParameters {
     EdgeSelectionSettings edgeSettings;
     CrossSectionSettings crossSectionSettings;
     LoadableRegionSettings regionSettings;
+    PlausibilityLimits limits;
     CabDirection cabDirection = CabDirection::Automatic;
 };
 
