@@ -1,3 +1,21 @@
+add_library(wltcl_test_support STATIC support/synthetic_clouds.cpp)
+target_include_directories(wltcl_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wltcl_test_support PUBLIC wltcl::core PRIVATE wltcl::warnings)
+
 wltcl_add_gtest(wltcl_core_io_test LABELS unit
   SOURCES io/cloud_io_test.cpp io/atomic_file_test.cpp
   LIBRARIES wltcl::core)
+wltcl_add_gtest(wltcl_core_line_detection_test LABELS unit
+  SOURCES line_detection/input_preparation_test.cpp line_detection/point_features_test.cpp
+          line_detection/regions_test.cpp line_detection/contours_test.cpp
+  LIBRARIES wltcl_test_support)
+wltcl_add_gtest(wltcl_core_keypoints_test LABELS unit
+  SOURCES keypoints/line_fusion_test.cpp keypoints/edge_selection_test.cpp
+          keypoints/locator_parameters_test.cpp keypoints/compartment_locator_test.cpp
+  LIBRARIES wltcl_test_support)
+wltcl_add_gtest(wltcl_core_evaluation_test LABELS unit
+  SOURCES evaluation/add_metric_test.cpp simulation/scanner_test.cpp
+  LIBRARIES wltcl_test_support)
+wltcl_add_gtest(wltcl_core_synthetic_benchmark_test LABELS integration
+  SOURCES evaluation/synthetic_benchmark_test.cpp
+  LIBRARIES wltcl_test_support)

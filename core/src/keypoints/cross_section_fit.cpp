@@ -298,6 +298,25 @@ void extendToTopBands(const PointList& points, const Frame& frame, Box& box) {
     box.rear = std::min(box.rear, rear);
 }
 
+// The side walls' normals fix the vehicle's heading far better than any one line, whose
+// direction carries the raster's error: a point-weighted mean over the long vertical planes
+// facing sideways.
+void alignWithSideWalls(const std::vector<DetectedPlane>& planes, Frame& frame) {
+    constexpr std::size_t kMinimumWallPoints = 200;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const auto& plane : planes) {
+        if (plane.pointCount < kMinimumWallPoints || std::abs(plane.normal.z()) > 0.1) continue;
+        if (std::abs(plane.normal.dot(frame.left)) < 0.95) continue;
+        if (std::abs(plane.principalAxis.dot(frame.forward)) < 0.9 || plane.length < kMinimumRoofLength) continue;
+        const Eigen::Vector3d normal = plane.normal.dot(frame.left) > 0 ? plane.normal : Eigen::Vector3d(-plane.normal);
+        sum += static_cast<double>(plane.pointCount) * normal;
+    }
+    const Eigen::Vector3d left(sum.x(), sum.y(), 0.0);
+    if (left.norm() < 1e-9) return;
+    frame.left = left.normalized();
+    frame.forward = frame.left.cross(frame.up);
+}
+
 }  // namespace
 
 CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
@@ -316,6 +335,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     frame.forward = Eigen::Vector3d(longest->direction().x(), longest->direction().y(), 0).normalized();
     if (frame.forward.x() < 0) frame.forward = -frame.forward;
     frame.left = frame.up.cross(frame.forward);
+    alignWithSideWalls(planes, frame);
 
     const auto edges = candidateEdges(lines, *longest, frame, settings);
     Box box;

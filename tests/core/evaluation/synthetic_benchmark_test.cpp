@@ -1,0 +1,67 @@
+// End to end on freshly generated trucks: the seeds here are neither the development seeds
+// (1001-1004) nor the evaluation seeds of docs/benchmarks.md.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "wltcl/core/common/input_error.h"
+#include "wltcl/core/evaluation/dataset.h"
+
+namespace wltcl::core {
+namespace {
+
+class SyntheticBenchmarkTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        folder_ = std::filesystem::temp_directory_path() /
+                  ("wltcl_bench_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        std::filesystem::remove_all(folder_);
+    }
+    void TearDown() override { std::filesystem::remove_all(folder_); }
+
+    std::map<std::string, ClassSummary> run(ScanVariant variant, std::size_t count, std::uint64_t seed) {
+        DatasetSettings settings;
+        settings.count = count;
+        settings.seed = seed;
+        settings.variant = variant;
+        NullProgress progress;
+        writeDataset(folder_, settings, progress);
+        const auto entries = readDataset(folder_);
+        EXPECT_EQ(entries.size(), count);
+        return summarise(evaluateDataset(entries, LocatorParameters{}, progress));
+    }
+
+    std::filesystem::path folder_;
+};
+
+TEST_F(SyntheticBenchmarkTest, FenceTrucksAreLocatedWithinFivePercent) {
+    const auto summary = run(ScanVariant::Standard, 9, 5005);
+    EXPECT_GE(summary.at("all").correct5, 0.9);
+    EXPECT_EQ(summary.count("small"), 1u);
+    EXPECT_EQ(summary.count("large"), 1u);
+}
+
+TEST_F(SyntheticBenchmarkTest, TrucksWithoutFrontAndRearFacesAreLocatedWithinFivePercent) {
+    const auto summary = run(ScanVariant::NoEnds, 8, 5006);
+    EXPECT_GE(summary.at("all").correct5, 0.87);
+}
+
+TEST_F(SyntheticBenchmarkTest, VansAreLocatedWithinFivePercent) {
+    const auto summary = run(ScanVariant::Box, 8, 5007);
+    EXPECT_GE(summary.at("all").correct5, 0.87);
+}
+
+TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
+    std::filesystem::create_directories(folder_);
+    std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";
+    try {
+        readDataset(folder_);
+        FAIL();
+    } catch (const InputError& error) {
+        EXPECT_NE(std::string(error.what()).find("truck_0000.json: field 'size_class'"), std::string::npos);
+    }
+}
+
+}  // namespace
+}  // namespace wltcl::core

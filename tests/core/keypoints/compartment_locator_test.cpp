@@ -1,0 +1,133 @@
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+#include "support/synthetic_clouds.h"
+#include "wltcl/core/common/input_error.h"
+#include "wltcl/core/io/cloud_io.h"
+#include "wltcl/core/keypoints/compartment_locator.h"
+
+namespace wltcl::core {
+namespace {
+
+double largestError(const KeyPoints& found, const std::array<Eigen::Vector3d, 8>& truth) {
+    double worst = 0.0;
+    for (std::size_t i = 0; i < 8; ++i) worst = std::max(worst, (found[i] - truth[i]).norm());
+    return worst;
+}
+
+TEST(CompartmentLocatorTest, IdealOpenBoxIsLocatedWithinTwoCentimetres) {
+    const testing::OpenBox box;
+    const LocatorResult result = CompartmentLocator().locate(testing::sampleOpenBox(box));
+    ASSERT_TRUE(result.located()) << result.reason;
+    EXPECT_LT(largestError(result.keyPoints, testing::openBoxKeyPoints(box)), 0.02);
+    EXPECT_EQ(result.bodyType, "fence");
+    EXPECT_EQ(result.frontEvidence, "cab points beyond the compartment end");
+    EXPECT_NEAR(result.loadableRegion.length, 6.0, 0.02);
+    EXPECT_NEAR(result.loadableRegion.width, 2.3, 0.02);
+    EXPECT_NEAR(result.loadableRegion.height, 0.8, 0.02);
+    EXPECT_GT(result.quality, 0.9);
+    EXPECT_GT(result.timingMs.at("total"), 0.0);
+}
+
+TEST(CompartmentLocatorTest, NoisySmallTruckIsStillWithinTwoCentimetres) {
+    testing::OpenBox box;
+    box.length = 3.8;
+    box.width = 1.8;
+    box.height = 0.4;
+    box.floor = 0.9;
+    box.noise = 0.005;
+    const LocatorResult result = CompartmentLocator().locate(testing::sampleOpenBox(box, 3));
+    ASSERT_TRUE(result.located()) << result.reason;
+    EXPECT_LT(largestError(result.keyPoints, testing::openBoxKeyPoints(box)), 0.02);
+}
+
+TEST(CompartmentLocatorTest, RigidMotionAndShuffledPointsGiveTheSameCompartment) {
+    const testing::OpenBox box;
+    const Cloud cloud = testing::sampleOpenBox(box);
+    const LocatorResult reference = CompartmentLocator().locate(cloud);
+    ASSERT_TRUE(reference.located());
+
+    Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+    motion.translate(Eigen::Vector3d(3.7, -2.1, 0.0));
+    motion.rotate(Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitZ()));
+    const LocatorResult moved = CompartmentLocator().locate(testing::shuffled(testing::transformed(cloud, motion), 5));
+    ASSERT_TRUE(moved.located()) << moved.reason;
+    for (std::size_t i = 0; i < 8; ++i)
+        EXPECT_LT((moved.keyPoints[i] - motion * reference.keyPoints[i]).norm(), 0.01) << kKeyPointLabels[i];
+
+    const LocatorResult reordered = CompartmentLocator().locate(testing::shuffled(cloud, 11));
+    for (std::size_t i = 0; i < 8; ++i) EXPECT_LT((reordered.keyPoints[i] - reference.keyPoints[i]).norm(), 1e-6);
+}
+
+TEST(CompartmentLocatorTest, ThePaperMethodLocatesTheIdealBoxToo) {
+    LocatorParameters parameters;
+    parameters.edgeMethod = EdgeMethod::Paper;
+    parameters.snapEnds = true;
+    const testing::OpenBox box;
+    const LocatorResult result = CompartmentLocator(parameters).locate(testing::sampleOpenBox(box));
+    ASSERT_TRUE(result.located()) << result.reason;
+    // The paper's edges run along the outermost raster cells and the near foot is outside.
+    EXPECT_LT(largestError(result.keyPoints, testing::openBoxKeyPoints(box)), 0.15);
+}
+
+TEST(CompartmentLocatorTest, EmptyAndTinyCloudsAreBadInput) {
+    EXPECT_THROW(CompartmentLocator().locate(Cloud{}), InputError);
+    EXPECT_THROW(CompartmentLocator().locate(testing::horizontalPatch(0.1, 0.05, 1)), InputError);
+}
+
+TEST(CompartmentLocatorTest, ANoiseBlobIsNoCompartment) {
+    Cloud cloud;
+    std::mt19937_64 random(4);
+    std::uniform_real_distribution<float> unit(0.0f, 2.0f);
+    for (int i = 0; i < 5000; ++i) {
+        Point p;
+        p.x = unit(random);
+        p.y = unit(random);
+        p.z = unit(random) + 0.5f;
+        cloud.push_back(p);
+    }
+    const LocatorResult result = CompartmentLocator().locate(cloud);
+    EXPECT_FALSE(result.located());
+    EXPECT_FALSE(result.reason.empty());
+}
+
+TEST(CompartmentLocatorTest, AFlatSlabOnTheGroundIsNoCompartment) {
+    const LocatorResult result = CompartmentLocator().locate(testing::horizontalPatch(4.0, 0.03, 0.5));
+    EXPECT_FALSE(result.located());
+}
+
+class CancelAfterFirstReport final : public Progress {
+public:
+    void report(double, std::string_view) override { reports_++; }
+    bool cancelRequested() const override { return reports_ > 0; }
+
+private:
+    std::atomic<int> reports_{0};
+};
+
+TEST(CompartmentLocatorTest, CancelStopsTheJob) {
+    CancelAfterFirstReport progress;
+    EXPECT_THROW(CompartmentLocator().locate(testing::sampleOpenBox({}), progress), Cancelled);
+}
+
+// Real LiDAR cars from PCL's data: not trucks, so no compartment may be made up.
+TEST(CompartmentLocatorRealDataTest, ParkedCarsAreNoCompartment) {
+    const std::filesystem::path folder = std::filesystem::path(WLTCL_SHARED_DATA_DIR) / "pcl";
+    int checked = 0;
+    for (const char* name : {"car6.pcd", "min_cut_segmentation_tutorial.pcd", "lamppost.pcd"}) {
+        const auto path = folder / name;
+        if (!std::filesystem::exists(path)) continue;
+        const LocatorResult result = CompartmentLocator().locate(*loadCloud(path).cloud);
+        EXPECT_FALSE(result.located()) << name << " gave a compartment of length "
+                                       << result.loadableRegion.length;
+        ++checked;
+    }
+    if (checked == 0) GTEST_SKIP() << "third-party data absent: " << folder;
+}
+
+}  // namespace
+}  // namespace wltcl::core
