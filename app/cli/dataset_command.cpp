@@ -108,8 +108,12 @@ int runEval(const QStringList& arguments) {
     parser.addOption({QStringLiteral("data"), QStringLiteral("Dataset folder."), QStringLiteral("dir")});
     parser.addOption({QStringLiteral("params"), QStringLiteral("Locator parameters (JSON)."),
                       QStringLiteral("file")});
+    parser.addOption({QStringLiteral("method"),
+                      QStringLiteral("Edge method: cross-section (default) or paper."),
+                      QStringLiteral("name")});
     parser.addOption({QStringLiteral("no-optimize"),
-                      QStringLiteral("Switch fusion and completion off (the paper's ablation).")});
+                      QStringLiteral("The paper's \"No Optimize\" ablation: the paper's method with "
+                                     "fusion and completion off.")});
     parser.addOption({QStringLiteral("output"), QStringLiteral("Also write per-truck results (JSON)."),
                       QStringLiteral("file")});
     if (!parseArguments(parser, arguments, {QStringLiteral("data")})) return kBadInput;
@@ -117,7 +121,18 @@ int runEval(const QStringList& arguments) {
         core::LocatorParameters parameters;
         if (parser.isSet(QStringLiteral("params")))
             parameters = core::loadLocatorParameters(parser.value(QStringLiteral("params")).toStdString());
-        if (parser.isSet(QStringLiteral("no-optimize"))) parameters.fusion = parameters.completion = false;
+        if (parser.isSet(QStringLiteral("method"))) {
+            const QString method = parser.value(QStringLiteral("method"));
+            if (method != QLatin1String("paper") && method != QLatin1String("cross-section"))
+                throw core::InputError("--method must be paper or cross-section, not '" +
+                                       method.toStdString() + "'");
+            parameters.edgeMethod = method == QLatin1String("paper") ? core::EdgeMethod::Paper
+                                                                     : core::EdgeMethod::CrossSection;
+        }
+        if (parser.isSet(QStringLiteral("no-optimize"))) {
+            parameters.edgeMethod = core::EdgeMethod::Paper;
+            parameters.fusion = parameters.completion = false;
+        }
         const auto entries = core::readDataset(parser.value(QStringLiteral("data")).toStdString());
         StderrProgress progress;
         const auto trucks = core::evaluateDataset(entries, parameters, progress);

@@ -372,10 +372,13 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         extendToFloorEnds(*floor, points, frame, settings.endTolerance, box);
         fit.evidence.push_back(describe("front end to the floor's end", before.front, box.front));
         fit.evidence.push_back(describe("rear end to the floor's end", before.rear, box.rear));
-    } else if (hasFoot) {
+    } else if (hasFoot && isBox) {
         box.bottom = foot;
         fit.evidence.push_back("bottom from the lowest edge");
-        if (isBox) extendToEdges(edges, box.bottom, box);
+        extendToEdges(edges, box.bottom, box);
+    } else if (hasFoot) {
+        box.bottom = foot + settings.typicalFloorThickness;
+        fit.evidence.push_back("floor not seen: bottom from the wall foot plus a typical floor slab");
     } else {
         fit.failure = "fewer than 4 longitudinal edges found (no floor and no bottom edge)";
         return fit;

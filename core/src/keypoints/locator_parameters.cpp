@@ -117,6 +117,9 @@ const std::map<std::string, Field>& fields() {
         {"max_height_m", nestedNumber(&LocatorParameters::limits, &PlausibilityLimits::maximumHeight, 0.0, 5.0)},
         {"min_floor_height_m",
          nestedNumber(&LocatorParameters::limits, &PlausibilityLimits::minimumFloorHeight, -100.0, 5.0)},
+        {"typical_floor_thickness_m",
+         nestedNumber(&LocatorParameters::crossSectionSettings, &CrossSectionSettings::typicalFloorThickness,
+                      0.0, 0.5)},
         {"cab_direction",
          {[](const Json& value, LocatorParameters& p, const std::string& where) {
               const std::string text = value.is_string() ? value.get<std::string>() : "";

@@ -114,6 +114,7 @@ TruckSpec randomTruck(SizeClass size, BodyType body, std::mt19937_64& random) {
             s.cabLength = uniform(random, 1.9, 2.3);
             break;
     }
+    s.floorThickness = uniform(random, 0.08, 0.18);
     if (body == BodyType::Fence) {
         s.height = uniform(random, 0.4, size == SizeClass::Small ? 0.8 : 1.2);
         s.wallThickness = uniform(random, 0.025, 0.05);

@@ -18,6 +18,9 @@ struct CrossSectionSettings {
     double minimumWidth = 1.0;            // a compartment is at least this wide
     double surfaceTolerance = 0.25;       // a wall or end plane this close to an edge refines it
     double endTolerance = 1.0;
+    // When the floor is hidden (tall fences seen from one side) its top is taken this far above
+    // the foot of the near wall, the bottom of the floor slab: a typical slab, not a measurement.
+    double typicalFloorThickness = 0.12;
 };
 
 struct CrossSectionFit {
