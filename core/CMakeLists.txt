@@ -26,6 +26,7 @@ add_library(wltcl_core
   src/simulation/truck_model.cpp
   src/simulation/rotating_scanner.cpp
   src/simulation/truck_scene.cpp
+  src/simulation/gltf_mesh.cpp
   src/evaluation/add_metric.cpp
   src/evaluation/evaluation_report.cpp
   src/evaluation/dataset.cpp
@@ -39,7 +40,7 @@ target_link_libraries(wltcl_core
   PUBLIC Eigen3::Eigen pcl_common
   PRIVATE wltcl::warnings pcl_io pcl_kdtree pcl_search pcl_filters pcl_sample_consensus
           pcl_segmentation Ceres::ceres nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
-          embree)
+          embree TinyGLTF::TinyGLTF)
 # PCL and Eigen headers dominate compile time; a precompiled header pays for itself.
 target_precompile_headers(wltcl_core PRIVATE
   <vector> <string> <Eigen/Core> <Eigen/Geometry> <pcl/point_cloud.h> <pcl/point_types.h>)

@@ -15,6 +15,7 @@ wltcl_add_gtest(wltcl_core_keypoints_test LABELS unit
   LIBRARIES wltcl_test_support)
 wltcl_add_gtest(wltcl_core_evaluation_test LABELS unit
   SOURCES evaluation/add_metric_test.cpp simulation/scanner_test.cpp
+          simulation/real_truck_mesh_test.cpp
   LIBRARIES wltcl_test_support)
 wltcl_add_gtest(wltcl_core_synthetic_benchmark_test LABELS integration
   SOURCES evaluation/synthetic_benchmark_test.cpp
