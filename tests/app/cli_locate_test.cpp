@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include "cli_runner.h"
 
 namespace wltcl::testing {
@@ -12,7 +14,8 @@ namespace {
 class CliLocateTest : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        folder() = std::filesystem::temp_directory_path() / "wltcl_cli_locate";
+        // Per process: ctest runs each test of this suite in its own process, in parallel.
+        folder() = std::filesystem::temp_directory_path() / ("wltcl_cli_locate_" + std::to_string(::getpid()));
         std::filesystem::remove_all(folder());
         const auto run = runCli({"dataset", "--out", folder().string(), "--count", "3", "--seed", "5008"});
         ASSERT_EQ(run.exitCode, 0) << run.standardError;
