@@ -5,6 +5,7 @@ add_executable(wltcl-cli
   cli/info_command.cpp
   cli/locate_command.cpp
   cli/dataset_command.cpp
+  cli/site_command.cpp
 )
 target_link_libraries(wltcl-cli PRIVATE wltcl::core wltcl::hardware Qt6::Core
                       nlohmann_json::nlohmann_json wltcl::warnings)

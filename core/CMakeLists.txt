@@ -21,6 +21,10 @@ add_library(wltcl_core
   src/keypoints/cross_section_fit.cpp
   src/keypoints/compartment_locator.cpp
   src/keypoints/locator_result_json.cpp
+  src/world_frame/reflector_fit.cpp
+  src/world_frame/world_frame.cpp
+  src/world_frame/parking_area.cpp
+  src/world_frame/site_file.cpp
   src/simulation/triangle_mesh.cpp
   src/simulation/ray_caster.cpp
   src/simulation/truck_model.cpp

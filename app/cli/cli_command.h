@@ -33,5 +33,6 @@ int runInfo(const QStringList& arguments);
 int runLocate(const QStringList& arguments);
 int runDataset(const QStringList& arguments);
 int runEval(const QStringList& arguments);
+int runSite(const QStringList& arguments);
 
 }  // namespace wltcl::cli

@@ -74,8 +74,12 @@ int runDataset(const QStringList& arguments) {
                       QStringLiteral("standard (default), no-ends (no front/rear faces, uneven "
                                      "density) or box (vans)."),
                       QStringLiteral("name")});
+    parser.addOption({QStringLiteral("scenes"),
+                      QStringLiteral("Also write the raw sweeps in the platform frame to <out>/scenes: "
+                                     "yard_empty.pcd for the site set-up, one scene per truck, yard.json.")});
     if (!parseArguments(parser, arguments, {QStringLiteral("out")})) return kBadInput;
     core::DatasetSettings settings;
+    settings.writeScenes = parser.isSet(QStringLiteral("scenes"));
     std::uint64_t count = settings.count;
     if (!readUnsigned(parser, QStringLiteral("count"), count) ||
         !readUnsigned(parser, QStringLiteral("seed"), settings.seed))

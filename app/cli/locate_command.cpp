@@ -4,6 +4,8 @@
 #include "wltcl/core/io/cloud_io.h"
 #include "wltcl/core/keypoints/compartment_locator.h"
 #include "wltcl/core/keypoints/locator_result_json.h"
+#include "wltcl/core/world_frame/parking_area.h"
+#include "wltcl/core/world_frame/site_file.h"
 
 namespace wltcl::cli {
 
@@ -11,8 +13,12 @@ int runLocate(const QStringList& arguments) {
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
         "Locate the truck compartment in a vehicle cloud (world frame: z up, ground at z = 0, "
-        "cropped to the vehicle). Prints the result JSON, or writes it with --output."));
+        "cropped to the vehicle), or, with --site, in a scene cloud in the platform frame, which "
+        "is first moved to the world frame and cut to the parking area. Prints the result JSON, "
+        "or writes it with --output."));
     parser.addOption({QStringLiteral("cloud"), QStringLiteral("Vehicle cloud (.pcd or .ply)."),
+                      QStringLiteral("file")});
+    parser.addOption({QStringLiteral("site"), QStringLiteral("Site file (from wltcl-cli site)."),
                       QStringLiteral("file")});
     parser.addOption({QStringLiteral("params"), QStringLiteral("Locator parameters (JSON)."),
                       QStringLiteral("file")});
@@ -25,7 +31,11 @@ int runLocate(const QStringList& arguments) {
         if (parser.isSet(QStringLiteral("params")))
             parameters = core::loadLocatorParameters(parser.value(QStringLiteral("params")).toStdString());
         const std::string cloudPath = parser.value(QStringLiteral("cloud")).toStdString();
-        const auto loaded = core::loadCloud(cloudPath);
+        auto loaded = core::loadCloud(cloudPath);
+        if (parser.isSet(QStringLiteral("site"))) {
+            const core::Site site = core::loadSite(parser.value(QStringLiteral("site")).toStdString());
+            *loaded.cloud = core::cropToParkingArea(*loaded.cloud, site.worldFromPlatform, site.parkingArea);
+        }
         core::LocatorResult result;
         try {
             result = core::CompartmentLocator(parameters).locate(*loaded.cloud);

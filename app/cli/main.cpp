@@ -17,6 +17,7 @@ const std::vector<wltcl::cli::CliCommand>& commands() {
         {"locate", "find the 8 compartment key points in a vehicle cloud", wltcl::cli::runLocate},
         {"dataset", "generate a synthetic truck dataset (PCD + truth JSON)", wltcl::cli::runDataset},
         {"eval", "evaluate the locator on a dataset (ADD tables)", wltcl::cli::runEval},
+        {"site", "build the site file from a scene and the 4 reflector boxes", wltcl::cli::runSite},
     };
     return all;
 }

@@ -20,3 +20,6 @@ wltcl_add_gtest(wltcl_core_evaluation_test LABELS unit
 wltcl_add_gtest(wltcl_core_synthetic_benchmark_test LABELS integration
   SOURCES evaluation/synthetic_benchmark_test.cpp
   LIBRARIES wltcl_test_support)
+wltcl_add_gtest(wltcl_core_world_frame_test LABELS unit
+  SOURCES world_frame/world_frame_test.cpp
+  LIBRARIES wltcl_test_support)

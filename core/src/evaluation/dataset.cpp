@@ -99,6 +99,28 @@ DatasetEntry readEntry(const std::filesystem::path& path) {
     return entry;
 }
 
+void writeYard(const std::filesystem::path& folder, const DatasetSettings& settings,
+               const Eigen::Isometry3d& platformFromWorld) {
+    std::mt19937_64 random(settings.seed * 1'000'003ull + 999'999ull);
+    const TruckScene yard = makeEmptyYard(settings.yard, random);
+    ScannerSettings fine = settings.scanner;  // the site set-up's high-resolution sweep
+    fine.thetaStepDegrees = 0.1;
+    fine.phiStepDegrees = 0.1;
+    saveCloud(scanScene(yard, fine, platformFromWorld, settings.seed), folder / "yard_empty.pcd");
+    Json centres = Json::array();
+    for (const auto& c : yard.reflectorCentres) centres.push_back(toJson(platformFromWorld * c));
+    Json transform = Json::array();
+    const Eigen::Matrix4d worldFromPlatform = platformFromWorld.inverse().matrix();
+    for (int r = 0; r < 4; ++r)
+        transform.push_back({worldFromPlatform(r, 0), worldFromPlatform(r, 1), worldFromPlatform(r, 2), worldFromPlatform(r, 3)});
+    writeTextAtomically(folder / "yard.json",
+                        Json{{"reflector_centres_platform", centres},
+                             {"T_world_from_platform", transform},
+                             {"reflector_radius", settings.yard.reflectorRadius},
+                             {"parking_area", {{"length", settings.yard.parkingLength}, {"width", settings.yard.parkingWidth}}}}
+                                .dump(2) + "\n");
+}
+
 }  // namespace
 
 SizeClass sizeClassForIndex(std::size_t index, const DatasetSettings& settings) {
@@ -112,6 +134,9 @@ SizeClass sizeClassForIndex(std::size_t index, const DatasetSettings& settings) 
 void writeDataset(const std::filesystem::path& folder, const DatasetSettings& settings,
                   Progress& progress) {
     std::filesystem::create_directories(folder);
+    if (settings.writeScenes) std::filesystem::create_directories(folder / "scenes");
+    const Eigen::Isometry3d platformFromWorld = platformFromWorldOf(settings.scanner, settings.platformHeadingDegrees);
+    if (settings.writeScenes) writeYard(folder / "scenes", settings, platformFromWorld);
     const BodyType body = settings.variant == ScanVariant::Box ? BodyType::Box : BodyType::Fence;
     for (std::size_t i = 0; i < settings.count; ++i) {
         throwIfCancelled(progress);
@@ -122,6 +147,9 @@ void writeDataset(const std::filesystem::path& folder, const DatasetSettings& se
         const Cloud cloud = scanVehicle(scene, settings.variant, settings.yard, settings.scanner, sceneSeed);
         const std::string id = sceneId(i);
         saveCloud(cloud, folder / (id + ".pcd"));
+        if (settings.writeScenes)
+            saveCloud(scanScene(scene, settings.scanner, platformFromWorld, sceneSeed),
+                      folder / "scenes" / (id + "_scene.pcd"));
         writeTextAtomically(folder / (id + ".json"),
                             truthDocument(id, scene, settings.variant, sceneSeed, cloud.size()).dump(2) + "\n");
     }

@@ -87,6 +87,37 @@ TruckScene makeTruckScene(SizeClass size, BodyType body, const YardSettings& yar
     return scene;
 }
 
+Eigen::Isometry3d platformFromWorldOf(const ScannerSettings& scanner, double headingDegrees) {
+    const double heading = headingDegrees * M_PI / 180.0;
+    const Eigen::Vector3d x(std::cos(heading), std::sin(heading), 0.0), y = Eigen::Vector3d::UnitZ();
+    Eigen::Matrix3d worldAxes;  // the platform axes in world coordinates, as columns
+    worldAxes.col(0) = x;
+    worldAxes.col(1) = y;
+    worldAxes.col(2) = x.cross(y);
+    Eigen::Isometry3d worldFromPlatform = Eigen::Isometry3d::Identity();
+    worldFromPlatform.linear() = worldAxes;
+    worldFromPlatform.translation() = scanner.position;
+    return worldFromPlatform.inverse();
+}
+
+TruckScene makeEmptyYard(const YardSettings& yard, std::mt19937_64& random) {
+    TruckScene scene;
+    scene.pose = Eigen::Isometry3d::Identity();
+    scene.pose.translate(Eigen::Vector3d(0.5 * yard.parkingLength, 0.5 * yard.parkingWidth, 0.0));
+    addGroundAndBoards(scene, yard);
+    if (yard.clutter) addClutter(scene, yard, random);
+    return scene;
+}
+
+Cloud scanScene(const TruckScene& scene, const ScannerSettings& scanner, const Eigen::Isometry3d& platformFromWorld,
+                std::uint64_t seed) {
+    const RayCaster caster(scene.mesh);
+    Cloud cloud = scanSweep(caster, scene.mesh, scanner, seed);
+    const Eigen::Matrix4f m = platformFromWorld.matrix().cast<float>();
+    for (auto& p : cloud) p.getVector3fMap() = (m * Eigen::Vector4f(p.x, p.y, p.z, 1.0f)).head<3>();
+    return cloud;
+}
+
 Cloud scanVehicle(const TruckScene& scene, ScanVariant variant, const YardSettings& yard,
                   const ScannerSettings& scanner, std::uint64_t seed) {
     const RayCaster caster(scene.mesh);

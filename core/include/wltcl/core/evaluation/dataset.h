@@ -33,6 +33,11 @@ struct DatasetSettings {
     double mediumShare = 40.0 / 106.0;
     YardSettings yard;
     ScannerSettings scanner;
+    // Also write the raw sweeps in the platform frame: yard_empty.pcd (a high-resolution sweep
+    // of the empty bay, for the site set-up), truck_NNNN_scene.pcd, and yard.json (the boards'
+    // true centres and the true transform).
+    bool writeScenes = false;
+    double platformHeadingDegrees = 20.0;
 };
 
 // The size class of scene `index` of `count`: large, medium, small blocks in the shares.

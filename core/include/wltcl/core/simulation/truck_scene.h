@@ -46,6 +46,17 @@ struct TruckScene {
 TruckScene makeTruckScene(SizeClass size, BodyType body, const YardSettings& yard,
                           std::mt19937_64& random);
 
+// The scanner's platform frame O in the world: origin at the scanner, y up (the rotation axis),
+// x horizontal at headingDegrees from world X, z = x cross y (calibration.md's convention).
+Eigen::Isometry3d platformFromWorldOf(const ScannerSettings& scanner, double headingDegrees);
+
+// The loading bay with nothing parked: ground, the four boards, clutter (for the site set-up).
+TruckScene makeEmptyYard(const YardSettings& yard, std::mt19937_64& random);
+
+// Scans the whole scene, uncropped, and returns it in the platform frame (a raw site sweep).
+Cloud scanScene(const TruckScene& scene, const ScannerSettings& scanner, const Eigen::Isometry3d& platformFromWorld,
+                std::uint64_t seed);
+
 // Scans the scene and cuts the result to the parking area (the vehicle cloud of the paper).
 Cloud scanVehicle(const TruckScene& scene, ScanVariant variant, const YardSettings& yard,
                   const ScannerSettings& scanner, std::uint64_t seed);

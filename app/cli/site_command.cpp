@@ -1,0 +1,100 @@
+// wltcl-cli site: commission a loading bay from a scene sweep and the four reflector boxes.
+#include <iostream>
+
+#include "cli_command.h"
+#include "wltcl/core/common/input_error.h"
+#include "wltcl/core/io/cloud_io.h"
+#include "wltcl/core/world_frame/reflector_fit.h"
+#include "wltcl/core/world_frame/site_file.h"
+#include "wltcl/core/world_frame/world_frame.h"
+
+namespace wltcl::cli {
+namespace {
+
+std::array<double, 6> parseBox(const QString& text, int board) {
+    const QStringList parts = text.split(QLatin1Char(','));
+    std::array<double, 6> box{};
+    bool ok = parts.size() == 6;
+    for (int i = 0; ok && i < 6; ++i) box[static_cast<std::size_t>(i)] = parts[i].trimmed().toDouble(&ok);
+    if (!ok)
+        throw core::InputError("--reflector-box " + std::to_string(board) + " ('" + text.toStdString() +
+                               "'): expected six numbers x0,y0,z0,x1,y1,z1 in metres");
+    return box;
+}
+
+double readNumber(const QCommandLineParser& parser, const QString& name, double fallback) {
+    if (!parser.isSet(name)) return fallback;
+    bool ok = false;
+    const double value = parser.value(name).toDouble(&ok);
+    if (!ok) throw core::InputError("--" + name.toStdString() + " must be a number");
+    return value;
+}
+
+}  // namespace
+
+int runSite(const QStringList& arguments) {
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Build the site file from a scene sweep (platform frame, parking area empty) and one box "
+        "per reflective board, given four times in the order P1 (origin), P2 (along the length), "
+        "P3 (far corner), P4 (along the width)."));
+    parser.addOption({QStringLiteral("cloud"), QStringLiteral("Scene cloud (.pcd or .ply)."), QStringLiteral("file")});
+    parser.addOption({QStringLiteral("reflector-box"), QStringLiteral("x0,y0,z0,x1,y1,z1 of one board (4 times)."),
+                      QStringLiteral("box")});
+    parser.addOption({QStringLiteral("intensity-threshold"),
+                      QStringLiteral("RSSI of board points (default: from each box's histogram)."),
+                      QStringLiteral("rssi")});
+    parser.addOption({QStringLiteral("radius"), QStringLiteral("Board radius in metres (default 0.2)."),
+                      QStringLiteral("m")});
+    parser.addOption({QStringLiteral("zmin"), QStringLiteral("Crop floor above the ground (default 0.3)."),
+                      QStringLiteral("m")});
+    parser.addOption({QStringLiteral("zmax"), QStringLiteral("Crop ceiling (default 4.0)."), QStringLiteral("m")});
+    parser.addOption({QStringLiteral("calibration-id"), QStringLiteral("Calibration the sweep was made with."),
+                      QStringLiteral("id")});
+    parser.addOption({QStringLiteral("output"), QStringLiteral("Write the site file here."), QStringLiteral("file")});
+    if (!parseArguments(parser, arguments, {QStringLiteral("cloud"), QStringLiteral("reflector-box")}))
+        return kBadInput;
+    try {
+        const QStringList boxes = parser.values(QStringLiteral("reflector-box"));
+        if (boxes.size() != 4)
+            throw core::InputError("--reflector-box must be given 4 times (P1..P4), got " +
+                                   std::to_string(boxes.size()));
+        const auto loaded = core::loadCloud(parser.value(QStringLiteral("cloud")).toStdString());
+        core::ReflectorFitSettings settings;
+        settings.intensityThreshold = readNumber(parser, QStringLiteral("intensity-threshold"), 0.0);
+        settings.nominalRadius = readNumber(parser, QStringLiteral("radius"), settings.nominalRadius);
+        core::Site site;
+        for (int i = 0; i < 4; ++i) {
+            const auto box = parseBox(boxes[i], i + 1);
+            site.reflectorBoxes[static_cast<std::size_t>(i)] = box;
+            const auto region = core::SelectionRegion::box({box[0], box[1], box[2]}, {box[3], box[4], box[5]});
+            const auto fit = core::fitReflector(*loaded.cloud, region, settings, "P" + std::to_string(i + 1));
+            site.reflectorCentres[static_cast<std::size_t>(i)] = fit.centre;
+            site.reflectorPoints[static_cast<std::size_t>(i)] = fit.pointCount;
+            site.reflectorUncertainty[static_cast<std::size_t>(i)] = fit.uncertainty;
+            site.warnings.insert(site.warnings.end(), fit.warnings.begin(), fit.warnings.end());
+        }
+        const core::WorldFrame frame = core::buildWorldFrame(site.reflectorCentres);
+        site.warnings.insert(site.warnings.end(), frame.warnings.begin(), frame.warnings.end());
+        site.worldFromPlatform = frame.worldFromPlatform;
+        site.parkingArea = {frame.parkingLength, frame.parkingWidth,
+                            readNumber(parser, QStringLiteral("zmin"), 0.3), readNumber(parser, QStringLiteral("zmax"), 4.0)};
+        if (site.parkingArea.highest <= site.parkingArea.lowest)
+            throw core::InputError("--zmax must be above --zmin");
+        site.calibrationId = parser.isSet(QStringLiteral("calibration-id"))
+                                 ? parser.value(QStringLiteral("calibration-id")).toStdString()
+                                 : "uncalibrated";
+        site.created = core::utcNow();
+        for (const auto& warning : site.warnings) std::cerr << "wltcl-cli: warning: " << warning << '\n';
+        if (parser.isSet(QStringLiteral("output")))
+            core::saveSite(site, parser.value(QStringLiteral("output")).toStdString());
+        else
+            std::cout << core::siteToJson(site) << '\n';
+    } catch (const core::InputError& error) {
+        printError(error.what());
+        return kBadInput;
+    }
+    return kSuccess;
+}
+
+}  // namespace wltcl::cli

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "wltcl/core/common/point_types.h"
+#include "wltcl/core/world_frame/selection_region.h"
+
+namespace wltcl::core {
+
+struct ReflectorFitSettings {
+    double intensityThreshold = 0.0;  // RSSI; 0 picks one from the region's histogram (Otsu)
+    double nominalRadius = 0.2;       // the boards' radius, metres
+    std::size_t minimumPoints = 30;   // fewer bright points is an error
+    std::size_t trustedPoints = 100;  // fewer is a warning: the centre is less certain
+    double planeTolerance = 0.03;     // RANSAC plane inlier distance, 2-3 range sigma
+    Eigen::Vector3d sensorOrigin = Eigen::Vector3d::Zero();  // scanner position, platform frame
+};
+
+struct ReflectorFit {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // platform frame
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+    double residual = 0.0;         // RMS distance of the rim points from the fitted circle, m
+    double spacing = 0.0;          // median distance between neighbouring board points, m
+    double uncertainty = 0.0;      // expected centre error, m
+    double threshold = 0.0;        // the intensity threshold used
+    std::size_t pointCount = 0;    // bright board points used
+    std::vector<std::string> warnings;
+};
+
+// The centre of one round reflective board from the points inside its selection region: the
+// bright points (threshold configured or from the histogram), their largest cluster (a
+// frustum also holds what lies behind the board), a RANSAC plane, then a circle of the known
+// radius fitted with Ceres to rim points that model the scan pattern (the ends of the sample rows
+// crossing the board; the convex hull when no rows can be told apart), instead of averaging the
+// bright points. Throws InputError naming the board.
+ReflectorFit fitReflector(const Cloud& cloud, const SelectionRegion& region,
+                          const ReflectorFitSettings& settings, const std::string& name);
+
+// Otsu's threshold of 8-bit intensities.
+double otsuThreshold(const std::vector<float>& intensities);
+
+}  // namespace wltcl::core
