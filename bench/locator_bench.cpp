@@ -41,9 +41,9 @@ void reportPerPoint(benchmark::State& state, std::size_t points, std::size_t bas
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(points));
 }
 
-void locateEndToEnd(benchmark::State& state) {
+void locateWith(benchmark::State& state, const LocatorParameters& parameters) {
     const Cloud& cloud = truckCloud(state.range(0));
-    const CompartmentLocator locator;
+    const CompartmentLocator locator(parameters);
     const std::size_t baseline = wltcl::bench::heapInUse();
     wltcl::bench::resetHeapPeak();
     for (auto _ : state) {
@@ -54,20 +54,13 @@ void locateEndToEnd(benchmark::State& state) {
     reportPerPoint(state, cloud.size(), baseline);
 }
 
+void locateEndToEnd(benchmark::State& state) { locateWith(state, LocatorParameters{}); }
+
 // The same, with the voxel thinning of the default parameters switched off.
 void locateEndToEndAllPoints(benchmark::State& state) {
-    const Cloud& cloud = truckCloud(state.range(0));
     LocatorParameters parameters;
     parameters.voxelSize = 0.0;
-    const CompartmentLocator locator(parameters);
-    const std::size_t baseline = wltcl::bench::heapInUse();
-    wltcl::bench::resetHeapPeak();
-    for (auto _ : state) {
-        const LocatorResult result = locator.locate(cloud);
-        if (!result.located()) state.SkipWithError(result.reason.c_str());
-        benchmark::DoNotOptimize(result.keyPoints);
-    }
-    reportPerPoint(state, cloud.size(), baseline);
+    locateWith(state, parameters);
 }
 
 void pointFeatures(benchmark::State& state) {

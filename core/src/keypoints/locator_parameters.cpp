@@ -23,14 +23,17 @@ struct Field {
     throw InputError(where + ": expected " + expected);
 }
 
+double rangeChecked(const Json& value, const std::string& where, double low, double high) {
+    if (!value.is_number()) badValue(where, "a number");
+    const double v = value.get<double>();
+    if (!(v >= low && v <= high))
+        badValue(where, "a value in [" + Json(low).dump() + ", " + Json(high).dump() + "], got " + value.dump());
+    return v;
+}
+
 Field number(double LocatorParameters::*member, double low, double high) {
     return {[=](const Json& value, LocatorParameters& p, const std::string& where) {
-                if (!value.is_number()) badValue(where, "a number");
-                const double v = value.get<double>();
-                if (!(v >= low && v <= high))
-                    badValue(where, "a value in [" + Json(low).dump() + ", " + Json(high).dump() +
-                                        "], got " + value.dump());
-                p.*member = v;
+                p.*member = rangeChecked(value, where, low, high);
             },
             [=](const LocatorParameters& p) { return Json(p.*member); }};
 }
@@ -38,12 +41,7 @@ Field number(double LocatorParameters::*member, double low, double high) {
 template <typename Group>
 Field nestedNumber(Group LocatorParameters::*group, double Group::*member, double low, double high) {
     return {[=](const Json& value, LocatorParameters& p, const std::string& where) {
-                if (!value.is_number()) badValue(where, "a number");
-                const double v = value.get<double>();
-                if (!(v >= low && v <= high))
-                    badValue(where, "a value in [" + Json(low).dump() + ", " + Json(high).dump() +
-                                        "], got " + value.dump());
-                (p.*group).*member = v;
+                (p.*group).*member = rangeChecked(value, where, low, high);
             },
             [=](const LocatorParameters& p) { return Json((p.*group).*member); }};
 }

@@ -1,11 +1,10 @@
 #include "wltcl/core/line_detection/plane_lines.h"
 
-#include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 
 #include "wltcl/core/line_detection/contour_segments.h"
+#include "wltcl/core/line_detection/point_set_pca.h"
 
 namespace wltcl::core {
 namespace {
@@ -13,19 +12,10 @@ namespace {
 constexpr int kMargin = 4;
 
 void fitPlaneFrame(const PointList& points, const Region& plane, PlaneLines& result) {
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto index : plane) mean += points[index].cast<double>();
-    mean /= static_cast<double>(plane.size());
-    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-    for (const auto index : plane) {
-        const Eigen::Vector3d d = points[index].cast<double>() - mean;
-        covariance.noalias() += d * d.transpose();
-    }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-    solver.computeDirect(covariance / static_cast<double>(plane.size()));
-    result.centroid = mean;
-    result.normal = solver.eigenvectors().col(0).normalized();
-    result.axisX = solver.eigenvectors().col(2).normalized();
+    const PointSetPca pca = analysePointSet(points, plane);
+    result.centroid = pca.mean;
+    result.normal = pca.normal();
+    result.axisX = pca.principalAxis();
     result.axisY = result.axisX.cross(result.normal).normalized();
 }
 

@@ -1,6 +1,7 @@
 #include "wltcl/core/line_detection/point_features.h"
 
-#include <Eigen/Eigenvalues>
+#include "wltcl/core/line_detection/point_set_pca.h"
+
 // Equal distances go to the lower index, so neighbour lists do not depend on the tree's
 // visiting order.
 #define NANOFLANN_FIRST_MATCH
@@ -31,21 +32,10 @@ using KdTree = nanoflann::KDTreeSingleIndexAdaptor<
 // reference divides by k, section 16.1).
 void analyseNeighbourhood(const PointList& points, const std::uint32_t* rows, int found,
                           Eigen::Vector3f& normal, float& curvature) {
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (int j = 0; j < found; ++j) mean += points[rows[j]].cast<double>();
-    mean /= found;
-    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-    for (int j = 0; j < found; ++j) {
-        const Eigen::Vector3d d = points[rows[j]].cast<double>() - mean;
-        covariance.noalias() += d * d.transpose();
-    }
-    covariance /= found;
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-    solver.computeDirect(covariance);
-    const Eigen::Vector3d values = solver.eigenvalues().cwiseMax(0.0);  // ascending
-    normal = solver.eigenvectors().col(0).cast<float>().normalized();
-    const double total = values.sum();
-    curvature = total > 0.0 ? static_cast<float>(values[0] / total) : 0.0f;
+    const PointSetPca pca = analysePointSet(points, rows, static_cast<std::size_t>(found));
+    normal = pca.normal().cast<float>();
+    const double total = pca.eigenvalues.sum();
+    curvature = total > 0.0 ? static_cast<float>(pca.eigenvalues[0] / total) : 0.0f;
 }
 
 // Points per parallel work item; within one, each query starts from its predecessor's answer.

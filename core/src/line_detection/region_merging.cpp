@@ -1,6 +1,6 @@
 #include "wltcl/core/line_detection/region_merging.h"
 
-#include <Eigen/Eigenvalues>
+#include "wltcl/core/line_detection/point_set_pca.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,18 +19,10 @@ struct PatchStatistics {
 PatchStatistics describePatch(const PointList& points, const PointFeatures& features,
                               const Region& patch) {
     PatchStatistics stats;
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto index : patch) mean += points[index].cast<double>();
-    mean /= static_cast<double>(patch.size());
-    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-    for (const auto index : patch) {
-        const Eigen::Vector3d d = points[index].cast<double>() - mean;
-        covariance.noalias() += d * d.transpose();
-    }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-    solver.computeDirect(covariance / static_cast<double>(patch.size()));
-    stats.normal = solver.eigenvectors().col(0).normalized();
-    stats.centroid = mean;
+    const PointSetPca pca = analysePointSet(points, patch);
+    stats.normal = pca.normal();
+    stats.centroid = pca.mean;
+    const Eigen::Vector3d& mean = pca.mean;
 
     // Robust inliers by the median absolute deviation of the orthogonal distances (MCMD).
     std::vector<double> distances(patch.size());
