@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <unordered_map>
 
 #include "wltcl/core/common/input_error.h"
 
 namespace wltcl::core {
 namespace {
+
+// Z-order cell of 5 cm for the plain path: fine enough to keep neighbours together in memory.
+constexpr double kOrderCell = 0.05;
 
 bool lexicographicLess(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
     if (a.x() != b.x()) return a.x() < b.x();
@@ -27,53 +29,30 @@ std::uint64_t spreadBits(std::uint64_t v) {
     return v;
 }
 
-// Z-order (Morton) sort on a 5 cm grid, exact coordinates breaking ties: neighbours in space
-// become neighbours in memory, which roughly halves the cost of the k-NN queries, and the order
-// still depends only on the points, not on the order they came in.
-void sortSpatially(PointList& points) {
-    if (points.empty()) return;
+struct KeyedPoint {
+    std::uint64_t key;
+    Eigen::Vector3f point;
+};
+
+// Z-order (Morton) keys of the cells of size `cell`: neighbours in space become neighbours in
+// memory, which roughly halves the cost of the k-NN queries. Sorted by key, then coordinates,
+// so the order depends only on the points, not on the order they came in.
+std::vector<KeyedPoint> sortInZOrder(const PointList& points, double cell) {
+    std::vector<KeyedPoint> keyed(points.size());
+    if (points.empty()) return keyed;
     Eigen::Vector3f lowest = points.front();
     for (const auto& p : points) lowest = lowest.cwiseMin(p);
-    constexpr float kCell = 0.05f;
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> keys(points.size());
+    const float scale = static_cast<float>(1.0 / cell);
     for (std::size_t i = 0; i < points.size(); ++i) {
-        const Eigen::Vector3f cell = (points[i] - lowest) / kCell;
-        keys[i] = {spreadBits(static_cast<std::uint64_t>(cell.x())) |
-                       spreadBits(static_cast<std::uint64_t>(cell.y())) << 1 |
-                       spreadBits(static_cast<std::uint64_t>(cell.z())) << 2,
-                   static_cast<std::uint32_t>(i)};
+        const Eigen::Vector3f c = (points[i] - lowest) * scale;
+        keyed[i] = {spreadBits(static_cast<std::uint64_t>(c.x())) | spreadBits(static_cast<std::uint64_t>(c.y())) << 1 |
+                        spreadBits(static_cast<std::uint64_t>(c.z())) << 2,
+                    points[i]};
     }
-    std::sort(keys.begin(), keys.end(), [&](const auto& a, const auto& b) {
-        if (a.first != b.first) return a.first < b.first;
-        return lexicographicLess(points[a.second], points[b.second]);
+    std::sort(keyed.begin(), keyed.end(), [](const KeyedPoint& a, const KeyedPoint& b) {
+        return a.key != b.key ? a.key < b.key : lexicographicLess(a.point, b.point);
     });
-    PointList sorted(points.size());
-    for (std::size_t i = 0; i < keys.size(); ++i) sorted[i] = points[keys[i].second];
-    points.swap(sorted);
-}
-
-PointList thinToVoxelCentroids(const PointList& points, double voxelSize) {
-    struct Sum {
-        Eigen::Vector3d total = Eigen::Vector3d::Zero();
-        int count = 0;
-    };
-    auto key = [voxelSize](const Eigen::Vector3f& p) {
-        const auto cell = [voxelSize](float v) {
-            return static_cast<std::int64_t>(std::floor(v / voxelSize)) & 0x1FFFFF;
-        };
-        return (cell(p.x()) << 42) | (cell(p.y()) << 21) | cell(p.z());
-    };
-    std::unordered_map<std::int64_t, Sum> voxels;
-    voxels.reserve(points.size());
-    for (const auto& p : points) {
-        auto& sum = voxels[key(p)];
-        sum.total += p.cast<double>();
-        ++sum.count;
-    }
-    PointList thinned;
-    thinned.reserve(voxels.size());
-    for (const auto& [cell, sum] : voxels) thinned.push_back((sum.total / sum.count).cast<float>());
-    return thinned;
+    return keyed;
 }
 
 }  // namespace
@@ -81,28 +60,36 @@ PointList thinToVoxelCentroids(const PointList& points, double voxelSize) {
 PreparedInput prepareInput(const Cloud& cloud, std::size_t minimumPoints, double voxelSize) {
     PreparedInput prepared;
     prepared.pointsIn = cloud.size();
-    prepared.points.reserve(cloud.size());
+    PointList finite;
+    finite.reserve(cloud.size());
     for (const auto& point : cloud) {
         if (std::isfinite(point.x) && std::isfinite(point.y) && std::isfinite(point.z))
-            prepared.points.emplace_back(point.x, point.y, point.z);
+            finite.emplace_back(point.x, point.y, point.z);
         else
             ++prepared.nonFiniteDropped;
     }
-    if (voxelSize > 0.0) prepared.points = thinToVoxelCentroids(prepared.points, voxelSize);
-
-    std::sort(prepared.points.begin(), prepared.points.end(), lexicographicLess);
-    const auto unique = std::unique(prepared.points.begin(), prepared.points.end());
-    const auto finite = prepared.points.size();
-    prepared.points.erase(unique, prepared.points.end());
-    if (voxelSize <= 0.0) prepared.duplicatesDropped = finite - prepared.points.size();
-    sortSpatially(prepared.points);
-
+    // One sort serves both paths: with thinning, the points of one voxel are adjacent and become
+    // their centroid; without, exact duplicates are adjacent and are dropped.
+    const std::vector<KeyedPoint> keyed = sortInZOrder(finite, voxelSize > 0.0 ? voxelSize : kOrderCell);
+    prepared.points.reserve(keyed.size());
+    for (std::size_t begin = 0; begin < keyed.size();) {
+        std::size_t end = begin + 1;
+        if (voxelSize > 0.0) {
+            Eigen::Vector3d sum = keyed[begin].point.cast<double>();
+            while (end < keyed.size() && keyed[end].key == keyed[begin].key) sum += keyed[end++].point.cast<double>();
+            prepared.points.push_back((sum / static_cast<double>(end - begin)).cast<float>());
+        } else {
+            while (end < keyed.size() && keyed[end].point == keyed[begin].point) ++end;
+            prepared.duplicatesDropped += end - begin - 1;
+            prepared.points.push_back(keyed[begin].point);
+        }
+        begin = end;
+    }
     if (prepared.points.size() < minimumPoints)
-        throw InputError("the cloud has " + std::to_string(prepared.points.size()) +
-                         " usable points (" + std::to_string(prepared.nonFiniteDropped) +
-                         " not finite, " + std::to_string(prepared.duplicatesDropped) +
-                         " duplicates); at least " + std::to_string(minimumPoints) +
-                         " are needed");
+        throw InputError("the cloud has " + std::to_string(prepared.points.size()) + " usable points (" +
+                         std::to_string(prepared.nonFiniteDropped) + " not finite, " +
+                         std::to_string(prepared.duplicatesDropped) + " duplicates); at least " +
+                         std::to_string(minimumPoints) + " are needed");
     return prepared;
 }
 
