@@ -11,6 +11,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus>=3.1)
 find_package(embree 3 REQUIRED)
 find_package(TinyGLTF REQUIRED)
+find_package(ZLIB REQUIRED)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Network)
 if(WLTCL_BUILD_GUI)

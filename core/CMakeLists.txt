@@ -22,6 +22,8 @@ add_library(wltcl_core
   src/keypoints/cross_section_fit.cpp
   src/keypoints/compartment_locator.cpp
   src/keypoints/locator_result_json.cpp
+  src/measurement/measurement_model.cpp
+  src/measurement/raw_sweep.cpp
   src/world_frame/reflector_fit.cpp
   src/world_frame/world_frame.cpp
   src/world_frame/parking_area.cpp
@@ -45,7 +47,7 @@ target_link_libraries(wltcl_core
   PUBLIC Eigen3::Eigen pcl_common
   PRIVATE wltcl::warnings pcl_io pcl_kdtree pcl_search pcl_filters pcl_sample_consensus
           pcl_segmentation Ceres::ceres nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
-          embree TinyGLTF::TinyGLTF)
+          embree TinyGLTF::TinyGLTF ZLIB::ZLIB)
 # PCL and Eigen headers dominate compile time; a precompiled header pays for itself.
 target_precompile_headers(wltcl_core PRIVATE
   <vector> <string> <Eigen/Core> <Eigen/Geometry> <pcl/point_cloud.h> <pcl/point_types.h>)

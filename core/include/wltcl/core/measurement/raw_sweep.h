@@ -1,0 +1,65 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include "wltcl/core/common/point_types.h"
+#include "wltcl/core/measurement/measurement_model.h"
+
+namespace wltcl::core {
+
+// One LiDAR return as received: kept raw so that a new calibration can be applied offline.
+struct RawSample {
+    std::uint64_t timeUs = 0;   // PC clock (sensor clock already unwrapped and mapped)
+    float theta = 0.0f;         // LiDAR azimuth, radians
+    float range = 0.0f;         // metres; 0 = no return
+    std::uint8_t intensity = 0; // RSSI
+    std::uint32_t line = 0;     // scan-line id
+};
+
+// A platform angle reading from the PLC, on the same PC clock.
+struct AngleSample {
+    std::uint64_t timeUs = 0;
+    double phi = 0.0;  // radians
+};
+
+struct RawSweep {
+    std::vector<RawSample> samples;      // in time order
+    std::vector<AngleSample> angles;     // in time order
+};
+
+struct AssemblySettings {
+    // A line is kept only while the platform turns within this fraction of its cruise speed;
+    // lines taken while it accelerates or brakes would smear the cloud (calibration.md 2).
+    double speedTolerance = 0.05;
+    double minimumRange = 0.05;
+};
+
+// The sweep as a cloud in the platform frame: every point gets its own platform angle,
+// interpolated over time between the angle samples (never one angle per line). Samples outside
+// the angle samples' time span, without a return, or on lines taken while the platform
+// accelerated are dropped.
+Cloud assembleSweep(const RawSweep& sweep, const LidarMounting& mounting, const AssemblySettings& settings = {});
+
+// Per-point platform angles as assembleSweep uses them (NaN where a sample is dropped).
+std::vector<double> interpolateAngles(const RawSweep& sweep, const AssemblySettings& settings = {});
+
+// Unwraps a 32-bit microsecond counter (it rolls over every 71.6 minutes) into 64 bits.
+class SensorClockUnwrapper {
+public:
+    std::uint64_t unwrap(std::uint32_t counter);
+
+private:
+    bool started_ = false;
+    std::uint32_t last_ = 0;
+    std::uint64_t wraps_ = 0;
+};
+
+// The raw-sweep file (docs/raw-sweep-format.md): "WLTCLRAW", version, counts, then the samples
+// and the angle readings, each section followed by its CRC-32. Writes atomically; the loader
+// refuses truncated or corrupt files with InputError naming the file and the section.
+void saveRawSweep(const RawSweep& sweep, const std::filesystem::path& path);
+RawSweep loadRawSweep(const std::filesystem::path& path);
+
+}  // namespace wltcl::core
