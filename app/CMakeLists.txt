@@ -6,6 +6,7 @@ add_executable(wltcl-cli
   cli/locate_command.cpp
   cli/dataset_command.cpp
   cli/site_command.cpp
+  cli/calibrate_command.cpp
 )
 target_link_libraries(wltcl-cli PRIVATE wltcl::core wltcl::hardware Qt6::Core
                       nlohmann_json::nlohmann_json wltcl::warnings)

@@ -24,6 +24,7 @@ add_library(wltcl_core
   src/keypoints/locator_result_json.cpp
   src/measurement/measurement_model.cpp
   src/measurement/raw_sweep.cpp
+  src/calibration/platform_calibration.cpp
   src/world_frame/reflector_fit.cpp
   src/world_frame/world_frame.cpp
   src/world_frame/parking_area.cpp
@@ -34,6 +35,7 @@ add_library(wltcl_core
   src/simulation/rotating_scanner.cpp
   src/simulation/truck_scene.cpp
   src/simulation/gltf_mesh.cpp
+  src/simulation/raw_sweep_simulator.cpp
   src/evaluation/add_metric.cpp
   src/evaluation/evaluation_report.cpp
   src/evaluation/dataset.cpp

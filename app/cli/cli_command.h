@@ -34,5 +34,7 @@ int runLocate(const QStringList& arguments);
 int runDataset(const QStringList& arguments);
 int runEval(const QStringList& arguments);
 int runSite(const QStringList& arguments);
+int runCalibrate(const QStringList& arguments);
+int runSimulateCalibration(const QStringList& arguments);
 
 }  // namespace wltcl::cli

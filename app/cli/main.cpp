@@ -18,6 +18,8 @@ const std::vector<wltcl::cli::CliCommand>& commands() {
         {"dataset", "generate a synthetic truck dataset (PCD + truth JSON)", wltcl::cli::runDataset},
         {"eval", "evaluate the locator on a dataset (ADD tables)", wltcl::cli::runEval},
         {"site", "build the site file from a scene and the 4 reflector boxes", wltcl::cli::runSite},
+        {"calibrate", "calibrate the LiDAR mounting from raw sweeps of boards", wltcl::cli::runCalibrate},
+        {"simulate-calibration", "write a simulated calibration sweep", wltcl::cli::runSimulateCalibration},
     };
     return all;
 }
@@ -26,7 +28,7 @@ void printUsage(std::ostream& out) {
     out << "usage: wltcl-cli <command> [options]   (wltcl-cli <command> --help for details)\n\n"
            "commands:\n";
     for (const auto& command : commands())
-        out << "  " << command.name << std::string(12 - std::strlen(command.name), ' ')
+        out << "  " << command.name << std::string(22 - std::strlen(command.name), ' ')
             << command.summary << '\n';
     out << "\nexit codes: 0 success, 2 bad input or arguments, 3 no compartment found\n";
 }

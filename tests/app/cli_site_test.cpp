@@ -109,3 +109,40 @@ TEST_F(CliSiteTest, ThreeBoxesAreNotEnough) {
 
 }  // namespace
 }  // namespace wltcl::testing
+
+namespace wltcl::testing {
+namespace {
+
+TEST(CliCalibrateTest, SimulatedBoardsGiveThePapersMountingAndAReport) {
+    const auto folder = std::filesystem::temp_directory_path() / ("wltcl_cli_calibrate_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(folder);
+    auto run = runCli({"simulate-calibration", "--out", folder.string(), "--boards", "6", "--seed", "9"});
+    ASSERT_EQ(run.exitCode, 0) << run.standardError;
+    const auto output = folder / "calibration.json";
+    run = runCli({"calibrate", "--raw", (folder / "sweep.wraw").string(), "--boards", (folder / "boxes.json").string(),
+                  "--output", output.string()});
+    ASSERT_EQ(run.exitCode, 0) << run.standardError;
+    std::ifstream in(output), truthFile(folder / "truth.json");
+    const auto calibration = nlohmann::json::parse(in), truth = nlohmann::json::parse(truthFile);
+    EXPECT_NEAR(calibration["w_deg"][0].get<double>(), truth["gauge_fixed_w_deg"][0].get<double>(), 0.05);
+    EXPECT_NEAR(calibration["w_deg"][2].get<double>(), truth["gauge_fixed_w_deg"][2].get<double>(), 0.05);
+    EXPECT_NEAR(calibration["t_mm"][0].get<double>(), truth["gauge_fixed_t_mm"][0].get<double>(), 1.0);
+    EXPECT_NEAR(calibration["t_mm"][2].get<double>(), truth["gauge_fixed_t_mm"][2].get<double>(), 1.0);
+    EXPECT_EQ(calibration["held_not_estimated"], nlohmann::json({"w_y", "t_y"}));
+    EXPECT_LT(calibration["report"]["rms_after_m"].get<double>(), calibration["report"]["rms_before_m"].get<double>());
+
+    // A second run keeps the first file as .previous.
+    run = runCli({"calibrate", "--raw", (folder / "sweep.wraw").string(), "--boards", (folder / "boxes.json").string(),
+                  "--output", output.string()});
+    EXPECT_EQ(run.exitCode, 0);
+    EXPECT_TRUE(std::filesystem::exists(folder / "calibration.json.previous"));
+
+    std::ofstream(folder / "bad.json") << R"({"boxes": [[1, 2, 3]]})";
+    run = runCli({"calibrate", "--raw", (folder / "sweep.wraw").string(), "--boards", (folder / "bad.json").string()});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.standardError.find("boxes[0] must be [x0, y0, z0, x1, y1, z1]"), std::string::npos);
+    std::filesystem::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace wltcl::testing

@@ -1,0 +1,122 @@
+// wltcl-cli calibrate / simulate-calibration: the rotating platform's LiDAR mounting.
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <iostream>
+
+#include "cli_command.h"
+#include "wltcl/core/calibration/platform_calibration.h"
+#include "wltcl/core/common/input_error.h"
+#include "wltcl/core/io/atomic_file.h"
+#include "wltcl/core/simulation/raw_sweep_simulator.h"
+#include "wltcl/core/world_frame/site_file.h"
+
+namespace wltcl::cli {
+namespace {
+
+std::vector<core::SelectionRegion> readBoxes(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw core::InputError(path + ": cannot open the board boxes");
+    nlohmann::json document;
+    try {
+        document = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& error) {
+        throw core::InputError(path + ": not valid JSON (" + error.what() + ")");
+    }
+    if (!document.contains("boxes") || !document["boxes"].is_array())
+        throw core::InputError(path + ": field 'boxes' must be a list of [x0, y0, z0, x1, y1, z1]");
+    std::vector<core::SelectionRegion> regions;
+    for (std::size_t i = 0; i < document["boxes"].size(); ++i) {
+        const auto& box = document["boxes"][i];
+        if (!box.is_array() || box.size() != 6 || !std::all_of(box.begin(), box.end(), [](const auto& v) { return v.is_number(); }))
+            throw core::InputError(path + ": boxes[" + std::to_string(i) + "] must be [x0, y0, z0, x1, y1, z1]");
+        regions.push_back(core::SelectionRegion::box({box[0].get<double>(), box[1].get<double>(), box[2].get<double>()},
+                                                     {box[3].get<double>(), box[4].get<double>(), box[5].get<double>()}));
+    }
+    return regions;
+}
+
+}  // namespace
+
+int runCalibrate(const QStringList& arguments) {
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Calibrate the LiDAR mounting on the rotating platform from 360 deg raw sweeps of planar "
+        "boards (Kang & Doh, solved with Ceres). Boxes select the boards in the cloud assembled "
+        "with zero parameters. Rotation about and shift along the axis are held, not estimated."));
+    parser.addOption({QStringLiteral("raw"), QStringLiteral("Raw sweep file (repeatable)."), QStringLiteral("file")});
+    parser.addOption({QStringLiteral("boards"), QStringLiteral("JSON {\"boxes\": [[x0,y0,z0,x1,y1,z1], ...]}."),
+                      QStringLiteral("file")});
+    parser.addOption({QStringLiteral("output"), QStringLiteral("Write the calibration file here (the previous one is kept)."),
+                      QStringLiteral("file")});
+    if (!parseArguments(parser, arguments, {QStringLiteral("raw"), QStringLiteral("boards")})) return kBadInput;
+    try {
+        std::vector<core::RawSweep> sweeps;
+        for (const QString& file : parser.values(QStringLiteral("raw"))) sweeps.push_back(core::loadRawSweep(file.toStdString()));
+        const auto boards = readBoxes(parser.value(QStringLiteral("boards")).toStdString());
+        const core::CalibrationResult result = core::calibratePlatform(sweeps, boards, core::CalibrationSettings{});
+        const std::string created = core::utcNow();
+        const std::string text = core::calibrationToJson(result, "calibration-" + created, created);
+        if (parser.isSet(QStringLiteral("output")))
+            core::writeTextAtomically(parser.value(QStringLiteral("output")).toStdString(), text + "\n", /*keepPrevious=*/true);
+        else
+            std::cout << text << '\n';
+    } catch (const core::InputError& error) {
+        printError(error.what());
+        return kBadInput;
+    }
+    return kSuccess;
+}
+
+int runSimulateCalibration(const QStringList& arguments) {
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Write a simulated 360 deg calibration sweep of planar boards: sweep.wraw, boxes.json for "
+        "calibrate, and truth.json (the paper's Table III mounting)."));
+    parser.addOption({QStringLiteral("out"), QStringLiteral("Output folder."), QStringLiteral("dir")});
+    parser.addOption({QStringLiteral("boards"), QStringLiteral("Number of boards (default 6)."), QStringLiteral("n")});
+    parser.addOption({QStringLiteral("seed"), QStringLiteral("Seed (default 1)."), QStringLiteral("s")});
+    if (!parseArguments(parser, arguments, {QStringLiteral("out")})) return kBadInput;
+    bool ok = true;
+    const int boards = parser.isSet(QStringLiteral("boards")) ? parser.value(QStringLiteral("boards")).toInt(&ok) : 6;
+    const auto seed = parser.isSet(QStringLiteral("seed")) ? parser.value(QStringLiteral("seed")).toULongLong(&ok) : 1ull;
+    if (!ok || boards < 1 || boards > 60) {
+        printError("--boards must be 1..60 and --seed a non-negative integer");
+        return kBadInput;
+    }
+    try {
+        const std::filesystem::path folder = parser.value(QStringLiteral("out")).toStdString();
+        std::filesystem::create_directories(folder);
+        const core::TriangleMesh mesh = core::calibrationBoards(boards, seed);
+        core::LidarMounting truth;
+        truth.rotation = Eigen::Vector3d(-1.46, 5.36, -0.45) * (M_PI / 180.0);
+        truth.translation = Eigen::Vector3d(14.56, -0.16, 119.67) * 1e-3;
+        core::saveRawSweep(core::simulateRawSweep(core::RayCaster(mesh), mesh, core::RawScanSettings{}, truth, seed),
+                           folder / "sweep.wraw");
+        nlohmann::json boxes = {{"boxes", nlohmann::json::array()}};
+        for (int b = 1; b <= boards; ++b) {
+            Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+            int n = 0;
+            for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+                if (mesh.parts[t] == b)
+                    for (int k = 0; k < 3; ++k, ++n) centre += mesh.vertices[mesh.triangles[t][k]].cast<double>();
+            centre /= n;
+            boxes["boxes"].push_back({centre.x() - 0.75, centre.y() - 0.75, centre.z() - 0.75, centre.x() + 0.75,
+                                      centre.y() + 0.75, centre.z() + 0.75});
+        }
+        core::writeTextAtomically(folder / "boxes.json", boxes.dump(2) + "\n");
+        const core::LidarMounting fixed = core::fixGauge(truth);
+        core::writeTextAtomically(folder / "truth.json",
+                                  nlohmann::json{{"w_deg", {-1.46, 5.36, -0.45}},
+                                                 {"t_mm", {14.56, -0.16, 119.67}},
+                                                 {"gauge_fixed_w_deg", {fixed.rotation.x() * 180 / M_PI, 0.0, fixed.rotation.z() * 180 / M_PI}},
+                                                 {"gauge_fixed_t_mm", {fixed.translation.x() * 1e3, 0.0, fixed.translation.z() * 1e3}}}
+                                          .dump(2) + "\n");
+    } catch (const core::InputError& error) {
+        printError(error.what());
+        return kBadInput;
+    }
+    return kSuccess;
+}
+
+}  // namespace wltcl::cli
