@@ -24,6 +24,8 @@ add_library(wltcl_core
   src/keypoints/locator_result_json.cpp
   src/measurement/measurement_model.cpp
   src/measurement/raw_sweep.cpp
+  src/measurement/clock_mapper.cpp
+  src/measurement/sweep_assembler.cpp
   src/calibration/platform_calibration.cpp
   src/world_frame/reflector_fit.cpp
   src/world_frame/world_frame.cpp

@@ -38,7 +38,9 @@ int runSite(const QStringList& arguments) {
         "Build the site file from a scene sweep (platform frame, parking area empty) and one box "
         "per reflective board, given four times in the order P1 (origin), P2 (along the length), "
         "P3 (far corner), P4 (along the width)."));
-    parser.addOption({QStringLiteral("cloud"), QStringLiteral("Scene cloud (.pcd or .ply)."), QStringLiteral("file")});
+    parser.addOption({QStringLiteral("cloud"),
+                      QStringLiteral("Scene cloud (.pcd or .ply); repeat it to accumulate several sweeps."),
+                      QStringLiteral("file")});
     parser.addOption({QStringLiteral("reflector-box"), QStringLiteral("x0,y0,z0,x1,y1,z1 of one board (4 times)."),
                       QStringLiteral("box")});
     parser.addOption({QStringLiteral("intensity-threshold"),
@@ -59,7 +61,9 @@ int runSite(const QStringList& arguments) {
         if (boxes.size() != 4)
             throw core::InputError("--reflector-box must be given 4 times (P1..P4), got " +
                                    std::to_string(boxes.size()));
-        const auto loaded = core::loadCloud(parser.value(QStringLiteral("cloud")).toStdString());
+        // Boards on the ground are seen at grazing incidence; accumulating sweeps adds points.
+        core::LoadedCloud loaded = core::loadCloud(parser.values(QStringLiteral("cloud")).constFirst().toStdString());
+        for (const QString& more : parser.values(QStringLiteral("cloud")).mid(1)) *loaded.cloud += *core::loadCloud(more.toStdString()).cloud;
         core::ReflectorFitSettings settings;
         settings.intensityThreshold = readNumber(parser, QStringLiteral("intensity-threshold"), 0.0);
         settings.nominalRadius = readNumber(parser, QStringLiteral("radius"), settings.nominalRadius);

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <vector>
+
+#include "wltcl/core/measurement/raw_sweep.h"
+
+namespace wltcl::core {
+
+// Assembles a sweep while it runs: each sample becomes a point as soon as platform angle
+// readings bracket its time, so the cloud is complete one angle period (50-100 ms) after the
+// last line. Lines taken off cruise speed are dropped when the line ends; the cruise speed is the
+// commanded one (the sweep orchestration knows it). The raw sweep is kept for re-assembly with a
+// new calibration. Feed samples and readings in time order.
+class SweepAssembler {
+public:
+    SweepAssembler(LidarMounting mounting, double cruiseRadiansPerSecond, AssemblySettings settings = {});
+
+    void addAngle(const AngleSample& angle);
+    void addSamples(const std::vector<RawSample>& samples);
+
+    const Cloud& cloud() const { return cloud_; }
+    std::size_t pendingSamples() const { return raw_.samples.size() - next_; }
+    const RawSweep& raw() const { return raw_; }
+    // No more data: samples after the last reading cannot be placed and are left out.
+    Cloud finish();
+
+private:
+    void assembleReady();
+    bool steadyAround(std::size_t interval) const;
+    void closeLine();
+
+    LidarMounting mounting_;
+    Eigen::Matrix3d rotation_;
+    double cruise_;  // rad per microsecond
+    AssemblySettings settings_;
+    RawSweep raw_;
+    Cloud cloud_;
+    std::size_t next_ = 0;        // first sample not assembled yet
+    std::size_t interval_ = 0;    // angle interval of the last assembled sample
+    std::size_t lineStart_ = 0;   // first point of the open line in cloud_
+    std::uint32_t line_ = 0;
+    bool lineSteady_ = true;
+    bool anyLine_ = false;
+};
+
+}  // namespace wltcl::core
