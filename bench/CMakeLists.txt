@@ -3,3 +3,6 @@ target_link_libraries(wltcl_bench_cloud_io PRIVATE wltcl::core benchmark::benchm
 
 add_executable(wltcl_bench_locator locator_bench.cpp heap_counter.cpp)
 target_link_libraries(wltcl_bench_locator PRIVATE wltcl::core benchmark::benchmark wltcl::warnings)
+
+add_executable(wltcl_bench_calibration calibration_bench.cpp)
+target_link_libraries(wltcl_bench_calibration PRIVATE wltcl::core benchmark::benchmark wltcl::warnings)

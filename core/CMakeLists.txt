@@ -27,6 +27,7 @@ add_library(wltcl_core
   src/measurement/clock_mapper.cpp
   src/measurement/sweep_assembler.cpp
   src/calibration/platform_calibration.cpp
+  src/calibration/board_finder.cpp
   src/world_frame/reflector_fit.cpp
   src/world_frame/world_frame.cpp
   src/world_frame/parking_area.cpp

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli_command.h"
+#include "wltcl/core/calibration/board_finder.h"
 #include "wltcl/core/calibration/platform_calibration.h"
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/io/atomic_file.h"
@@ -47,13 +48,27 @@ int runCalibrate(const QStringList& arguments) {
     parser.addOption({QStringLiteral("raw"), QStringLiteral("Raw sweep file (repeatable)."), QStringLiteral("file")});
     parser.addOption({QStringLiteral("boards"), QStringLiteral("JSON {\"boxes\": [[x0,y0,z0,x1,y1,z1], ...]}."),
                       QStringLiteral("file")});
+    parser.addOption({QStringLiteral("auto-boards"),
+                      QStringLiteral("Find the boards as the large planar segments instead of --boards.")});
     parser.addOption({QStringLiteral("output"), QStringLiteral("Write the calibration file here (the previous one is kept)."),
                       QStringLiteral("file")});
-    if (!parseArguments(parser, arguments, {QStringLiteral("raw"), QStringLiteral("boards")})) return kBadInput;
+    if (!parseArguments(parser, arguments, {QStringLiteral("raw")})) return kBadInput;
+    if (parser.isSet(QStringLiteral("boards")) == parser.isSet(QStringLiteral("auto-boards"))) {
+        printError("give either --boards BOXES.json or --auto-boards");
+        return kBadInput;
+    }
     try {
         std::vector<core::RawSweep> sweeps;
         for (const QString& file : parser.values(QStringLiteral("raw"))) sweeps.push_back(core::loadRawSweep(file.toStdString()));
-        const auto boards = readBoxes(parser.value(QStringLiteral("boards")).toStdString());
+        std::vector<core::SelectionRegion> boards;
+        if (parser.isSet(QStringLiteral("boards"))) {
+            boards = readBoxes(parser.value(QStringLiteral("boards")).toStdString());
+        } else {
+            core::Cloud coarse;
+            for (const auto& sweep : sweeps) coarse += core::assembleSweep(sweep, core::LidarMounting{});
+            boards = core::findCalibrationBoards(coarse);
+            std::cerr << "wltcl-cli: found " << boards.size() << " boards\n";
+        }
         const core::CalibrationResult result = core::calibratePlatform(sweeps, boards, core::CalibrationSettings{});
         const std::string created = core::utcNow();
         const std::string text = core::calibrationToJson(result, "calibration-" + created, created);

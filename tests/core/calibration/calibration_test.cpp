@@ -205,3 +205,28 @@ TEST(PlatformCalibrationTest, TooFewBoardsOrPointsAreNamed) {
 
 }  // namespace
 }  // namespace wltcl::core
+
+#include "wltcl/core/calibration/board_finder.h"
+
+namespace wltcl::core {
+namespace {
+
+TEST(BoardFinderTest, FindsEveryBoardAndTheCalibrationStillConverges) {
+    const TriangleMesh boards = calibrationBoards(6, 44);
+    const RayCaster caster(boards);
+    RawScanSettings scan;
+    scan.thetaStepDegrees = 0.5;
+    const LidarMounting truth = paperMounting();
+    const RawSweep sweep = simulateRawSweep(caster, boards, scan, truth, 8);
+    const auto found = findCalibrationBoards(assembleSweep(sweep, LidarMounting{}));
+    ASSERT_EQ(found.size(), 6u);
+    const CalibrationResult result = calibratePlatform({sweep}, found, CalibrationSettings{});
+    const LidarMounting expected = fixGauge(truth), estimate = fixGauge(result.mounting);
+    EXPECT_NEAR(estimate.rotation.x() / kDeg, expected.rotation.x() / kDeg, 0.05);
+    EXPECT_NEAR(estimate.rotation.z() / kDeg, expected.rotation.z() / kDeg, 0.05);
+    EXPECT_NEAR(estimate.translation.x() * 1e3, expected.translation.x() * 1e3, 1.0);
+    EXPECT_NEAR(estimate.translation.z() * 1e3, expected.translation.z() * 1e3, 1.0);
+}
+
+}  // namespace
+}  // namespace wltcl::core
