@@ -25,4 +25,5 @@ wltcl_add_gtest(wltcl_core_world_frame_test LABELS unit
   LIBRARIES wltcl_test_support)
 wltcl_add_gtest(wltcl_core_calibration_test LABELS unit
   SOURCES calibration/calibration_test.cpp calibration/streaming_test.cpp
+          calibration/real_recording_test.cpp
   LIBRARIES wltcl_test_support)

@@ -42,6 +42,23 @@ struct PointToPlane {
     }
 };
 
+constexpr double kPlanarityAngleBound = 3.0 * M_PI / 180.0;
+constexpr double kPlanarityOffsetBound = 0.05;
+
+// A weak pull towards the starting guess: 1 mm of residual per degree and per 10 mm, so it only
+// decides directions the boards leave free.
+struct Prior {
+    LidarMounting initial;
+    template <typename T>
+    bool operator()(const T* w, const T* t, T* residual) const {
+        for (int i = 0; i < 3; ++i) {
+            residual[i] = (w[i] - T(initial.rotation[i])) * T(0.001 * 180.0 / M_PI);
+            residual[3 + i] = (t[i] - T(initial.translation[i])) * T(0.1);
+        }
+        return true;
+    }
+};
+
 struct Board {
     std::vector<BoardPoint> points;
     double normal[3] = {0, 0, 1};
@@ -135,6 +152,7 @@ void describe(const std::vector<Board>& boards, const LidarMounting& m, bool aft
 }
 
 void checkGeometry(std::vector<Board>& boards, const CalibrationSettings& settings) {
+    // (planarity-only runs accept any geometry: they promise nothing about observability)
     bool anyUseful = false;
     for (auto& board : boards) {
         const auto [normal, offset] = fitPlane(pointsOf(board, settings.initial));
@@ -142,7 +160,7 @@ void checkGeometry(std::vector<Board>& boards, const CalibrationSettings& settin
         board.offset = offset;
         anyUseful = anyUseful || std::abs(normal.y()) < settings.maximumAxisCosine;
     }
-    if (!anyUseful)
+    if (!anyUseful && !settings.planarityOnly)
         throw InputError(
             "degenerate board set: every board's normal is nearly parallel to the platform axis, so the "
             "mounting cannot be observed; stand boards upright around the platform");
@@ -153,7 +171,8 @@ void checkGeometry(std::vector<Board>& boards, const CalibrationSettings& settin
 CalibrationResult calibratePlatform(const std::vector<RawSweep>& sweeps, const std::vector<SelectionRegion>& regions,
                                     const CalibrationSettings& settings) {
     if (sweeps.empty()) throw InputError("no raw sweeps given");
-    if (regions.size() < 3) throw InputError("at least 3 boards are needed, got " + std::to_string(regions.size()));
+    if (regions.size() < (settings.planarityOnly ? 1u : 3u))
+        throw InputError("at least 3 boards are needed, got " + std::to_string(regions.size()));
     std::vector<Board> boards = collectBoards(sweeps, regions, settings);
     checkGeometry(boards, settings);
     CalibrationResult result;
@@ -176,6 +195,17 @@ CalibrationResult calibratePlatform(const std::vector<RawSweep>& sweeps, const s
     }
     problem.SetManifold(w, new ceres::SubsetManifold(3, {1}));
     problem.SetManifold(t, new ceres::SubsetManifold(3, {1}));
+    if (settings.planarityOnly) {
+        // A short sweep of one board cannot tell a mounting from a tilted scan plane laid onto
+        // the board; bounds keep the solution near the mechanical design.
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Prior, 6, 3, 3>(new Prior{settings.initial}), nullptr, w, t);
+        for (int i : {0, 2}) {
+            problem.SetParameterLowerBound(w, i, w[i] - kPlanarityAngleBound);
+            problem.SetParameterUpperBound(w, i, w[i] + kPlanarityAngleBound);
+            problem.SetParameterLowerBound(t, i, t[i] - kPlanarityOffsetBound);
+            problem.SetParameterUpperBound(t, i, t[i] + kPlanarityOffsetBound);
+        }
+    }
 
     ceres::Solver::Options options;
     options.linear_solver_type = ceres::DENSE_SCHUR;
@@ -189,6 +219,12 @@ CalibrationResult calibratePlatform(const std::vector<RawSweep>& sweeps, const s
     result.mounting.rotation = Eigen::Vector3d(w[0], w[1], w[2]);
     result.mounting.translation = Eigen::Vector3d(t[0], t[1], t[2]);
 
+    if (settings.planarityOnly) {
+        result.observable = false;
+        result.sigma.fill(std::numeric_limits<double>::quiet_NaN());
+        describe(boards, result.mounting, true, result);
+        return result;
+    }
     ceres::Covariance::Options covarianceOptions;
     covarianceOptions.algorithm_type = ceres::DENSE_SVD;
     covarianceOptions.null_space_rank = -1;

@@ -15,6 +15,10 @@ struct CalibrationSettings {
     std::size_t minimumBoardPoints = 50;
     double maximumAxisCosine = 0.9;      // a board whose normal is this close to the axis is useless
     AssemblySettings assembly;
+    // Planarity only: fewer than 3 boards or a short sweep. w_x, w_z stay within 3 deg and t_x, t_z
+    // within 5 cm of the starting guess, a weak prior keeps the free directions there, no
+    // covariance is claimed (sigma NaN): the result only promises flatter boards.
+    bool planarityOnly = false;
 };
 
 struct BoardReport {
@@ -31,6 +35,7 @@ struct CalibrationResult {
     double overlapBefore = 0.0, overlapAfter = 0.0;
     int iterations = 0;
     std::vector<std::string> held = {"w_y", "t_y"};
+    bool observable = true;  // false in planarity-only mode
 };
 
 // Kang & Doh's plane-based calibration as one Ceres problem (calibration.md section 5): a
