@@ -9,6 +9,7 @@
 #include "wltcl/core/calibration/platform_calibration.h"
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/io/atomic_file.h"
+#include "wltcl/core/io/cloud_io.h"
 #include "wltcl/core/simulation/raw_sweep_simulator.h"
 #include "wltcl/core/world_frame/site_file.h"
 
@@ -76,6 +77,29 @@ int runCalibrate(const QStringList& arguments) {
             core::writeTextAtomically(parser.value(QStringLiteral("output")).toStdString(), text + "\n", /*keepPrevious=*/true);
         else
             std::cout << text << '\n';
+    } catch (const core::InputError& error) {
+        printError(error.what());
+        return kBadInput;
+    }
+    return kSuccess;
+}
+
+int runAssemble(const QStringList& arguments) {
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Assemble a raw sweep into a cloud in the platform frame (PCD, x y z intensity), with a "
+        "calibration file or with zero mounting parameters."));
+    parser.addOption({QStringLiteral("raw"), QStringLiteral("Raw sweep file."), QStringLiteral("file")});
+    parser.addOption({QStringLiteral("calibration"), QStringLiteral("Calibration file."), QStringLiteral("file")});
+    parser.addOption({QStringLiteral("output"), QStringLiteral("PCD file to write."), QStringLiteral("file")});
+    if (!parseArguments(parser, arguments, {QStringLiteral("raw"), QStringLiteral("output")})) return kBadInput;
+    try {
+        core::LidarMounting mounting;
+        if (parser.isSet(QStringLiteral("calibration")))
+            mounting = core::loadCalibration(parser.value(QStringLiteral("calibration")).toStdString()).mounting;
+        const core::Cloud cloud = core::assembleSweep(core::loadRawSweep(parser.value(QStringLiteral("raw")).toStdString()), mounting);
+        core::saveCloud(cloud, parser.value(QStringLiteral("output")).toStdString());
+        std::cout << "{\"points\": " << cloud.size() << "}\n";
     } catch (const core::InputError& error) {
         printError(error.what());
         return kBadInput;

@@ -35,6 +35,7 @@ int runDataset(const QStringList& arguments);
 int runEval(const QStringList& arguments);
 int runSite(const QStringList& arguments);
 int runCalibrate(const QStringList& arguments);
+int runAssemble(const QStringList& arguments);
 int runSimulateCalibration(const QStringList& arguments);
 
 }  // namespace wltcl::cli

@@ -19,6 +19,7 @@ const std::vector<wltcl::cli::CliCommand>& commands() {
         {"eval", "evaluate the locator on a dataset (ADD tables)", wltcl::cli::runEval},
         {"site", "build the site file from a scene and the 4 reflector boxes", wltcl::cli::runSite},
         {"calibrate", "calibrate the LiDAR mounting from raw sweeps of boards", wltcl::cli::runCalibrate},
+        {"assemble", "assemble a raw sweep into a PCD cloud with a calibration", wltcl::cli::runAssemble},
         {"simulate-calibration", "write a simulated calibration sweep", wltcl::cli::runSimulateCalibration},
     };
     return all;

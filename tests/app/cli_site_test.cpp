@@ -131,6 +131,17 @@ TEST(CliCalibrateTest, SimulatedBoardsGiveThePapersMountingAndAReport) {
     EXPECT_EQ(calibration["held_not_estimated"], nlohmann::json({"w_y", "t_y"}));
     EXPECT_LT(calibration["report"]["rms_after_m"].get<double>(), calibration["report"]["rms_before_m"].get<double>());
 
+    // The calibration re-applied offline: the assembled cloud is written as PCD.
+    run = runCli({"assemble", "--raw", (folder / "sweep.wraw").string(), "--calibration", output.string(), "--output",
+                  (folder / "cloud.pcd").string()});
+    EXPECT_EQ(run.exitCode, 0) << run.standardError;
+    EXPECT_GT(nlohmann::json::parse(run.standardOutput)["points"].get<int>(), 10000);  // the boards' returns
+    std::ofstream(folder / "not_a_calibration.json") << "{}";
+    run = runCli({"assemble", "--raw", (folder / "sweep.wraw").string(), "--calibration",
+                  (folder / "not_a_calibration.json").string(), "--output", (folder / "x.pcd").string()});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.standardError.find("not a WLTCL calibration file"), std::string::npos);
+
     // A second run keeps the first file as .previous.
     run = runCli({"calibrate", "--raw", (folder / "sweep.wraw").string(), "--boards", (folder / "boxes.json").string(),
                   "--output", output.string()});

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 
 #include "wltcl/core/common/input_error.h"
@@ -273,6 +274,36 @@ std::string calibrationToJson(const CalibrationResult& r, const std::string& id,
           {"iterations", r.iterations},
           {"boards", boards}}}};
     return document.dump(2);
+}
+
+}  // namespace wltcl::core
+
+namespace wltcl::core {
+
+CalibrationFile loadCalibration(const std::filesystem::path& path) {
+    using Json = nlohmann::json;
+    const std::string file = path.string();
+    std::ifstream in(path);
+    if (!in) throw InputError(file + ": cannot open the calibration file");
+    Json document;
+    try {
+        document = Json::parse(in);
+    } catch (const Json::exception& error) {
+        throw InputError(file + ": not valid JSON (" + error.what() + ")");
+    }
+    if (!document.is_object() || document.value("format", "") != "wltcl-calibration")
+        throw InputError(file + ": not a WLTCL calibration file (field 'format' must be \"wltcl-calibration\")");
+    auto vector = [&](const char* key, double scale) {
+        const Json& v = document.contains(key) ? document[key] : Json();
+        if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
+            throw InputError(file + ": field '" + key + "' must be three numbers");
+        return Eigen::Vector3d(v[0].get<double>(), v[1].get<double>(), v[2].get<double>()) * scale;
+    };
+    CalibrationFile calibration;
+    calibration.id = document.value("id", "");
+    calibration.mounting.rotation = vector("w_deg", M_PI / 180.0);
+    calibration.mounting.translation = vector("t_mm", 1e-3);
+    return calibration;
 }
 
 }  // namespace wltcl::core
