@@ -227,3 +227,51 @@ TEST(SiteFileTest, BrokenSiteFilesNameTheField) {
 
 }  // namespace
 }  // namespace wltcl::core
+
+namespace wltcl::core {
+namespace {
+
+// The whole chain in the core: board centres from an empty-bay sweep, the frame, then the crop
+// of a truck scene: the truck stays whole, the ground and the boards go.
+TEST(ParkingAreaTest, CropKeepsTheWholeTruckAndNoGroundOrBoards) {
+    std::mt19937_64 yardRandom(33);
+    ScannerSettings fine;
+    fine.thetaStepDegrees = 0.1;
+    fine.phiStepDegrees = 0.1;
+    const Cloud empty = scanScene(makeEmptyYard(YardSettings{}, yardRandom), fine, platformFromWorld(), 14);
+    std::array<Eigen::Vector3d, 4> centres;
+    for (std::size_t i = 0; i < 4; ++i) {
+        const Eigen::Vector3d truth = platformFromWorld() * (kCorners[i] + Eigen::Vector3d(0, 0, 0.004));
+        centres[i] = fitReflector(empty, SelectionRegion::box(truth - Eigen::Vector3d::Constant(0.6), truth + Eigen::Vector3d::Constant(0.6)),
+                                  {}, "P" + std::to_string(i + 1))
+                         .centre;
+    }
+    const WorldFrame frame = buildWorldFrame(centres);
+
+    std::mt19937_64 truckRandom(34);
+    const TruckScene scene = makeTruckScene(SizeClass::Large, BodyType::Fence, YardSettings{}, truckRandom);
+    const Cloud platform = scanScene(scene, ScannerSettings{}, platformFromWorld(), 15);
+    const Cloud vehicle = cropToParkingArea(platform, frame.worldFromPlatform, {frame.parkingLength, frame.parkingWidth, 0.3, 4.0});
+    ASSERT_GT(vehicle.size(), 10000u);
+    double lowestX = 1e9, highestX = -1e9;
+    for (const auto& p : vehicle) {
+        EXPECT_GE(p.z, 0.3f);      // no ground, no boards (they lie on it)
+        EXPECT_LT(p.intensity, 225.0f) << "a reflector point survived the crop";
+        lowestX = std::min(lowestX, double(p.x));
+        highestX = std::max(highestX, double(p.x));
+    }
+    double truckLow = 1e9, truckHigh = -1e9;
+    for (const auto& k : scene.truth.keyPoints) {
+        truckLow = std::min(truckLow, k.x());
+        truckHigh = std::max(truckHigh, k.x());
+    }
+    // The compartment reaches the crop's ends (its far ends are sparsely scanned, hence 0.15 m) and
+    // the estimated frame keeps what the true frame keeps.
+    EXPECT_LT(lowestX, truckLow + 0.15);
+    EXPECT_GT(highestX, truckHigh - 0.15);
+    const Cloud exact = cropToParkingArea(platform, platformFromWorld().inverse(), {16.0, 4.5, 0.3, 4.0});
+    EXPECT_NEAR(static_cast<double>(vehicle.size()), static_cast<double>(exact.size()), 0.005 * exact.size());
+}
+
+}  // namespace
+}  // namespace wltcl::core
