@@ -5,9 +5,13 @@ add_library(wltcl_ui
   include/wltcl/ui/view/vtk_bridge_widget.h
   include/wltcl/ui/view/cloud_view.h
   include/wltcl/ui/window/main_window.h
+  include/wltcl/ui/window/result_dock.h
+  include/wltcl/ui/jobs/qt_progress.h
   src/view/vtk_bridge_widget.cpp
   src/view/cloud_actor.cpp
+  src/view/result_actors.cpp
   src/view/cloud_view.cpp
+  src/window/result_dock.cpp
   src/window/main_window.cpp
 )
 add_library(wltcl::ui ALIAS wltcl_ui)
@@ -15,7 +19,7 @@ target_include_directories(wltcl_ui PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(wltcl_ui
-  PUBLIC wltcl::core wltcl::hardware Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+  PUBLIC wltcl::core wltcl::hardware Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent
          ${WLTCL_VTK_TARGETS}
   PRIVATE wltcl::warnings)
 # Qt's "#warning ... not compatible with GLEW" is expected in the bridge (see the file's header).

@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
     parser.addOption({QStringLiteral("view"),
                       QStringLiteral("Camera preset: top, side, front or iso (default)."),
                       QStringLiteral("preset")});
+    parser.addOption({QStringLiteral("locate"), QStringLiteral("Locate the truck in the opened cloud at once.")});
     parser.addOption({QStringLiteral("quit-after"),
                       QStringLiteral("Quit after <ms> milliseconds (smoke tests)."),
                       QStringLiteral("ms")});
@@ -62,9 +63,12 @@ int main(int argc, char** argv) {
     if (view == QLatin1String("side")) window.cloudView()->setCameraPreset(Preset::Side);
     if (view == QLatin1String("front")) window.cloudView()->setCameraPreset(Preset::Front);
 
+    const bool locate = parser.isSet(QStringLiteral("locate")) && status == 0;
+    if (locate) QTimer::singleShot(0, &window, &wltcl::ui::MainWindow::locateTruck);
+
     if (parser.isSet(QStringLiteral("screenshot"))) {
         const QString target = parser.value(QStringLiteral("screenshot"));
-        QTimer::singleShot(300, &window, [&window, target, &status] {
+        auto shoot = [&window, target, &status] {
             const QImage frame = window.cloudView()->grabFrame();
             if (frame.isNull() || !frame.save(target)) {
                 std::fprintf(stderr, "wltcl: cannot save a screenshot to %s (%s)\n",
@@ -73,7 +77,13 @@ int main(int argc, char** argv) {
                 status = 2;
             }
             QApplication::quit();
-        });
+        };
+        // With --locate the picture waits for the result.
+        if (locate)
+            QObject::connect(&window, &wltcl::ui::MainWindow::locateFinished, &window,
+                             [shoot] { QTimer::singleShot(300, shoot); });
+        else
+            QTimer::singleShot(300, &window, shoot);
     }
     if (parser.isSet(QStringLiteral("quit-after")))
         QTimer::singleShot(parser.value(QStringLiteral("quit-after")).toInt(), &application,

@@ -15,3 +15,9 @@ wltcl_add_qttest(wltcl_ui_main_window_test LABELS gui PLATFORM offscreen
   SOURCES window/main_window_test.cpp)
 wltcl_add_qttest(wltcl_ui_cloud_view_render_test LABELS render PLATFORM xcb
   SOURCES view/cloud_view_render_test.cpp)
+wltcl_add_qttest(wltcl_ui_locate_test LABELS gui PLATFORM offscreen
+  SOURCES window/locate_test.cpp)
+# The same operator path with the real 3-D view under Xvfb: the key points must be drawn.
+add_test(NAME wltcl_ui_locate_render_test COMMAND wltcl_ui_locate_test)
+set_tests_properties(wltcl_ui_locate_render_test PROPERTIES LABELS render ENVIRONMENT "QT_QPA_PLATFORM=xcb"
+                     TIMEOUT 300)

@@ -6,9 +6,11 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkProp.h>
 #include <vtkRenderer.h>
 
 #include "wltcl/ui/view/cloud_actor.h"
+#include "wltcl/ui/view/result_actors.h"
 #include "wltcl/ui/view/vtk_bridge_widget.h"
 
 namespace wltcl::ui {
@@ -40,8 +42,18 @@ CloudView::CloudView(QWidget* parent) : QWidget(parent) {
 
 CloudView::~CloudView() = default;
 
+void CloudView::showResult(const core::LocatorResult& result) {
+    if (!bridge_) return;
+    for (const auto& actor : resultActors_) renderer_->RemoveViewProp(actor);
+    resultActors_ = makeResultActors(result);
+    for (const auto& actor : resultActors_) renderer_->AddViewProp(actor);
+    bridge_->update();
+}
+
 void CloudView::showCloud(const core::Cloud& cloud) {
     if (!bridge_) return;
+    for (const auto& actor : resultActors_) renderer_->RemoveViewProp(actor);
+    resultActors_.clear();
     if (cloudActor_) renderer_->RemoveActor(cloudActor_);
     cloudActor_ = makeHeightColouredCloudActor(cloud);
     renderer_->AddActor(cloudActor_);

@@ -2,25 +2,56 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDateTime>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/io/cloud_io.h"
+#include "wltcl/core/keypoints/compartment_locator.h"
+#include "wltcl/ui/jobs/qt_progress.h"
 #include "wltcl/ui/view/cloud_view.h"
+#include "wltcl/ui/window/result_dock.h"
 
 namespace wltcl::ui {
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), view_(new CloudView(this)), cloud_(new core::Cloud) {
+    : QMainWindow(parent), view_(new CloudView(this)), cloud_(new core::Cloud), progress_(new QtProgress(this)) {
     setWindowTitle(tr("WLTCL truck compartment localisation"));
     setCentralWidget(view_);
     createActions();
+    createDocks();
+    progressBar_ = new QProgressBar(this);
+    progressBar_->setRange(0, 100);
+    progressBar_->setMaximumWidth(220);
+    progressBar_->hide();
+    cancelButton_ = new QPushButton(tr("Cancel"), this);
+    cancelButton_->hide();
+    statusBar()->addPermanentWidget(progressBar_);
+    statusBar()->addPermanentWidget(cancelButton_);
+    connect(cancelButton_, &QPushButton::clicked, this, &MainWindow::cancelLocate);
+    connect(progress_, &QtProgress::progressed, this, [this](int percent, const QString& stage) {
+        progressBar_->setValue(percent);
+        progressBar_->setFormat(stage + QStringLiteral(" %p%"));
+    });
+    connect(&watcher_, &QFutureWatcher<LocateOutcome>::finished, this, &MainWindow::onLocateDone);
     statusBar()->showMessage(tr("Ready. Open a cloud to view it."));
+    updateActionStates();
     resize(1280, 800);
+}
+
+MainWindow::~MainWindow() {
+    // The worker reads the cloud and reports to progress_: let it stop before they go.
+    progress_->cancel();
+    watcher_.waitForFinished();
 }
 
 void MainWindow::createActions() {
@@ -28,6 +59,10 @@ void MainWindow::createActions() {
     openAction_->setShortcut(QKeySequence::Open);
     openAction_->setToolTip(tr("Open a PCD or PLY point cloud"));
     connect(openAction_, &QAction::triggered, this, &MainWindow::chooseCloudFile);
+
+    locateAction_ = new QAction(tr("&Locate truck"), this);
+    locateAction_->setShortcut(QKeySequence(Qt::Key_F5));
+    connect(locateAction_, &QAction::triggered, this, &MainWindow::locateTruck);
 
     quitAction_ = new QAction(tr("&Quit"), this);
     quitAction_->setShortcut(QKeySequence::Quit);
@@ -40,12 +75,41 @@ void MainWindow::createActions() {
     fileMenu->addAction(openAction_);
     fileMenu->addSeparator();
     fileMenu->addAction(quitAction_);
+    QMenu* truckMenu = menuBar()->addMenu(tr("&Truck"));
+    truckMenu->addAction(locateAction_);
     QMenu* helpMenu = menuBar()->addMenu(tr("&Help"));
     helpMenu->addAction(aboutAction_);
 
     QToolBar* toolBar = addToolBar(tr("Main"));
     toolBar->setObjectName(QStringLiteral("mainToolBar"));
     toolBar->addAction(openAction_);
+    toolBar->addAction(locateAction_);
+}
+
+void MainWindow::createDocks() {
+    resultDock_ = new ResultDock(this);
+    addDockWidget(Qt::RightDockWidgetArea, resultDock_);
+    auto* logDock = new QDockWidget(tr("Log"), this);
+    logDock->setObjectName(QStringLiteral("logDock"));
+    logView_ = new QPlainTextEdit(logDock);
+    logView_->setReadOnly(true);
+    logView_->setMaximumBlockCount(5000);
+    logDock->setWidget(logView_);
+    addDockWidget(Qt::BottomDockWidgetArea, logDock);
+}
+
+void MainWindow::updateActionStates() {
+    const bool running = watcher_.isRunning();
+    const bool hasCloud = !cloud_->empty();
+    locateAction_->setEnabled(hasCloud && !running);
+    locateAction_->setToolTip(running     ? tr("A locate job is running")
+                              : hasCloud ? tr("Find the compartment's 8 corners in the loaded cloud (F5)")
+                                         : tr("Open a vehicle cloud first"));
+    openAction_->setEnabled(!running);
+}
+
+void MainWindow::log(const QString& message) {
+    logView_->appendPlainText(QDateTime::currentDateTime().toString(Qt::ISODate) + QStringLiteral("  ") + message);
 }
 
 void MainWindow::chooseCloudFile() {
@@ -55,6 +119,7 @@ void MainWindow::chooseCloudFile() {
 }
 
 bool MainWindow::openCloudFile(const QString& path) {
+    if (watcher_.isRunning()) return false;
     try {
         auto loaded = core::loadCloud(path.toStdString());
         cloud_ = loaded.cloud;
@@ -63,15 +128,72 @@ bool MainWindow::openCloudFile(const QString& path) {
         return false;
     }
     view_->showCloud(*cloud_);
-    statusBar()->showMessage(tr("%1: %n points", nullptr, static_cast<int>(cloud_->size()))
-                                 .arg(path));
+    resultDock_->clear();
+    const QString message = tr("%1: %n points", nullptr, static_cast<int>(cloud_->size())).arg(path);
+    statusBar()->showMessage(message);
+    log(message);
+    updateActionStates();
     emit cloudLoaded(static_cast<int>(cloud_->size()));
     return true;
+}
+
+void MainWindow::locateTruck() {
+    if (watcher_.isRunning() || cloud_->empty()) return;
+    progress_->reset();
+    progressBar_->setValue(0);
+    progressBar_->show();
+    cancelButton_->show();
+    log(tr("Locating the compartment in %n points", nullptr, static_cast<int>(cloud_->size())));
+    const core::Cloud::ConstPtr cloud = cloud_;
+    QtProgress* progress = progress_;
+    watcher_.setFuture(QtConcurrent::run([cloud, progress]() {
+        LocateOutcome outcome;
+        try {
+            outcome.result = core::CompartmentLocator().locate(*cloud, *progress);
+        } catch (const core::Cancelled&) {
+            outcome.error = QStringLiteral("cancelled");
+        } catch (const core::InputError& error) {
+            outcome.error = QString::fromStdString(error.what());
+        }
+        return outcome;
+    }));
+    updateActionStates();
+}
+
+void MainWindow::cancelLocate() {
+    if (!watcher_.isRunning()) return;
+    progress_->cancel();
+    log(tr("Cancel requested"));
+}
+
+void MainWindow::onLocateDone() {
+    progressBar_->hide();
+    cancelButton_->hide();
+    const LocateOutcome outcome = watcher_.result();
+    updateActionStates();
+    if (!outcome.result) {
+        const QString message = outcome.error == QLatin1String("cancelled") ? tr("Locate cancelled") : outcome.error;
+        statusBar()->showMessage(message);
+        log(message);
+        if (outcome.error != QLatin1String("cancelled")) reportError(tr("Cannot locate"), message);
+        emit locateFinished(false);
+        return;
+    }
+    const core::LocatorResult& result = *outcome.result;
+    resultDock_->showResult(result);
+    view_->showResult(result);
+    const QString message = result.located()
+                                ? tr("Located in %1 ms").arg(result.timingMs.at("total"), 0, 'f', 0)
+                                : tr("No compartment found: %1").arg(QString::fromStdString(result.reason));
+    statusBar()->showMessage(message);
+    log(message);
+    emit locateFinished(result.located());
 }
 
 void MainWindow::reportError(const QString& title, const QString& message) {
     lastError_ = message;
     statusBar()->showMessage(message);
+    log(title + QStringLiteral(": ") + message);
     // Headless runs have nobody to click a dialog away; the status bar carries the message.
     if (QGuiApplication::platformName() != QLatin1String("offscreen"))
         QMessageBox::warning(this, title, message);

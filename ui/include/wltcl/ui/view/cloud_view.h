@@ -5,9 +5,13 @@
 #include <vtkSmartPointer.h>
 
 #include "wltcl/core/common/point_types.h"
+#include "wltcl/core/keypoints/locator_result.h"
+
+#include <vector>
 
 class QLabel;
 class vtkActor;
+class vtkProp;
 class vtkRenderer;
 
 namespace wltcl::ui {
@@ -26,8 +30,11 @@ public:
     // False when the placeholder stands in for the 3-D view.
     bool isRendering() const { return bridge_ != nullptr; }
 
-    // Shows the cloud coloured by height, replacing any previous one, and frames the camera.
+    // Shows the cloud coloured by height, replacing any previous one and any result, and frames
+    // the camera.
     void showCloud(const core::Cloud& cloud);
+    // Draws the located compartment over the cloud, replacing an earlier result.
+    void showResult(const core::LocatorResult& result);
     void resetCamera();
 
     enum class CameraPreset { Top, Side, Front, Iso };
@@ -45,6 +52,7 @@ private:
     QLabel* placeholder_ = nullptr;
     vtkSmartPointer<vtkRenderer> renderer_;
     vtkSmartPointer<vtkActor> cloudActor_;
+    std::vector<vtkSmartPointer<vtkProp>> resultActors_;
     CameraPreset preset_ = CameraPreset::Iso;
 };
 

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <QDockWidget>
+
+#include "wltcl/core/keypoints/locator_result.h"
+
+class QLabel;
+class QTableWidget;
+class QPushButton;
+
+namespace wltcl::ui {
+
+// What the shift operator reads after "Locate truck": status in words, the 8 corners in the
+// world frame in millimetres with their labels, the loadable region; copy and export.
+class ResultDock : public QDockWidget {
+    Q_OBJECT
+public:
+    explicit ResultDock(QWidget* parent = nullptr);
+
+    void showResult(const core::LocatorResult& result);
+    void clear();
+
+    // Tab-separated label and x y z in mm, one corner per line: what Copy puts on the clipboard.
+    QString cornersAsText() const;
+    bool exportJson(const QString& path) const;
+
+    QTableWidget* cornerTable() const { return table_; }
+    QString statusText() const;
+
+private:
+    QLabel* status_ = nullptr;
+    QLabel* region_ = nullptr;
+    QTableWidget* table_ = nullptr;
+    QPushButton* copy_ = nullptr;
+    QPushButton* export_ = nullptr;
+    core::LocatorResult last_;
+    bool hasResult_ = false;
+};
+
+}  // namespace wltcl::ui

@@ -1,0 +1,84 @@
+#include "wltcl/ui/view/result_actors.h"
+
+#include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkCubeSource.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkTransform.h>
+
+#include <cmath>
+
+namespace wltcl::ui {
+namespace {
+
+vtkSmartPointer<vtkActor> actorOf(vtkPolyData* data, double r, double g, double b) {
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(data);
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(r, g, b);
+    return actor;
+}
+
+vtkSmartPointer<vtkActor> keyPointActor(const core::KeyPoints& points) {
+    auto cloud = vtkSmartPointer<vtkPoints>::New();
+    auto vertices = vtkSmartPointer<vtkCellArray>::New();
+    for (const auto& p : points) {
+        const vtkIdType id = cloud->InsertNextPoint(p.x(), p.y(), p.z());
+        vertices->InsertNextCell(1, &id);
+    }
+    auto data = vtkSmartPointer<vtkPolyData>::New();
+    data->SetPoints(cloud);
+    data->SetVerts(vertices);
+    auto actor = actorOf(data, 1.0, 0.9, 0.1);
+    actor->GetProperty()->SetPointSize(12.0f);
+    actor->GetProperty()->SetRenderPointsAsSpheres(true);
+    return actor;
+}
+
+vtkSmartPointer<vtkActor> edgeActor(const core::EdgeQuad& edges) {
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    auto lines = vtkSmartPointer<vtkCellArray>::New();
+    for (const auto& edge : edges) {
+        const vtkIdType ids[2] = {points->InsertNextPoint(edge.start.data()), points->InsertNextPoint(edge.end.data())};
+        lines->InsertNextCell(2, ids);
+    }
+    auto data = vtkSmartPointer<vtkPolyData>::New();
+    data->SetPoints(points);
+    data->SetLines(lines);
+    auto actor = actorOf(data, 1.0, 0.2, 0.9);
+    actor->GetProperty()->SetLineWidth(3.0f);
+    return actor;
+}
+
+vtkSmartPointer<vtkActor> regionActor(const core::LocatorResult& result) {
+    const auto& box = result.loadableRegion;
+    auto cube = vtkSmartPointer<vtkCubeSource>::New();
+    cube->SetXLength(box.length);
+    cube->SetYLength(box.width);
+    cube->SetZLength(box.height);
+    cube->Update();
+    auto actor = actorOf(cube->GetOutput(), 0.2, 0.9, 0.3);
+    auto pose = vtkSmartPointer<vtkTransform>::New();
+    pose->Translate(box.centre.data());
+    pose->RotateZ(box.yawDegrees);
+    actor->SetUserTransform(pose);
+    actor->GetProperty()->SetOpacity(0.3);
+    return actor;
+}
+
+}  // namespace
+
+std::vector<vtkSmartPointer<vtkProp>> makeResultActors(const core::LocatorResult& result) {
+    std::vector<vtkSmartPointer<vtkProp>> actors;
+    if (result.hasContourLines) actors.push_back(edgeActor(result.contourLines));
+    if (!result.located()) return actors;
+    actors.push_back(keyPointActor(result.keyPoints));
+    actors.push_back(regionActor(result));
+    return actors;
+}
+
+}  // namespace wltcl::ui

@@ -1,0 +1,108 @@
+#include "wltcl/ui/window/result_dock.h"
+
+#include <QApplication>
+#include <QClipboard>
+#include <QFileDialog>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "wltcl/core/io/atomic_file.h"
+#include "wltcl/core/keypoints/locator_result_json.h"
+
+namespace wltcl::ui {
+
+ResultDock::ResultDock(QWidget* parent) : QDockWidget(tr("Result"), parent) {
+    setObjectName(QStringLiteral("resultDock"));
+    auto* body = new QWidget(this);
+    auto* layout = new QVBoxLayout(body);
+    status_ = new QLabel(tr("No result yet. Press Locate truck."), body);
+    status_->setWordWrap(true);
+    region_ = new QLabel(body);
+    table_ = new QTableWidget(8, 4, body);
+    table_->setHorizontalHeaderLabels({tr("Corner"), tr("x (mm)"), tr("y (mm)"), tr("z (mm)")});
+    table_->verticalHeader()->setVisible(false);
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    copy_ = new QPushButton(tr("Copy corners"), body);
+    export_ = new QPushButton(tr("Export JSON..."), body);
+    copy_->setEnabled(false);
+    export_->setEnabled(false);
+    connect(copy_, &QPushButton::clicked, this, [this] { QApplication::clipboard()->setText(cornersAsText()); });
+    connect(export_, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Export result"), QString(), tr("JSON (*.json)"));
+        if (!path.isEmpty()) exportJson(path);
+    });
+    layout->addWidget(status_);
+    layout->addWidget(table_);
+    layout->addWidget(region_);
+    layout->addWidget(copy_);
+    layout->addWidget(export_);
+    setWidget(body);
+}
+
+void ResultDock::clear() {
+    hasResult_ = false;
+    table_->clearContents();
+    status_->setText(tr("No result yet. Press Locate truck."));
+    region_->clear();
+    copy_->setEnabled(false);
+    export_->setEnabled(false);
+}
+
+void ResultDock::showResult(const core::LocatorResult& result) {
+    last_ = result;
+    hasResult_ = true;
+    table_->clearContents();
+    export_->setEnabled(true);
+    if (!result.located()) {
+        status_->setText(tr("No compartment found: %1").arg(QString::fromStdString(result.reason)));
+        region_->clear();
+        copy_->setEnabled(false);
+        return;
+    }
+    status_->setText(tr("Located a %1 truck in %2 ms (quality %3).")
+                         .arg(QString::fromStdString(result.bodyType))
+                         .arg(result.timingMs.at("total"), 0, 'f', 0)
+                         .arg(result.quality, 0, 'f', 2));
+    for (int i = 0; i < 8; ++i) {
+        table_->setItem(i, 0, new QTableWidgetItem(QString::fromLatin1(core::kKeyPointLabels[static_cast<std::size_t>(i)])));
+        for (int axis = 0; axis < 3; ++axis)
+            table_->setItem(i, axis + 1,
+                            new QTableWidgetItem(QString::number(result.keyPoints[static_cast<std::size_t>(i)][axis] * 1000.0, 'f', 0)));
+    }
+    const auto& box = result.loadableRegion;
+    region_->setText(tr("Loadable region %1 x %2 x %3 m, %4 m³, yaw %5°")
+                         .arg(box.length, 0, 'f', 2)
+                         .arg(box.width, 0, 'f', 2)
+                         .arg(box.height, 0, 'f', 2)
+                         .arg(box.volume, 0, 'f', 1)
+                         .arg(box.yawDegrees, 0, 'f', 1));
+    copy_->setEnabled(true);
+}
+
+QString ResultDock::cornersAsText() const {
+    QString text;
+    for (int i = 0; i < table_->rowCount(); ++i) {
+        QStringList cells;
+        for (int c = 0; c < 4; ++c) cells << (table_->item(i, c) ? table_->item(i, c)->text() : QString());
+        text += cells.join(QLatin1Char('\t')) + QLatin1Char('\n');
+    }
+    return text;
+}
+
+bool ResultDock::exportJson(const QString& path) const {
+    if (!hasResult_) return false;
+    try {
+        core::writeTextAtomically(path.toStdString(), core::locatorResultToJson(last_) + "\n");
+    } catch (const std::exception&) {
+        return false;
+    }
+    return true;
+}
+
+QString ResultDock::statusText() const { return status_->text(); }
+
+}  // namespace wltcl::ui
