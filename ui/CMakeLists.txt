@@ -13,6 +13,7 @@ add_library(wltcl_ui
   src/view/cloud_view.cpp
   src/window/result_dock.cpp
   src/window/main_window.cpp
+  src/window/language.cpp
 )
 add_library(wltcl::ui ALIAS wltcl_ui)
 target_include_directories(wltcl_ui PUBLIC
@@ -27,3 +28,6 @@ set_source_files_properties(src/view/vtk_bridge_widget.cpp PROPERTIES COMPILE_OP
 # VTK object factories (OpenGL renderer, interaction styles) register in the translation units
 # that create VTK objects, which live here; without this vtkRenderer::New() renders nothing.
 vtk_module_autoinit(TARGETS wltcl_ui MODULES ${WLTCL_VTK_TARGETS})
+
+# English source strings; translations/wltcl_<locale>.ts compiled to .qm and embedded.
+qt_add_translations(wltcl_ui TS_FILES ${PROJECT_SOURCE_DIR}/translations/wltcl_zh_CN.ts RESOURCE_PREFIX /i18n)

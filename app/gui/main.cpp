@@ -1,6 +1,7 @@
 // wltcl: the operator application.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QSettings>
 #include <QTimer>
 
 #include <cstdio>
@@ -8,6 +9,7 @@
 
 #include "wltcl/ui/view/cloud_view.h"
 #include "wltcl/ui/view/vtk_bridge_widget.h"
+#include "wltcl/ui/window/language.h"
 #include "wltcl/ui/window/main_window.h"
 
 namespace {
@@ -42,6 +44,9 @@ int main(int argc, char** argv) {
     parser.addOption({QStringLiteral("view"),
                       QStringLiteral("Camera preset: top, side, front or iso (default)."),
                       QStringLiteral("preset")});
+    parser.addOption({QStringLiteral("lang"),
+                      QStringLiteral("Language: en or zh_CN (default: the Settings choice, else en)."),
+                      QStringLiteral("language")});
     parser.addOption({QStringLiteral("locate"), QStringLiteral("Locate the truck in the opened cloud at once.")});
     parser.addOption({QStringLiteral("quit-after"),
                       QStringLiteral("Quit after <ms> milliseconds (smoke tests)."),
@@ -49,6 +54,15 @@ int main(int argc, char** argv) {
     parser.addPositionalArgument(QStringLiteral("cloud"),
                                  QStringLiteral("A PCD or PLY cloud to open."), QStringLiteral("[cloud]"));
     parser.process(application);
+
+    const QString language = parser.isSet(QStringLiteral("lang"))
+                                 ? parser.value(QStringLiteral("lang"))
+                                 : QSettings().value(QStringLiteral("language"), QStringLiteral("en")).toString();
+    if (!wltcl::ui::installLanguage(application, language)) {
+        std::fprintf(stderr, "wltcl: no translation for language '%s' (available: %s)\n", qPrintable(language),
+                     qPrintable(wltcl::ui::availableLanguages().join(QStringLiteral(", "))));
+        return 2;
+    }
 
     wltcl::ui::MainWindow window;
     window.show();

@@ -1,0 +1,232 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="zh_CN">
+<context>
+    <name>wltcl::ui::CloudView</name>
+    <message>
+        <location filename="../ui/src/view/cloud_view.cpp" line="34"/>
+        <source>3-D view unavailable: this display has no OpenGL.
+Scanning, locating and results work as usual.</source>
+        <translation>三维视图不可用：此显示器不支持 OpenGL。
+扫描、定位和结果照常工作。</translation>
+    </message>
+</context>
+<context>
+    <name>wltcl::ui::MainWindow</name>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="28"/>
+        <source>WLTCL truck compartment localisation</source>
+        <translation>WLTCL 货车车厢定位</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="36"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="46"/>
+        <source>Ready. Open a cloud to view it.</source>
+        <translation>就绪。请打开点云进行查看。</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="58"/>
+        <source>&amp;Open cloud...</source>
+        <translation>打开点云(&amp;O)...</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="60"/>
+        <source>Open a PCD or PLY point cloud</source>
+        <translation>打开 PCD 或 PLY 点云</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="63"/>
+        <source>&amp;Locate truck</source>
+        <translation>定位货车(&amp;L)</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="67"/>
+        <source>&amp;Quit</source>
+        <translation>退出(&amp;Q)</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="71"/>
+        <source>&amp;About WLTCL</source>
+        <translation>关于 WLTCL(&amp;A)</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="74"/>
+        <source>&amp;File</source>
+        <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="78"/>
+        <source>&amp;Truck</source>
+        <translation>货车(&amp;T)</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="80"/>
+        <source>&amp;Help</source>
+        <translation>帮助(&amp;H)</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="83"/>
+        <source>Main</source>
+        <translation>主工具栏</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="92"/>
+        <source>Log</source>
+        <translation>日志</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="105"/>
+        <source>A locate job is running</source>
+        <translation>定位任务正在运行</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="106"/>
+        <source>Find the compartment&apos;s 8 corners in the loaded cloud (F5)</source>
+        <translation>在已加载的点云中查找车厢的 8 个角点 (F5)</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="107"/>
+        <source>Open a vehicle cloud first</source>
+        <translation>请先打开车辆点云</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="116"/>
+        <source>Open cloud</source>
+        <translation>打开点云</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="117"/>
+        <source>Point clouds (*.pcd *.ply)</source>
+        <translation>点云 (*.pcd *.ply)</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="127"/>
+        <source>Cannot open cloud</source>
+        <translation>无法打开点云</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/src/window/main_window.cpp" line="132"/>
+        <source>%1: %n points</source>
+        <translation>
+            <numerusform>%1：%n 个点</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/src/window/main_window.cpp" line="146"/>
+        <source>Locating the compartment in %n points</source>
+        <translation>
+            <numerusform>正在 %n 个点中定位车厢</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="166"/>
+        <source>Cancel requested</source>
+        <translation>已请求取消</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="175"/>
+        <source>Locate cancelled</source>
+        <translation>定位已取消</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="178"/>
+        <source>Cannot locate</source>
+        <translation>无法定位</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="186"/>
+        <source>Located in %1 ms</source>
+        <translation>定位完成，用时 %1 毫秒</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="187"/>
+        <source>No compartment found: %1</source>
+        <translation>未找到车厢：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="203"/>
+        <source>About WLTCL</source>
+        <translation>关于 WLTCL</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp" line="204"/>
+        <source>WLTCL %1
+Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
+        <translation>WLTCL %1
+使用旋转二维激光雷达定位栏板货车车厢。</translation>
+    </message>
+</context>
+<context>
+    <name>wltcl::ui::ResultDock</name>
+    <message>
+        <location filename="../ui/src/window/result_dock.cpp" line="17"/>
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/result_dock.cpp" line="21"/>
+        <location filename="../ui/src/window/result_dock.cpp" line="49"/>
+        <source>No result yet. Press Locate truck.</source>
+        <translation>尚无结果。请按“定位货车”。</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/result_dock.cpp" line="25"/>
+        <source>Corner</source>
+        <translation>角点</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/result_dock.cpp" line="25"/>
+        <source>x (mm)</source>
+        <translation>x (毫米)</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/result_dock.cpp" line="25"/>
+        <source>y (mm)</source>
+        <translation>y (毫米)</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/result_dock.cpp" line="25"/>
+        <source>z (mm)</source>
+        <translation>z (毫米)</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/result_dock.cpp" line="29"/>
+        <source>Copy corners</source>
+        <translation>复制角点</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/result_dock.cpp" line="30"/>
+        <source>Export JSON...</source>
+        <translation>导出 JSON...</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/result_dock.cpp" line="35"/>
+        <source>Export result</source>
+        <translation>导出结果</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/result_dock.cpp" line="35"/>
+        <source>JSON (*.json)</source>
+        <translation>JSON (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/result_dock.cpp" line="61"/>
+        <source>No compartment found: %1</source>
+        <translation>未找到车厢：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/result_dock.cpp" line="66"/>
+        <source>Located a %1 truck in %2 ms (quality %3).</source>
+        <translation>已定位 %1 货车，用时 %2 毫秒（质量 %3）。</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/result_dock.cpp" line="77"/>
+        <source>Loadable region %1 x %2 x %3 m, %4 m³, yaw %5°</source>
+        <translation>可装载区域 %1 × %2 × %3 米，%4 立方米，偏航 %5°</translation>
+    </message>
+</context>
+</TS>
