@@ -1,6 +1,7 @@
 # wltcl_hardware: device drivers, simulated devices on the real protocols, result publishing.
 add_library(wltcl_hardware
   src/publishing/register_codec.cpp
+  src/lidar/msop_packet.cpp
 )
 add_library(wltcl::hardware ALIAS wltcl_hardware)
 target_include_directories(wltcl_hardware PUBLIC
