@@ -1,7 +1,11 @@
 # wltcl_hardware: device drivers, simulated devices on the real protocols, result publishing.
+set(CMAKE_AUTOMOC ON)
 add_library(wltcl_hardware
+  include/wltcl/hardware/lidar/lakibeam_receiver.h
   src/publishing/register_codec.cpp
   src/lidar/msop_packet.cpp
+  src/lidar/lakibeam_receiver.cpp
+  src/lidar/simulated_lakibeam.cpp
 )
 add_library(wltcl::hardware ALIAS wltcl_hardware)
 target_include_directories(wltcl_hardware PUBLIC

@@ -4,3 +4,8 @@ wltcl_add_gtest(wltcl_hardware_publishing_test LABELS unit
 wltcl_add_gtest(wltcl_hardware_lidar_test LABELS unit
   SOURCES lidar/msop_packet_test.cpp
   LIBRARIES wltcl::hardware)
+
+# Real UDP on loopback needs a Qt event loop: its own main.
+add_executable(wltcl_hardware_udp_test lidar/lakibeam_udp_test.cpp)
+target_link_libraries(wltcl_hardware_udp_test PRIVATE wltcl::hardware GTest::gtest wltcl::warnings)
+gtest_discover_tests(wltcl_hardware_udp_test PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)

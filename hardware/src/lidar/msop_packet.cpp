@@ -101,7 +101,7 @@ void MsopDecoder::feed(const std::uint8_t* data, std::size_t size, std::vector<L
         }
         const bool contiguous = firstAzimuth && last.valid &&
                                 (std::uint32_t{*firstAzimuth} + kFullCircle - last.azimuth) % kFullCircle <= kMaximumBlockStep;
-        emit(*held_, heldTime_, time, contiguous ? firstAzimuth : std::nullopt, points);
+        emitPacket(*held_, heldTime_, time, contiguous ? firstAzimuth : std::nullopt, points);
         if (time > heldTime_ && time - heldTime_ < 10 * lastSpan_) lastSpan_ = time - heldTime_;
     }
     held_ = packet;
@@ -115,11 +115,11 @@ void MsopDecoder::feed(const std::uint8_t* data, std::size_t size, std::vector<L
 
 void MsopDecoder::flush(std::vector<LidarPoint>& points) {
     if (!held_) return;
-    emit(*held_, heldTime_, heldTime_ + lastSpan_, std::nullopt, points);
+    emitPacket(*held_, heldTime_, heldTime_ + lastSpan_, std::nullopt, points);
     held_.reset();
 }
 
-void MsopDecoder::emit(const MsopPacket& packet, std::uint64_t start, std::uint64_t next,
+void MsopDecoder::emitPacket(const MsopPacket& packet, std::uint64_t start, std::uint64_t next,
                        std::optional<std::uint16_t> nextAzimuth, std::vector<LidarPoint>& points) {
     const double span = static_cast<double>(next > start ? next - start : lastSpan_);
     for (std::size_t b = 0; b < kMsopBlocks; ++b) {

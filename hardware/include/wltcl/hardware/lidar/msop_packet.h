@@ -70,7 +70,7 @@ public:
     const Statistics& statistics() const { return statistics_; }
 
 private:
-    void emit(const MsopPacket& packet, std::uint64_t start, std::uint64_t next, std::optional<std::uint16_t> nextAzimuth,
+    void emitPacket(const MsopPacket& packet, std::uint64_t start, std::uint64_t next, std::optional<std::uint16_t> nextAzimuth,
               std::vector<LidarPoint>& points);
 
     std::optional<MsopPacket> held_;

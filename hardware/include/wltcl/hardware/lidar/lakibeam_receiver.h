@@ -1,0 +1,55 @@
+#pragma once
+
+#include <QHostAddress>
+#include <QObject>
+
+#include <mutex>
+#include <vector>
+
+#include "wltcl/hardware/lidar/msop_packet.h"
+
+class QThread;
+class QUdpSocket;
+
+namespace wltcl::hardware {
+
+// Receives the Lakibeam 1 UDP stream on its own thread (hardware-interface.md 2.2): binds
+// host:port (port 0 picks a free one), asks for a large socket buffer, decodes every datagram and
+// queues the points. The queue is bounded: when nobody takes points, the oldest go and are
+// counted, so hostile or unread traffic cannot grow memory.
+class LakibeamReceiver : public QObject {
+    Q_OBJECT
+public:
+    explicit LakibeamReceiver(QObject* parent = nullptr);
+    ~LakibeamReceiver() override;
+
+    // Starts the receiving thread; false (with the reason in errorString) when the bind fails.
+    bool start(const QHostAddress& address = QHostAddress::Any, quint16 port = 2368);
+    void stop();
+    quint16 boundPort() const { return boundPort_; }
+    QString errorString() const { return error_; }
+
+    // Moves the queued points out.
+    std::vector<LidarPoint> takePoints();
+    MsopDecoder::Statistics statistics() const;
+    std::uint64_t droppedPoints() const;
+
+    static constexpr std::size_t kMaximumQueuedPoints = 4'000'000;  // about 2 min of data
+
+signals:
+    void pointsAvailable();
+
+private:
+    void readPending();
+
+    QThread* thread_ = nullptr;
+    QUdpSocket* socket_ = nullptr;
+    quint16 boundPort_ = 0;
+    QString error_;
+    mutable std::mutex mutex_;
+    MsopDecoder decoder_;
+    std::vector<LidarPoint> queue_;
+    std::uint64_t dropped_ = 0;
+};
+
+}  // namespace wltcl::hardware

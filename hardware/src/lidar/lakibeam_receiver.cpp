@@ -1,0 +1,87 @@
+#include "wltcl/hardware/lidar/lakibeam_receiver.h"
+
+#include <QNetworkDatagram>
+#include <QThread>
+#include <QUdpSocket>
+#include <QVariant>
+
+namespace wltcl::hardware {
+namespace {
+
+constexpr int kReceiveBufferBytes = 4 * 1024 * 1024;
+
+}  // namespace
+
+LakibeamReceiver::LakibeamReceiver(QObject* parent) : QObject(parent) {}
+
+LakibeamReceiver::~LakibeamReceiver() { stop(); }
+
+bool LakibeamReceiver::start(const QHostAddress& address, quint16 port) {
+    stop();
+    thread_ = new QThread;
+    socket_ = new QUdpSocket;
+    if (!socket_->bind(address, port)) {
+        error_ = tr("cannot bind %1:%2: %3").arg(address.toString()).arg(port).arg(socket_->errorString());
+        delete socket_;
+        socket_ = nullptr;
+        delete thread_;
+        thread_ = nullptr;
+        return false;
+    }
+    socket_->setSocketOption(QAbstractSocket::ReceiveBufferSizeSocketOption, QVariant(kReceiveBufferBytes));
+    boundPort_ = socket_->localPort();
+    socket_->moveToThread(thread_);
+    connect(socket_, &QUdpSocket::readyRead, socket_, [this] { readPending(); }, Qt::DirectConnection);
+    connect(thread_, &QThread::finished, socket_, &QObject::deleteLater);
+    thread_->start();
+    return true;
+}
+
+void LakibeamReceiver::stop() {
+    if (!thread_) return;
+    thread_->quit();
+    thread_->wait();
+    delete thread_;
+    thread_ = nullptr;
+    socket_ = nullptr;  // deleted by deleteLater as the thread finished
+}
+
+void LakibeamReceiver::readPending() {
+    std::vector<LidarPoint> points;
+    while (socket_->hasPendingDatagrams()) {
+        const QNetworkDatagram datagram = socket_->receiveDatagram(kMsopPacketBytes + 64);
+        const QByteArray data = datagram.data();
+        std::lock_guard<std::mutex> lock(mutex_);
+        decoder_.feed(reinterpret_cast<const std::uint8_t*>(data.constData()), static_cast<std::size_t>(data.size()), points);
+    }
+    if (points.empty()) return;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        queue_.insert(queue_.end(), points.begin(), points.end());
+        if (queue_.size() > kMaximumQueuedPoints) {
+            const std::size_t excess = queue_.size() - kMaximumQueuedPoints;
+            queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(excess));
+            dropped_ += excess;
+        }
+    }
+    emit pointsAvailable();
+}
+
+std::vector<LidarPoint> LakibeamReceiver::takePoints() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<LidarPoint> points;
+    points.swap(queue_);
+    return points;
+}
+
+MsopDecoder::Statistics LakibeamReceiver::statistics() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return decoder_.statistics();
+}
+
+std::uint64_t LakibeamReceiver::droppedPoints() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return dropped_;
+}
+
+}  // namespace wltcl::hardware

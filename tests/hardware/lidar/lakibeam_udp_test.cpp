@@ -1,0 +1,84 @@
+// The LiDAR path on the real wire protocol: a simulated Lakibeam 1 sends MSOP packets over UDP
+// on loopback; the receiver decodes them on its own thread.
+#include <gtest/gtest.h>
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QThread>
+#include <QUdpSocket>
+
+#include <cmath>
+
+#include "wltcl/hardware/lidar/lakibeam_receiver.h"
+#include "wltcl/hardware/lidar/simulated_lakibeam.h"
+
+namespace wltcl::hardware {
+namespace {
+
+double profileRange(double azimuth) { return 2.0 + azimuth / 360.0; }
+
+std::vector<LidarPoint> collect(LakibeamReceiver& receiver, std::size_t wanted) {
+    std::vector<LidarPoint> points;
+    QElapsedTimer timer;
+    timer.start();
+    while (points.size() < wanted && timer.elapsed() < 10000) {
+        QCoreApplication::processEvents();
+        auto more = receiver.takePoints();
+        points.insert(points.end(), more.begin(), more.end());
+        if (more.empty()) QThread::msleep(5);
+    }
+    return points;
+}
+
+TEST(LakibeamUdpTest, PacketsSentOverLoopbackArriveDecoded) {
+    LakibeamReceiver receiver;
+    ASSERT_TRUE(receiver.start(QHostAddress::LocalHost, 0)) << receiver.errorString().toStdString();
+    ASSERT_NE(receiver.boundPort(), 0);
+    SimulatedLakibeam lidar([](double azimuth, std::uint64_t) {
+        return SimulatedLakibeam::Return{profileRange(azimuth), 90};
+    });
+    ASSERT_EQ(lidar.send(QHostAddress::LocalHost, receiver.boundPort(), 200), 200);
+    // The last packet waits for its successor, so 199 packets come out.
+    const auto points = collect(receiver, 199 * 192);
+    ASSERT_EQ(points.size(), 199u * 192u);
+    for (const auto& p : points) {
+        ASSERT_NEAR(p.rangeMetres, profileRange(p.azimuthDegrees), 0.0015) << p.azimuthDegrees;
+        ASSERT_EQ(p.rssi, 90);
+    }
+    EXPECT_EQ(receiver.statistics().packets, 200u);
+    EXPECT_EQ(receiver.statistics().lostPackets, 0u);
+    EXPECT_EQ(points.back().revolution, 199u * 192u / 3600u);  // 10 Hz: 3600 points a turn
+}
+
+TEST(LakibeamUdpTest, HostileDatagramsAreCountedAndIgnored) {
+    LakibeamReceiver receiver;
+    ASSERT_TRUE(receiver.start(QHostAddress::LocalHost, 0));
+    QUdpSocket attacker;
+    const QByteArray junk(1500, '\x5a');
+    for (int i = 0; i < 50; ++i) attacker.writeDatagram(junk.left(i * 30), QHostAddress::LocalHost, receiver.boundPort());
+    SimulatedLakibeam lidar([](double, std::uint64_t) { return SimulatedLakibeam::Return{3.0, 10}; });
+    lidar.send(QHostAddress::LocalHost, receiver.boundPort(), 3);
+    const auto points = collect(receiver, 2 * 192);
+    EXPECT_EQ(points.size(), 2u * 192u);
+    QElapsedTimer timer;
+    timer.start();
+    while (receiver.statistics().malformed < 50 && timer.elapsed() < 5000) QThread::msleep(5);
+    EXPECT_EQ(receiver.statistics().malformed, 50u);
+}
+
+TEST(LakibeamUdpTest, ABusyPortIsReportedNotIgnored) {
+    QUdpSocket holder;
+    ASSERT_TRUE(holder.bind(QHostAddress::LocalHost, 0));
+    LakibeamReceiver receiver;
+    EXPECT_FALSE(receiver.start(QHostAddress::LocalHost, holder.localPort()));
+    EXPECT_TRUE(receiver.errorString().startsWith(QStringLiteral("cannot bind")));
+}
+
+}  // namespace
+}  // namespace wltcl::hardware
+
+int main(int argc, char** argv) {
+    QCoreApplication application(argc, argv);
+    ::testing::InitGoogleTest(&argc, argv);
+    return RUN_ALL_TESTS();
+}
