@@ -4,6 +4,8 @@ add_library(wltcl_hardware
   include/wltcl/hardware/lidar/lakibeam_receiver.h
   src/publishing/register_codec.cpp
   src/lidar/msop_packet.cpp
+  src/publishing/result_block.cpp
+  src/publishing/result_server.cpp
   src/lidar/lakibeam_receiver.cpp
   src/lidar/simulated_lakibeam.cpp
 )

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "wltcl/core/keypoints/locator_result.h"
+
+namespace wltcl::hardware {
+
+// Block R of the PC<->PLC register map (hardware-interface.md 3.2): addresses 100-167, written
+// in one request so a reader never sees half a result.
+constexpr int kResultBlockAddress = 100;
+constexpr int kResultBlockRegisters = 68;
+
+enum class ResultStatus : std::uint16_t {
+    None = 0,          // invalid: a sweep is running, or nothing was located yet
+    Ok = 1,
+    NoVehicle = 2,
+    ParkingAreaNotFound = 3,
+    KeyPointsFailed = 4,
+    Degraded = 5,
+};
+
+using ResultBlock = std::array<std::uint16_t, kResultBlockRegisters>;
+
+// The block for a result (status Ok, or KeyPointsFailed when nothing was located), in mm and
+// float32 high word first. sequence is RESULT_SEQ, unixSeconds RESULT_TIME, scanId SCAN_ID.
+ResultBlock encodeResultBlock(const core::LocatorResult& result, std::uint16_t sequence, std::uint32_t unixSeconds,
+                              std::uint16_t scanId);
+
+// "No result" with corners zeroed: at start-up, after a reconnect, at each sweep start and on
+// any abort, so old corners are never left under status 1 (hardware-interface.md 3.4).
+ResultBlock encodeNoResult(ResultStatus status, std::uint16_t sequence, std::uint32_t unixSeconds, std::uint16_t scanId);
+
+}  // namespace wltcl::hardware

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "wltcl/hardware/publishing/result_block.h"
+
+typedef struct _modbus modbus_t;
+typedef struct _modbus_mapping_t modbus_mapping_t;
+
+namespace wltcl::hardware {
+
+// The project's own Modbus TCP server for a robot or PLC that polls the result (hardware-
+// interface.md 1): 200 holding registers from address 0 with block R at 100-167. Clients may
+// read anything; a write into block R is refused with an illegal-address exception, because
+// only the locator may change the result. Bound to 127.0.0.1 unless configured; port 0 picks a
+// free port. Serves one client at a time on its own thread.
+class ResultServer {
+public:
+    ResultServer();
+    ~ResultServer();
+    ResultServer(const ResultServer&) = delete;
+    ResultServer& operator=(const ResultServer&) = delete;
+
+    // Starts listening; false with the reason in error() when the address cannot be bound.
+    bool start(const std::string& address = "127.0.0.1", int port = 502);
+    void stop();
+    int port() const { return port_; }
+    const std::string& error() const { return error_; }
+
+    // Replaces block R in one step (under the mapping's lock) with a new sequence number.
+    void publish(const core::LocatorResult& result, std::uint16_t scanId);
+    void publishNoResult(ResultStatus status, std::uint16_t scanId);
+    std::uint16_t sequence() const { return sequence_; }
+
+private:
+    void serve();
+    void write(const ResultBlock& block);
+    std::uint16_t nextSequence();
+
+    modbus_t* context_ = nullptr;
+    modbus_mapping_t* mapping_ = nullptr;
+    int listenSocket_ = -1;
+    int port_ = 0;
+    std::string error_;
+    std::mutex mutex_;
+    std::thread thread_;
+    std::atomic<bool> running_{false};
+    std::uint16_t sequence_ = 0;
+};
+
+}  // namespace wltcl::hardware

@@ -1,0 +1,52 @@
+#include "wltcl/hardware/publishing/result_block.h"
+
+#include "wltcl/hardware/publishing/register_codec.h"
+
+namespace wltcl::hardware {
+namespace {
+
+constexpr WordOrder kOrder = WordOrder::HighWordFirst;  // S7 REAL and DINT: ABCD
+
+void putHeader(ResultBlock& block, ResultStatus status, std::uint16_t sequence, std::uint32_t unixSeconds,
+               std::uint16_t scanId) {
+    block[0] = sequence;
+    block[1] = static_cast<std::uint16_t>(status);
+    const auto time = packUint32(unixSeconds, kOrder);
+    block[2] = time.first;
+    block[3] = time.second;
+    block[4] = 1;  // FRAME_UNITS: world frame A, millimetres
+    block[5] = scanId;
+}
+
+void putFloat(ResultBlock& block, int offset, double value) {
+    const auto words = packFloat(static_cast<float>(value), kOrder);
+    block[static_cast<std::size_t>(offset)] = words.first;
+    block[static_cast<std::size_t>(offset + 1)] = words.second;
+}
+
+}  // namespace
+
+ResultBlock encodeNoResult(ResultStatus status, std::uint16_t sequence, std::uint32_t unixSeconds, std::uint16_t scanId) {
+    ResultBlock block{};
+    putHeader(block, status, sequence, unixSeconds, scanId);
+    return block;
+}
+
+ResultBlock encodeResultBlock(const core::LocatorResult& result, std::uint16_t sequence, std::uint32_t unixSeconds,
+                              std::uint16_t scanId) {
+    if (!result.located()) return encodeNoResult(ResultStatus::KeyPointsFailed, sequence, unixSeconds, scanId);
+    ResultBlock block{};
+    putHeader(block, ResultStatus::Ok, sequence, unixSeconds, scanId);
+    int offset = 6;  // address 106: K1..K8 as x, y, z
+    for (const auto& corner : result.keyPoints)
+        for (int axis = 0; axis < 3; ++axis, offset += 2) putFloat(block, offset, corner[axis] * 1000.0);
+    const auto& box = result.loadableRegion;  // address 154
+    for (const double value : {box.centre.x() * 1000.0, box.centre.y() * 1000.0, box.centre.z() * 1000.0,
+                               box.length * 1000.0, box.width * 1000.0, box.height * 1000.0, box.yawDegrees}) {
+        putFloat(block, offset, value);
+        offset += 2;
+    }
+    return block;
+}
+
+}  // namespace wltcl::hardware

@@ -1,0 +1,106 @@
+// The robot's view: a Modbus TCP client (libmodbus) reads block R from our server on loopback.
+#include <gtest/gtest.h>
+
+#include <modbus.h>
+
+#include <cerrno>
+#include <cmath>
+
+#include "wltcl/hardware/publishing/register_codec.h"
+#include "wltcl/hardware/publishing/result_server.h"
+
+namespace wltcl::hardware {
+namespace {
+
+core::LocatorResult sampleResult() {
+    core::LocatorResult result;
+    result.status = core::LocateStatus::Located;
+    for (int i = 0; i < 8; ++i)
+        result.keyPoints[static_cast<std::size_t>(i)] = Eigen::Vector3d(1.0 + i, -2.5 + 0.25 * i, 1.2 + (i >= 4 ? 0.8 : 0.0));
+    result.loadableRegion.centre = Eigen::Vector3d(4.5, -1.625, 1.6);
+    result.loadableRegion.length = 6.0;
+    result.loadableRegion.width = 2.3;
+    result.loadableRegion.height = 0.8;
+    result.loadableRegion.yawDegrees = -12.5;
+    return result;
+}
+
+class Client {
+public:
+    explicit Client(int port) : context_(modbus_new_tcp("127.0.0.1", port)) {
+        modbus_set_response_timeout(context_, 1, 0);
+        connected_ = modbus_connect(context_) == 0;
+    }
+    ~Client() {
+        modbus_close(context_);
+        modbus_free(context_);
+    }
+    bool connected() const { return connected_; }
+    bool read(int address, int count, std::uint16_t* out) { return modbus_read_registers(context_, address, count, out) == count; }
+    int write(int address, std::uint16_t value) { return modbus_write_register(context_, address, value); }
+
+private:
+    modbus_t* context_;
+    bool connected_ = false;
+};
+
+float floatAt(const std::uint16_t* block, int address) {
+    const int i = address - kResultBlockAddress;
+    return unpackFloat({block[i], block[i + 1]}, WordOrder::HighWordFirst);
+}
+
+TEST(ResultBlockTest, LayoutFollowsTheRegisterMap) {
+    const ResultBlock block = encodeResultBlock(sampleResult(), 7, 1700000000u, 42);
+    EXPECT_EQ(block[0], 7);
+    EXPECT_EQ(block[1], 1);
+    EXPECT_EQ(unpackUint32({block[2], block[3]}, WordOrder::HighWordFirst), 1700000000u);
+    EXPECT_EQ(block[4], 1);
+    EXPECT_EQ(block[5], 42);
+    EXPECT_FLOAT_EQ(floatAt(block.data(), 106), 1000.0f);   // K1.x in mm
+    EXPECT_FLOAT_EQ(floatAt(block.data(), 108), -2500.0f);  // K1.y
+    EXPECT_FLOAT_EQ(floatAt(block.data(), 152), 2000.0f);   // K8.z = 2.0 m
+    EXPECT_FLOAT_EQ(floatAt(block.data(), 160), 6000.0f);   // length
+    EXPECT_FLOAT_EQ(floatAt(block.data(), 166), -12.5f);    // yaw in degrees
+    const ResultBlock none = encodeNoResult(ResultStatus::NoVehicle, 8, 0, 43);
+    EXPECT_EQ(none[1], 2);
+    for (int i = 6; i < kResultBlockRegisters; ++i) EXPECT_EQ(none[static_cast<std::size_t>(i)], 0);
+}
+
+TEST(ResultServerTest, ARobotReadsTheLatestResultAndCannotWriteIt) {
+    ResultServer server;
+    ASSERT_TRUE(server.start("127.0.0.1", 0)) << server.error();
+    ASSERT_GT(server.port(), 0);
+    Client robot(server.port());
+    ASSERT_TRUE(robot.connected());
+
+    std::uint16_t block[kResultBlockRegisters];
+    ASSERT_TRUE(robot.read(kResultBlockAddress, kResultBlockRegisters, block));
+    EXPECT_EQ(block[1], 0);  // no result before the first locate
+
+    server.publish(sampleResult(), 5);
+    ASSERT_TRUE(robot.read(kResultBlockAddress, kResultBlockRegisters, block));
+    EXPECT_EQ(block[0], server.sequence());
+    EXPECT_EQ(block[1], 1);
+    EXPECT_EQ(block[5], 5);
+    EXPECT_FLOAT_EQ(floatAt(block, 106), 1000.0f);
+
+    server.publishNoResult(ResultStatus::None, 6);  // the next sweep starts
+    ASSERT_TRUE(robot.read(kResultBlockAddress, kResultBlockRegisters, block));
+    EXPECT_EQ(block[1], 0);
+    EXPECT_FLOAT_EQ(floatAt(block, 106), 0.0f);
+
+    EXPECT_EQ(robot.write(101, 1), -1);
+    EXPECT_EQ(errno, EMBXILADD);
+    EXPECT_EQ(robot.write(10, 1234), 1);  // outside block R: allowed
+}
+
+TEST(ResultServerTest, ABusyPortIsReported) {
+    ResultServer first;
+    ASSERT_TRUE(first.start("127.0.0.1", 0));
+    ResultServer second;
+    EXPECT_FALSE(second.start("127.0.0.1", first.port()));
+    EXPECT_NE(second.error().find("cannot listen"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace wltcl::hardware
