@@ -159,6 +159,10 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
         <translation>WLTCL %1
 使用旋转二维激光雷达定位栏板货车车厢。</translation>
     </message>
+    <message>
+        <source>History: %1</source>
+        <translation>历史记录：%1</translation>
+    </message>
 </context>
 <context>
     <name>wltcl::ui::ResultDock</name>
@@ -227,6 +231,41 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
         <location filename="../ui/src/window/result_dock.cpp" line="77"/>
         <source>Loadable region %1 x %2 x %3 m, %4 m³, yaw %5°</source>
         <translation>可装载区域 %1 × %2 × %3 米，%4 立方米，偏航 %5°</translation>
+    </message>
+</context>
+<context>
+    <name>wltcl::ui::HistoryDock</name>
+    <message>
+        <source>History</source>
+        <translation>历史记录</translation>
+    </message>
+    <message>
+        <source>Filter by reason, site or file</source>
+        <translation>按原因、站点或文件筛选</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>时间</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>Duration (ms)</source>
+        <translation>耗时 (毫秒)</translation>
+    </message>
+    <message>
+        <source>Cloud</source>
+        <translation>点云</translation>
+    </message>
+    <message>
+        <source>History unavailable: %1</source>
+        <translation>历史记录不可用：%1</translation>
+    </message>
+    <message>
+        <source>located</source>
+        <translation>已定位</translation>
     </message>
 </context>
 </TS>

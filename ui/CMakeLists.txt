@@ -14,13 +14,16 @@ add_library(wltcl_ui
   src/window/result_dock.cpp
   src/window/main_window.cpp
   src/window/language.cpp
+  src/history/run_history.cpp
+  src/history/history_dock.cpp
+  include/wltcl/ui/history/history_dock.h
 )
 add_library(wltcl::ui ALIAS wltcl_ui)
 target_include_directories(wltcl_ui PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(wltcl_ui
-  PUBLIC wltcl::core wltcl::hardware Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent
+  PUBLIC wltcl::core wltcl::hardware Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Sql
          ${WLTCL_VTK_TARGETS}
   PRIVATE wltcl::warnings)
 # Qt's "#warning ... not compatible with GLEW" is expected in the bridge (see the file's header).

@@ -1,5 +1,6 @@
 // The shift operator's path in the GUI: open a truck cloud, Locate truck, read the corners.
 #include <QSignalSpy>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -9,6 +10,7 @@
 
 #include "wltcl/core/io/cloud_io.h"
 #include "wltcl/core/simulation/truck_scene.h"
+#include "wltcl/ui/history/history_dock.h"
 #include "wltcl/ui/view/cloud_view.h"
 #include "wltcl/ui/view/vtk_bridge_widget.h"
 #include "wltcl/ui/window/main_window.h"
@@ -69,6 +71,8 @@ private slots:
         QVERIFY(ok);
         QVERIFY(window.resultDock()->cornersAsText().count(QLatin1Char('\n')) == 8);
         QVERIFY(window.statusBar()->currentMessage().startsWith(QStringLiteral("Located in")));
+        QVERIFY(window.historyDock()->table()->rowCount() >= 1);
+        QCOMPARE(window.historyDock()->table()->item(0, 1)->text(), QStringLiteral("located"));
         const QString exported = folder.filePath(QStringLiteral("result.json"));
         QVERIFY(window.resultDock()->exportJson(exported));
         QVERIFY(QFile::exists(exported));
@@ -95,6 +99,7 @@ private slots:
 
 int main(int argc, char** argv) {
     wltcl::ui::VtkBridgeWidget::setDefaultSurfaceFormat();
+    QStandardPaths::setTestModeEnabled(true);  // history goes to a test location
     QApplication application(argc, argv);
     LocateTest test;
     return QTest::qExec(&test, argc, argv);

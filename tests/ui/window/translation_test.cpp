@@ -7,6 +7,7 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QXmlStreamReader>
+#include <QStandardPaths>
 #include <QtTest>
 
 #include "wltcl/ui/window/language.h"
@@ -55,5 +56,10 @@ private slots:
     }
 };
 
-QTEST_MAIN(TranslationTest)
+int main(int argc, char** argv) {
+    QStandardPaths::setTestModeEnabled(true);  // history goes to a test location
+    QApplication application(argc, argv);
+    TranslationTest test;
+    return QTest::qExec(&test, argc, argv);
+}
 #include "translation_test.moc"

@@ -3,6 +3,8 @@
 #include <QAction>
 #include <QApplication>
 #include <QDateTime>
+#include <QDir>
+#include <QStandardPaths>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QMenuBar>
@@ -17,6 +19,8 @@
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/io/cloud_io.h"
 #include "wltcl/core/keypoints/compartment_locator.h"
+#include "wltcl/ui/history/history_dock.h"
+#include "wltcl/ui/history/run_history.h"
 #include "wltcl/ui/jobs/qt_progress.h"
 #include "wltcl/ui/view/cloud_view.h"
 #include "wltcl/ui/window/result_dock.h"
@@ -89,6 +93,14 @@ void MainWindow::createActions() {
 void MainWindow::createDocks() {
     resultDock_ = new ResultDock(this);
     addDockWidget(Qt::RightDockWidgetArea, resultDock_);
+    // The data directory of docs/user-guide.md: history, sites and calibrations live there.
+    const QString data = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    QDir().mkpath(data);
+    history_ = std::make_shared<RunHistory>(data + QStringLiteral("/history.sqlite"));
+    historyDock_ = new HistoryDock(history_, this);
+    addDockWidget(Qt::RightDockWidgetArea, historyDock_);
+    connect(historyDock_, &HistoryDock::openCloudRequested, this, &MainWindow::openCloudFile);
+    if (!history_->isOpen()) QMetaObject::invokeMethod(this, [this] { log(history_->errorString()); }, Qt::QueuedConnection);
     auto* logDock = new QDockWidget(tr("Log"), this);
     logDock->setObjectName(QStringLiteral("logDock"));
     logView_ = new QPlainTextEdit(logDock);
@@ -129,6 +141,7 @@ bool MainWindow::openCloudFile(const QString& path) {
     }
     view_->showCloud(*cloud_);
     resultDock_->clear();
+    cloudPath_ = path;
     const QString message = tr("%1: %n points", nullptr, static_cast<int>(cloud_->size())).arg(path);
     statusBar()->showMessage(message);
     log(message);
@@ -180,6 +193,8 @@ void MainWindow::onLocateDone() {
         return;
     }
     const core::LocatorResult& result = *outcome.result;
+    if (!history_->record(result, cloudPath_)) log(tr("History: %1").arg(history_->errorString()));
+    historyDock_->refresh();
     resultDock_->showResult(result);
     view_->showResult(result);
     const QString message = result.located()

@@ -4,6 +4,7 @@
 #include <QMainWindow>
 #include <QString>
 
+#include <memory>
 #include <optional>
 
 #include "wltcl/core/common/point_types.h"
@@ -18,8 +19,10 @@ class QPushButton;
 namespace wltcl::ui {
 
 class CloudView;
+class HistoryDock;
 class QtProgress;
 class ResultDock;
+class RunHistory;
 
 // The operator's window: open a cloud, locate the truck in it off the GUI thread (progress and
 // Cancel in the status bar), read the corners in the result dock, see them in the 3-D view.
@@ -31,6 +34,7 @@ public:
 
     CloudView* cloudView() const { return view_; }
     ResultDock* resultDock() const { return resultDock_; }
+    HistoryDock* historyDock() const { return historyDock_; }
     const core::Cloud& cloud() const { return *cloud_; }
     QAction* locateAction() const { return locateAction_; }
     bool isLocating() const { return watcher_.isRunning(); }
@@ -63,6 +67,9 @@ private:
 
     CloudView* view_ = nullptr;
     ResultDock* resultDock_ = nullptr;
+    HistoryDock* historyDock_ = nullptr;
+    std::shared_ptr<RunHistory> history_;
+    QString cloudPath_;
     QPlainTextEdit* logView_ = nullptr;
     QProgressBar* progressBar_ = nullptr;
     QPushButton* cancelButton_ = nullptr;

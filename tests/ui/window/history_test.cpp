@@ -1,0 +1,83 @@
+#include <QFile>
+#include <QTemporaryDir>
+#include <QSqlDatabase>
+#include <QSqlQuery>
+#include <QtTest>
+
+#include "wltcl/ui/history/run_history.h"
+
+using wltcl::ui::RunHistory;
+
+namespace {
+
+wltcl::core::LocatorResult located() {
+    wltcl::core::LocatorResult result;
+    result.status = wltcl::core::LocateStatus::Located;
+    result.timingMs["total"] = 42.0;
+    return result;
+}
+
+}  // namespace
+
+class HistoryTest : public QObject {
+    Q_OBJECT
+private slots:
+    void runsAreStoredAndSurviveAReopen() {
+        QTemporaryDir folder;
+        const QString path = folder.filePath(QStringLiteral("history.sqlite"));
+        {
+            RunHistory history(path);
+            QVERIFY2(history.isOpen(), qPrintable(history.errorString()));
+            QVERIFY(history.record(located(), QStringLiteral("/data/truck_7.pcd"), QStringLiteral("bay 3")));
+            wltcl::core::LocatorResult failed;
+            failed.reason = "fewer than 4 longitudinal edges found";
+            QVERIFY(history.record(failed, QStringLiteral("/data/truck_8.pcd"), QStringLiteral("bay 3")));
+        }
+        RunHistory again(path);
+        const auto all = again.entries();
+        QCOMPARE(all.size(), 2);
+        QCOMPARE(all[0].cloudPath, QStringLiteral("/data/truck_8.pcd"));  // newest first
+        QVERIFY(!all[0].located);
+        QVERIFY(all[1].located);
+        QCOMPARE(all[1].totalMs, 42.0);
+        QVERIFY(all[1].resultJson.contains(QStringLiteral("\"status\": \"ok\"")));
+        QCOMPARE(again.entries(10, QStringLiteral("edges")).size(), 1);
+    }
+
+    void aCorruptDatabaseIsReportedNotFatal() {
+        QTemporaryDir folder;
+        const QString path = folder.filePath(QStringLiteral("history.sqlite"));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(QByteArray(4096, 'x'));
+        file.close();
+        RunHistory history(path);
+        QVERIFY(!history.isOpen());
+        QVERIFY(history.errorString().contains(QStringLiteral("history.sqlite")));
+        QVERIFY(!history.record(located(), QStringLiteral("x.pcd")));
+        QVERIFY(history.entries().isEmpty());
+    }
+
+    void aNewerSchemaIsRefused() {
+        QTemporaryDir folder;
+        const QString path = folder.filePath(QStringLiteral("history.sqlite"));
+        {
+            RunHistory history(path);
+            QVERIFY(history.isOpen());
+        }
+        {
+            QSqlDatabase database = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("raw"));
+            database.setDatabaseName(path);
+            QVERIFY(database.open());
+            QSqlQuery(database).exec(QStringLiteral("PRAGMA user_version = 99"));
+            database.close();
+        }
+        QSqlDatabase::removeDatabase(QStringLiteral("raw"));
+        RunHistory history(path);
+        QVERIFY(!history.isOpen());
+        QVERIFY(history.errorString().contains(QStringLiteral("newer")));
+    }
+};
+
+QTEST_MAIN(HistoryTest)
+#include "history_test.moc"
