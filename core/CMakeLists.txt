@@ -32,6 +32,7 @@ add_library(wltcl_core
   src/world_frame/world_frame.cpp
   src/world_frame/parking_area.cpp
   src/world_frame/site_file.cpp
+  src/world_frame/screen_selection.cpp
   src/simulation/triangle_mesh.cpp
   src/simulation/ray_caster.cpp
   src/simulation/truck_model.cpp

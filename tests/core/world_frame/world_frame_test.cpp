@@ -275,3 +275,59 @@ TEST(ParkingAreaTest, CropKeepsTheWholeTruckAndNoGroundOrBoards) {
 
 }  // namespace
 }  // namespace wltcl::core
+
+#include "wltcl/core/world_frame/screen_selection.h"
+
+namespace wltcl::core {
+namespace {
+
+// A perspective camera at `eye` looking at `target`, z up, 40 deg field of view.
+Eigen::Matrix4d lookAtProjection(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, double aspect) {
+    const Eigen::Vector3d f = (target - eye).normalized(), s = f.cross(Eigen::Vector3d::UnitZ()).normalized(), u = s.cross(f);
+    Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
+    view.block<1, 3>(0, 0) = s.transpose();
+    view.block<1, 3>(1, 0) = u.transpose();
+    view.block<1, 3>(2, 0) = -f.transpose();
+    view(0, 3) = -s.dot(eye);
+    view(1, 3) = -u.dot(eye);
+    view(2, 3) = f.dot(eye);
+    const double n = 0.1, far = 100.0, t = std::tan(20.0 * M_PI / 180.0);
+    Eigen::Matrix4d projection = Eigen::Matrix4d::Zero();
+    projection(0, 0) = 1.0 / (aspect * t);
+    projection(1, 1) = 1.0 / t;
+    projection(2, 2) = -(far + n) / (far - n);
+    projection(2, 3) = -2.0 * far * n / (far - n);
+    projection(3, 2) = -1.0;
+    return projection * view;
+}
+
+TEST(ScreenSelectionTest, TheFrustumHoldsExactlyThePointsThatProjectIntoTheRectangle) {
+    const Eigen::Matrix4d camera = lookAtProjection({-5, -8, 6}, {8, 2, 0}, 1.5);
+    const ScreenRectangle rectangle{-0.2, 0.35, -0.1, 0.4, -1, 1};
+    const SelectionRegion region = frustumFromScreen(camera, rectangle);
+    std::mt19937_64 random(3);
+    std::uniform_real_distribution<double> coordinate(-10, 20);
+    int inside = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const Eigen::Vector3d p(coordinate(random), coordinate(random), coordinate(random) * 0.3);
+        const Eigen::Vector4d s = projectToScreen(camera, p);
+        const bool projects = s.w() > 0 && s.x() >= rectangle.left && s.x() <= rectangle.right && s.y() >= rectangle.bottom &&
+                              s.y() <= rectangle.top && s.z() >= -1 && s.z() <= 1;
+        ASSERT_EQ(region.contains(p), projects) << p.transpose();
+        inside += projects;
+    }
+    EXPECT_GT(inside, 100);
+}
+
+TEST(ScreenSelectionTest, ADepthLimitCutsWhatLiesBehindTheBoard) {
+    const Eigen::Matrix4d camera = lookAtProjection({0, -10, 3.3}, {0, 0, 0}, 1.0);
+    const Eigen::Vector4d board = projectToScreen(camera, {0, 0, 0});
+    ScreenRectangle rectangle{board.x() - 0.05, board.x() + 0.05, board.y() - 0.05, board.y() + 0.05, -1,
+                              projectToScreen(camera, {0, 1, 0}).z()};
+    const SelectionRegion region = frustumFromScreen(camera, rectangle);
+    EXPECT_TRUE(region.contains({0, 0, 0}));
+    EXPECT_FALSE(region.contains(Eigen::Vector3d(0, 5, -1.65)));  // further along the same ray
+}
+
+}  // namespace
+}  // namespace wltcl::core

@@ -69,6 +69,27 @@ private slots:
         QVERIFY2(countLitPixels(frame) > 2000, qPrintable(QString::number(countLitPixels(frame))));
         QCOMPARE(frame.pixelColor(5, 5).alpha(), 255);
     }
+
+    // Reflector picking: the rubber band's frustum, computed from the camera alone, holds the
+    // points drawn inside the rectangle.
+    void rubberBandSelectsWhatIsDrawnInside() {
+        CloudView view;
+        view.resize(400, 300);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        const auto cloud = boxSurface();
+        view.showCloud(cloud);
+        view.grabFrame();
+        const auto all = view.selectionFrustum(QRect(0, 0, 400, 300));
+        int inside = 0;
+        for (const auto& p : cloud) inside += all.contains(Eigen::Vector3d(p.x, p.y, p.z));
+        QCOMPARE(inside, static_cast<int>(cloud.size()));  // reset camera frames everything
+        const auto left = view.selectionFrustum(QRect(0, 0, 200, 300));
+        int leftInside = 0;
+        for (const auto& p : cloud) leftInside += left.contains(Eigen::Vector3d(p.x, p.y, p.z));
+        QVERIFY(leftInside > 0);
+        QVERIFY(leftInside < static_cast<int>(cloud.size()));
+    }
 };
 
 int main(int argc, char** argv) {

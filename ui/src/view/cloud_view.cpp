@@ -1,14 +1,18 @@
 #include "wltcl/ui/view/cloud_view.h"
 
 #include <QGuiApplication>
+
+#include <algorithm>
 #include <QLabel>
 #include <QVBoxLayout>
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkMatrix4x4.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkProp.h>
 #include <vtkRenderer.h>
 
+#include "wltcl/core/world_frame/screen_selection.h"
 #include "wltcl/ui/view/cloud_actor.h"
 #include "wltcl/ui/view/result_actors.h"
 #include "wltcl/ui/view/vtk_bridge_widget.h"
@@ -87,6 +91,26 @@ void CloudView::setCameraPreset(CameraPreset preset) {
     }
     renderer_->ResetCamera();
     bridge_->update();
+}
+
+Eigen::Matrix4d CloudView::viewProjection() const {
+    Eigen::Matrix4d result = Eigen::Matrix4d::Identity();
+    if (!bridge_) return result;
+    const double aspect = height() > 0 ? static_cast<double>(width()) / height() : 1.0;
+    vtkMatrix4x4* m = renderer_->GetActiveCamera()->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) result(r, c) = m->GetElement(r, c);
+    return result;
+}
+
+core::SelectionRegion CloudView::selectionFrustum(const QRect& rectangle) const {
+    const double w = std::max(1, width()), h = std::max(1, height());
+    core::ScreenRectangle screen;
+    screen.left = 2.0 * rectangle.left() / w - 1.0;
+    screen.right = 2.0 * (rectangle.right() + 1) / w - 1.0;
+    screen.top = 1.0 - 2.0 * rectangle.top() / h;  // widget rows grow downwards
+    screen.bottom = 1.0 - 2.0 * (rectangle.bottom() + 1) / h;
+    return core::frustumFromScreen(viewProjection(), screen);
 }
 
 QImage CloudView::grabFrame() {

@@ -6,6 +6,10 @@
 
 #include "wltcl/core/common/point_types.h"
 #include "wltcl/core/keypoints/locator_result.h"
+#include "wltcl/core/world_frame/selection_region.h"
+
+#include <Eigen/Core>
+#include <QRect>
 
 #include <vector>
 
@@ -41,6 +45,11 @@ public:
     // Looks at the whole scene from above, from the vehicle's side (-y), from the front (+x) or
     // obliquely, z up on screen except from above.
     void setCameraPreset(CameraPreset preset);
+
+    // The camera's world-to-clip matrix (VTK's composite projection for the view's aspect).
+    Eigen::Matrix4d viewProjection() const;
+    // The selection frustum of a rubber band drawn in widget pixels (for picking reflectors).
+    core::SelectionRegion selectionFrustum(const QRect& widgetRectangle) const;
 
     // The current frame as the user sees it; a null image when not rendering.
     QImage grabFrame();
