@@ -20,15 +20,7 @@ struct Fixture {
         truth.rotation = Eigen::Vector3d(-1.46, 5.36, -0.45) * (M_PI / 180.0);
         truth.translation = Eigen::Vector3d(14.56, -0.16, 119.67) * 1e-3;
         sweep = simulateRawSweep(RayCaster(boards), boards, RawScanSettings{}, truth, 5);
-        for (int b = 1; b <= 6; ++b) {
-            Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-            int n = 0;
-            for (std::size_t t = 0; t < boards.triangles.size(); ++t)
-                if (boards.parts[t] == b)
-                    for (int k = 0; k < 3; ++k, ++n) centre += boards.vertices[boards.triangles[t][k]].cast<double>();
-            centre /= n;
-            regions.push_back(SelectionRegion::box(centre - Eigen::Vector3d::Constant(0.75), centre + Eigen::Vector3d::Constant(0.75)));
-        }
+        regions = boxesAroundBoards(boards, 6);
     }
 };
 

@@ -133,16 +133,8 @@ int runSimulateCalibration(const QStringList& arguments) {
         core::saveRawSweep(core::simulateRawSweep(core::RayCaster(mesh), mesh, core::RawScanSettings{}, truth, seed),
                            folder / "sweep.wraw");
         nlohmann::json boxes = {{"boxes", nlohmann::json::array()}};
-        for (int b = 1; b <= boards; ++b) {
-            Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-            int n = 0;
-            for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-                if (mesh.parts[t] == b)
-                    for (int k = 0; k < 3; ++k, ++n) centre += mesh.vertices[mesh.triangles[t][k]].cast<double>();
-            centre /= n;
-            boxes["boxes"].push_back({centre.x() - 0.75, centre.y() - 0.75, centre.z() - 0.75, centre.x() + 0.75,
-                                      centre.y() + 0.75, centre.z() + 0.75});
-        }
+        for (const auto& box : core::boxesAroundBoards(mesh, boards))
+            boxes["boxes"].push_back({box.low.x(), box.low.y(), box.low.z(), box.high.x(), box.high.y(), box.high.z()});
         core::writeTextAtomically(folder / "boxes.json", boxes.dump(2) + "\n");
         const core::LidarMounting fixed = core::fixGauge(truth);
         core::writeTextAtomically(folder / "truth.json",

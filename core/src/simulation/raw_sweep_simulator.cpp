@@ -1,5 +1,6 @@
 #include "wltcl/core/simulation/raw_sweep_simulator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -84,6 +85,20 @@ TriangleMesh calibrationBoards(int boards, std::uint64_t seed, bool lyingFlat) {
         mesh.addBox(pose, Eigen::Vector3d(1.0, 1.0, 0.01), Material::Paint, static_cast<std::uint16_t>(b + 1));
     }
     return mesh;
+}
+
+std::vector<SelectionRegion> boxesAroundBoards(const TriangleMesh& boards, int count, double halfSize) {
+    std::vector<SelectionRegion> regions;
+    for (int b = 1; b <= count; ++b) {
+        Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+        int corners = 0;
+        for (std::size_t t = 0; t < boards.triangles.size(); ++t)
+            if (boards.parts[t] == b)
+                for (int k = 0; k < 3; ++k, ++corners) centre += boards.vertices[boards.triangles[t][k]].cast<double>();
+        centre /= std::max(1, corners);
+        regions.push_back(SelectionRegion::box(centre - Eigen::Vector3d::Constant(halfSize), centre + Eigen::Vector3d::Constant(halfSize)));
+    }
+    return regions;
 }
 
 }  // namespace wltcl::core

@@ -127,24 +127,6 @@ TEST_F(RawSweepFileTest, TruncatedAndCorruptFilesAreRefused) {
     EXPECT_NE(errorOf().find("not a WLTCL raw sweep"), std::string::npos);
 }
 
-// Boxes around the boards in the cloud assembled with the starting guess.
-std::vector<SelectionRegion> boardBoxes(const TriangleMesh& boards, int count) {
-    std::vector<SelectionRegion> regions;
-    for (int b = 1; b <= count; ++b) {
-        Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-        int n = 0;
-        for (std::size_t t = 0; t < boards.triangles.size(); ++t)
-            if (boards.parts[t] == b)
-                for (int k = 0; k < 3; ++k) {
-                    centre += boards.vertices[boards.triangles[t][k]].cast<double>();
-                    ++n;
-                }
-        centre /= n;
-        regions.push_back(SelectionRegion::box(centre - Eigen::Vector3d::Constant(0.75), centre + Eigen::Vector3d::Constant(0.75)));
-    }
-    return regions;
-}
-
 TEST(PlatformCalibrationTest, RecoversThePapersMountingFromZero) {
     const TriangleMesh boards = calibrationBoards(6, 41);
     const RayCaster caster(boards);
@@ -152,7 +134,7 @@ TEST(PlatformCalibrationTest, RecoversThePapersMountingFromZero) {
     scan.thetaStepDegrees = 0.5;  // fewer points, same geometry: keeps the test quick
     const LidarMounting truth = paperMounting();
     const RawSweep sweep = simulateRawSweep(caster, boards, scan, truth, 5);
-    const CalibrationResult result = calibratePlatform({sweep}, boardBoxes(boards, 6), CalibrationSettings{});
+    const CalibrationResult result = calibratePlatform({sweep}, boxesAroundBoards(boards, 6), CalibrationSettings{});
     const LidarMounting expected = fixGauge(truth), found = fixGauge(result.mounting);
     std::printf("calibration: w_x %.4f / %.4f deg, w_z %.4f / %.4f deg, t_x %.2f / %.2f mm, t_z %.2f / %.2f mm, "
                 "rms %.1f -> %.1f mm, overlap %.1f -> %.1f mm, %d iterations, %zu points on board 1\n",
@@ -179,7 +161,7 @@ TEST(PlatformCalibrationTest, BoardsLyingFlatAreRefusedAsDegenerate) {
     scan.thetaStepDegrees = 0.5;
     const RawSweep sweep = simulateRawSweep(caster, boards, scan, paperMounting(), 6);
     try {
-        calibratePlatform({sweep}, boardBoxes(boards, 4), CalibrationSettings{});
+        calibratePlatform({sweep}, boxesAroundBoards(boards, 4), CalibrationSettings{});
         FAIL();
     } catch (const InputError& error) {
         EXPECT_NE(std::string(error.what()).find("degenerate"), std::string::npos) << error.what();
@@ -192,7 +174,7 @@ TEST(PlatformCalibrationTest, TooFewBoardsOrPointsAreNamed) {
     RawScanSettings scan;
     scan.thetaStepDegrees = 0.5;
     const RawSweep sweep = simulateRawSweep(caster, boards, scan, paperMounting(), 7);
-    auto regions = boardBoxes(boards, 3);
+    auto regions = boxesAroundBoards(boards, 3);
     EXPECT_THROW(calibratePlatform({sweep}, {regions[0], regions[1]}, CalibrationSettings{}), InputError);
     regions[2] = SelectionRegion::box(Eigen::Vector3d(50, 50, 50), Eigen::Vector3d(51, 51, 51));
     try {

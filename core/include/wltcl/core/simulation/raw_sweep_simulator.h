@@ -4,6 +4,7 @@
 
 #include "wltcl/core/measurement/raw_sweep.h"
 #include "wltcl/core/simulation/ray_caster.h"
+#include "wltcl/core/world_frame/selection_region.h"
 
 namespace wltcl::core {
 
@@ -28,5 +29,9 @@ RawSweep simulateRawSweep(const RayCaster& caster, const TriangleMesh& platformF
 // facing it with random yaw and tilt, in the platform frame (y up, the rotation axis).
 // Boards that lie flat (normal along the axis) make a degenerate set, for tests.
 TriangleMesh calibrationBoards(int boards, std::uint64_t seed, bool lyingFlat = false);
+
+// Boxes of +-halfSize around each board's centre (part ids 1..boards), as an operator would draw
+// them around the boards in the cloud assembled with zero parameters.
+std::vector<SelectionRegion> boxesAroundBoards(const TriangleMesh& boards, int count, double halfSize = 0.75);
 
 }  // namespace wltcl::core
