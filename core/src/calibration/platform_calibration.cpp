@@ -15,22 +15,82 @@ namespace {
 
 struct BoardPoint {
     double range, theta, phi;
+    std::uint64_t line;  // sweep index << 32 | scan-line id
 };
 
-// p = Q(phi) (Rz(wz) Ry(wy) Rx(wx) q + t), templated for autodiff.
+// Q(phi) Rz(wz) Ry(wy) Rx(wx) v, templated for autodiff.
+template <typename T>
+void rotateIntoPlatform(const T* w, double phi, const T* v, T* out) {
+    const T cx = cos(w[0]), sx = sin(w[0]), cy = cos(w[1]), sy = sin(w[1]), cz = cos(w[2]), sz = sin(w[2]);
+    const T a[3] = {v[0], cx * v[1] - sx * v[2], sx * v[1] + cx * v[2]};  // Rx
+    const T b[3] = {cy * a[0] + sy * a[2], a[1], -sy * a[0] + cy * a[2]}; // Ry
+    const T c[3] = {cz * b[0] - sz * b[1], sz * b[0] + cz * b[1], b[2]};  // Rz
+    const T cp = T(std::cos(phi)), sp = T(std::sin(phi));
+    out[0] = cp * c[0] + sp * c[2];
+    out[1] = c[1];
+    out[2] = -sp * c[0] + cp * c[2];
+}
+
+// p = Q(phi) (R_w q + t) = Q(phi) R_w q + Q(phi) t.
 template <typename T>
 void platformPointOf(const T* w, const T* t, const BoardPoint& s, T* p) {
     const T q[3] = {T(s.range * std::sin(s.theta)), T(s.range * std::cos(s.theta)), T(0.0)};
-    const T cx = cos(w[0]), sx = sin(w[0]), cy = cos(w[1]), sy = sin(w[1]), cz = cos(w[2]), sz = sin(w[2]);
-    const T a[3] = {q[0], cx * q[1] - sx * q[2], sx * q[1] + cx * q[2]};   // Rx
-    const T b[3] = {cy * a[0] + sy * a[2], a[1], -sy * a[0] + cy * a[2]};  // Ry
-    const T c[3] = {cz * b[0] - sz * b[1], sz * b[0] + cz * b[1], b[2]};   // Rz
-    const T v[3] = {c[0] + t[0], c[1] + t[1], c[2] + t[2]};
+    T rotated[3];
+    rotateIntoPlatform(w, s.phi, q, rotated);
     const T cp = T(std::cos(s.phi)), sp = T(std::sin(s.phi));
-    p[0] = cp * v[0] + sp * v[2];
-    p[1] = v[1];
-    p[2] = -sp * v[0] + cp * v[2];
+    p[0] = rotated[0] + cp * t[0] + sp * t[2];
+    p[1] = rotated[1] + t[1];
+    p[2] = rotated[2] - sp * t[0] + cp * t[2];
 }
+
+// Kang & Doh's rotation cost: the direction of a scan line's points on a board, rotated into
+// the platform, is perpendicular to the board's normal. Independent of t.
+struct LineOnPlane {
+    double direction[3];  // in the LiDAR's scan plane
+    double phi;
+    template <typename T>
+    bool operator()(const T* w, const T* normal, T* residual) const {
+        const T d[3] = {T(direction[0]), T(direction[1]), T(direction[2])};
+        T rotated[3];
+        rotateIntoPlatform(w, phi, d, rotated);
+        residual[0] = normal[0] * rotated[0] + normal[1] * rotated[1] + normal[2] * rotated[2];
+        return true;
+    }
+};
+
+// One direction per scan line with enough points on the board: the principal axis of the
+// line's points in the scan plane.
+std::vector<LineOnPlane> lineDirections(const std::vector<BoardPoint>& points) {
+    constexpr std::size_t kMinimumLinePoints = 5;
+    std::vector<LineOnPlane> lines;
+    for (std::size_t begin = 0; begin < points.size();) {
+        std::size_t end = begin;
+        Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+        double phi = 0.0;
+        while (end < points.size() && points[end].line == points[begin].line) {
+            mean += Eigen::Vector2d(points[end].range * std::sin(points[end].theta), points[end].range * std::cos(points[end].theta));
+            phi += points[end].phi;
+            ++end;
+        }
+        const std::size_t n = end - begin;
+        if (n >= kMinimumLinePoints) {
+            mean /= static_cast<double>(n);
+            Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
+            for (std::size_t i = begin; i < end; ++i) {
+                const Eigen::Vector2d d =
+                    Eigen::Vector2d(points[i].range * std::sin(points[i].theta), points[i].range * std::cos(points[i].theta)) - mean;
+                covariance += d * d.transpose();
+            }
+            const Eigen::Vector2d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(covariance).eigenvectors().col(1);
+            lines.push_back({{axis.x(), axis.y(), 0.0}, phi / static_cast<double>(n)});
+        }
+        begin = end;
+    }
+    return lines;
+}
+
+// The decoupled first stage: w from the line directions alone, before t is touched.
+void solveRotation(std::vector<struct Board>& boards, double* w);
 
 struct PointToPlane {
     BoardPoint sample;
@@ -69,7 +129,8 @@ struct Board {
 std::vector<Board> collectBoards(const std::vector<RawSweep>& sweeps, const std::vector<SelectionRegion>& regions,
                                  const CalibrationSettings& settings) {
     std::vector<Board> boards(regions.size());
-    for (const auto& sweep : sweeps) {
+    for (std::uint64_t sweepIndex = 0; sweepIndex < sweeps.size(); ++sweepIndex) {
+        const RawSweep& sweep = sweeps[sweepIndex];
         const std::vector<double> phi = interpolateAngles(sweep, settings.assembly);
         for (std::size_t i = 0; i < sweep.samples.size(); ++i) {
             const RawSample& s = sweep.samples[i];
@@ -77,7 +138,7 @@ std::vector<Board> collectBoards(const std::vector<RawSweep>& sweeps, const std:
             const Eigen::Vector3d p = platformPoint(s.range, s.theta, phi[i], settings.initial);
             for (std::size_t b = 0; b < regions.size(); ++b)
                 if (regions[b].contains(p)) {
-                    boards[b].points.push_back({s.range, s.theta, phi[i]});
+                    boards[b].points.push_back({s.range, s.theta, phi[i], (sweepIndex << 32) | s.line});
                     break;
                 }
         }
@@ -167,6 +228,23 @@ void checkGeometry(std::vector<Board>& boards, const CalibrationSettings& settin
             "mounting cannot be observed; stand boards upright around the platform");
 }
 
+void solveRotation(std::vector<Board>& boards, double* w) {
+    ceres::Problem problem;
+    for (auto& board : boards) {
+        for (const LineOnPlane& line : lineDirections(board.points))
+            problem.AddResidualBlock(new ceres::AutoDiffCostFunction<LineOnPlane, 1, 3, 3>(new LineOnPlane(line)),
+                                     new ceres::HuberLoss(0.05), w, board.normal);
+        if (problem.HasParameterBlock(board.normal)) problem.SetManifold(board.normal, new ceres::SphereManifold<3>());
+    }
+    if (!problem.HasParameterBlock(w)) return;
+    problem.SetManifold(w, new ceres::SubsetManifold(3, {1}));
+    ceres::Solver::Options options;
+    options.max_num_iterations = 50;
+    options.logging_type = ceres::SILENT;
+    ceres::Solver::Summary summary;
+    ceres::Solve(options, &problem, &summary);
+}
+
 }  // namespace
 
 CalibrationResult calibratePlatform(const std::vector<RawSweep>& sweeps, const std::vector<SelectionRegion>& regions,
@@ -183,6 +261,10 @@ CalibrationResult calibratePlatform(const std::vector<RawSweep>& sweeps, const s
     for (int i = 0; i < 3; ++i) {
         w[i] = settings.initial.rotation[i];
         t[i] = settings.initial.translation[i];
+    }
+    if (!settings.planarityOnly) {
+        solveRotation(boards, w);
+        result.rotationStage = Eigen::Vector3d(w[0], w[1], w[2]);
     }
     ceres::Problem problem;
     std::size_t residuals = 0;
@@ -265,6 +347,7 @@ std::string calibrationToJson(const CalibrationResult& r, const std::string& id,
         {"t_mm", {r.mounting.translation.x() * 1e3, r.mounting.translation.y() * 1e3, r.mounting.translation.z() * 1e3}},
         {"sigma", {{"w_x_deg", r.sigma[0] * deg}, {"w_z_deg", r.sigma[1] * deg}, {"t_x_mm", r.sigma[2] * 1e3}, {"t_z_mm", r.sigma[3] * 1e3}}},
         {"held_not_estimated", r.held},
+        {"w_after_rotation_stage_deg", {r.rotationStage.x() * deg, r.rotationStage.y() * deg, r.rotationStage.z() * deg}},
         {"note", "w_y and t_y (rotation about and shift along the platform axis) are unobservable; they are held at the configured values"},
         {"report",
          {{"rms_before_m", r.rmsBefore},

@@ -147,6 +147,12 @@ TEST(PlatformCalibrationTest, RecoversThePapersMountingFromZero) {
     EXPECT_NEAR(found.rotation.z() / kDeg, expected.rotation.z() / kDeg, 0.05);
     EXPECT_NEAR(found.translation.x() * 1e3, expected.translation.x() * 1e3, 1.0);
     EXPECT_NEAR(found.translation.z() * 1e3, expected.translation.z() * 1e3, 1.0);
+    // The line-direction stage alone gets the rotation to within half a degree, before t is
+    // touched; the joint stage then refines it.
+    LidarMounting rotationOnly;
+    rotationOnly.rotation = result.rotationStage;
+    EXPECT_NEAR(fixGauge(rotationOnly).rotation.x() / kDeg, expected.rotation.x() / kDeg, 0.5);
+    EXPECT_NEAR(fixGauge(rotationOnly).rotation.z() / kDeg, expected.rotation.z() / kDeg, 0.5);
     EXPECT_LT(result.rmsAfter, result.rmsBefore);
     EXPECT_LT(result.rmsAfter, 0.013);  // the 10 mm range noise
     EXPECT_LT(result.overlapAfter, 0.5 * result.overlapBefore);

@@ -37,12 +37,14 @@ struct CalibrationResult {
     int iterations = 0;
     std::vector<std::string> held = {"w_y", "t_y"};
     bool observable = true;  // false in planarity-only mode
+    Eigen::Vector3d rotationStage = Eigen::Vector3d::Zero();  // w after the line-direction stage
 };
 
-// Kang & Doh's plane-based calibration as one Ceres problem (calibration.md section 5): a
-// point-to-plane residual per board point with the per-point platform angle, w and t with w_y
-// and t_y held (they are unobservable: rotation about and shift along the axis), a unit normal
-// and an offset per board, Huber loss. Boards are the points inside each region of the cloud
+// Kang & Doh's plane-based calibration with Ceres (calibration.md sections 3 and 5): first the
+// rotation alone from the scan lines' directions on the boards (each perpendicular to its board's
+// normal), then one joint problem with a point-to-plane residual per board point and its own
+// platform angle, w and t with w_y and t_y held (they are unobservable: rotation about and shift
+// along the axis), a unit normal and an offset per board, Huber loss. Boards are the points inside each region of the cloud
 // assembled with the initial guess, pooled over all sweeps. Throws InputError for too few
 // points, boards facing along the axis, or a rank-deficient covariance, naming the problem.
 CalibrationResult calibratePlatform(const std::vector<RawSweep>& sweeps, const std::vector<SelectionRegion>& boards,
