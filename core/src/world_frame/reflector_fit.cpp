@@ -202,9 +202,39 @@ struct RimResidual {
     }
 };
 
-// The circle of known radius that best fits the rim points; starts at the hull's centroid.
-Eigen::Vector2d fitKnownCircle(const std::vector<Eigen::Vector2d>& rim, double radius) {
-    const Eigen::Vector2d start = areaCentroid(rim);
+// Consensus first (RANSAC over every pair of rim points, which are few, so it is exhaustive and
+// deterministic): each pair gives the two centres at the known radius from both; the centre with
+// most rim points near its circle wins, and only those points go on to the least-squares fit.
+std::vector<Eigen::Vector2d> circleConsensus(const std::vector<Eigen::Vector2d>& rim, double radius, double tolerance,
+                                             Eigen::Vector2d& centre) {
+    std::size_t bestCount = 0;
+    centre = areaCentroid(rim);
+    for (std::size_t i = 0; i < rim.size(); ++i)
+        for (std::size_t j = i + 1; j < rim.size(); ++j) {
+            const Eigen::Vector2d middle = 0.5 * (rim[i] + rim[j]), chord = rim[j] - rim[i];
+            const double half = 0.5 * chord.norm();
+            if (half < 1e-6 || half > radius) continue;
+            const Eigen::Vector2d normal = Eigen::Vector2d(-chord.y(), chord.x()).normalized();
+            const double offset = std::sqrt(radius * radius - half * half);
+            for (const double side : {1.0, -1.0}) {
+                const Eigen::Vector2d candidate = middle + side * offset * normal;
+                std::size_t count = 0;
+                for (const auto& p : rim) count += std::abs((p - candidate).norm() - radius) < tolerance;
+                if (count > bestCount) {
+                    bestCount = count;
+                    centre = candidate;
+                }
+            }
+        }
+    std::vector<Eigen::Vector2d> inliers;
+    for (const auto& p : rim)
+        if (std::abs((p - centre).norm() - radius) < tolerance) inliers.push_back(p);
+    if (inliers.size() < 3) inliers = rim;
+    return inliers;
+}
+
+// The circle of known radius that best fits the rim points, from a starting centre.
+Eigen::Vector2d fitKnownCircle(const std::vector<Eigen::Vector2d>& rim, double radius, const Eigen::Vector2d& start) {
     double centre[2] = {start.x(), start.y()};
     ceres::Problem problem;
     for (const auto& p : rim)
@@ -280,7 +310,9 @@ ReflectorFit fitReflector(const Cloud& cloud, const SelectionRegion& region, con
     auto rim = rowChordEnds(planar, Eigen::Vector2d(sensor.dot(u), sensor.dot(v)));
     if (rim.empty()) rim = convexHull(planar);
     if (rim.size() < 3) fail(name, "its points do not span an area");
-    const Eigen::Vector2d centre = fitKnownCircle(rim, settings.nominalRadius);
+    Eigen::Vector2d consensusCentre;
+    const auto rimInliers = circleConsensus(rim, settings.nominalRadius, std::max(0.01, spacing), consensusCentre);
+    const Eigen::Vector2d centre = fitKnownCircle(rimInliers, settings.nominalRadius, consensusCentre);
     fit.centre = origin + centre.x() * u + centre.y() * v;
 
     double squares = 0.0;

@@ -33,9 +33,9 @@ struct ReflectorFit {
 // The centre of one round reflective board from the points inside its selection region: the
 // bright points (threshold configured or from the histogram), their largest cluster (a
 // frustum also holds what lies behind the board), a RANSAC plane, then a circle of the known
-// radius fitted with Ceres to rim points that model the scan pattern (the ends of the sample rows
-// crossing the board; the convex hull when no rows can be told apart), instead of averaging the
-// bright points. Throws InputError naming the board.
+// radius on rim points that model the scan pattern (the ends of the sample rows crossing the
+// board; the convex hull when no rows can be told apart): a consensus over pairs of rim points
+// (RANSAC) picks the inliers, Ceres fits the circle to them. No averaging of the bright points. Throws InputError naming the board.
 ReflectorFit fitReflector(const Cloud& cloud, const SelectionRegion& region,
                           const ReflectorFitSettings& settings, const std::string& name);
 
