@@ -163,6 +163,66 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
         <source>History: %1</source>
         <translation>历史记录：%1</translation>
     </message>
+    <message>
+        <source>&amp;Save cloud...</source>
+        <translation>保存点云(&amp;S)...</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>视图(&amp;V)</translation>
+    </message>
+    <message>
+        <source>&amp;Top</source>
+        <translation>俯视(&amp;T)</translation>
+    </message>
+    <message>
+        <source>&amp;Side</source>
+        <translation>侧视(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Front</source>
+        <translation>前视(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Isometric</source>
+        <translation>等轴测(&amp;I)</translation>
+    </message>
+    <message>
+        <source>&amp;Reset camera</source>
+        <translation>重置相机(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Larger points</source>
+        <translation>放大点(&amp;L)</translation>
+    </message>
+    <message>
+        <source>S&amp;maller points</source>
+        <translation>缩小点(&amp;M)</translation>
+    </message>
+    <message>
+        <source>Save the loaded cloud as PCD</source>
+        <translation>将已加载的点云保存为 PCD</translation>
+    </message>
+    <message>
+        <source>Open or scan a cloud first</source>
+        <translation>请先打开或扫描点云</translation>
+    </message>
+    <message>
+        <source>Save cloud</source>
+        <translation>保存点云</translation>
+    </message>
+    <message>
+        <source>PCD (*.pcd)</source>
+        <translation>PCD (*.pcd)</translation>
+    </message>
+    <message>
+        <source>Cannot save cloud</source>
+        <translation>无法保存点云</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>已保存 %1</translation>
+    </message>
 </context>
 <context>
     <name>wltcl::ui::ResultDock</name>
@@ -231,6 +291,18 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
         <location filename="../ui/src/window/result_dock.cpp" line="77"/>
         <source>Loadable region %1 x %2 x %3 m, %4 m³, yaw %5°</source>
         <translation>可装载区域 %1 × %2 × %3 米，%4 立方米，偏航 %5°</translation>
+    </message>
+    <message>
+        <source>Export CSV...</source>
+        <translation>导出 CSV...</translation>
+    </message>
+    <message>
+        <source>Export corners</source>
+        <translation>导出角点</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
     </message>
 </context>
 <context>

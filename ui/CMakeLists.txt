@@ -16,6 +16,8 @@ add_library(wltcl_ui
   src/window/language.cpp
   src/history/run_history.cpp
   src/history/history_dock.cpp
+  include/wltcl/ui/window/script_runner.h
+  src/window/script_runner.cpp
   include/wltcl/ui/history/history_dock.h
 )
 add_library(wltcl::ui ALIAS wltcl_ui)

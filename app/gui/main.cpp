@@ -1,16 +1,19 @@
 // wltcl: the operator application.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QFile>
 #include <QSettings>
 #include <QTimer>
 
 #include <cstdio>
+#include <memory>
 #include <cstring>
 
 #include "wltcl/ui/view/cloud_view.h"
 #include "wltcl/ui/view/vtk_bridge_widget.h"
 #include "wltcl/ui/window/language.h"
 #include "wltcl/ui/window/main_window.h"
+#include "wltcl/ui/window/script_runner.h"
 
 namespace {
 
@@ -47,6 +50,10 @@ int main(int argc, char** argv) {
     parser.addOption({QStringLiteral("lang"),
                       QStringLiteral("Language: en or zh_CN (default: the Settings choice, else en)."),
                       QStringLiteral("language")});
+    parser.addOption({QStringLiteral("script"),
+                      QStringLiteral("Run the commands of <file> (open, locate, save-result, save-csv, "
+                                     "save-cloud, quit), then exit."),
+                      QStringLiteral("file")});
     parser.addOption({QStringLiteral("locate"), QStringLiteral("Locate the truck in the opened cloud at once.")});
     parser.addOption({QStringLiteral("quit-after"),
                       QStringLiteral("Quit after <ms> milliseconds (smoke tests)."),
@@ -76,6 +83,21 @@ int main(int argc, char** argv) {
     if (view == QLatin1String("top")) window.cloudView()->setCameraPreset(Preset::Top);
     if (view == QLatin1String("side")) window.cloudView()->setCameraPreset(Preset::Side);
     if (view == QLatin1String("front")) window.cloudView()->setCameraPreset(Preset::Front);
+
+    std::unique_ptr<wltcl::ui::ScriptRunner> script;
+    if (parser.isSet(QStringLiteral("script"))) {
+        QFile file(parser.value(QStringLiteral("script")));
+        if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
+            std::fprintf(stderr, "wltcl: cannot read the script %s\n", qPrintable(file.fileName()));
+            return 2;
+        }
+        script = std::make_unique<wltcl::ui::ScriptRunner>(window, QString::fromUtf8(file.readAll()).split(QLatin1Char('\n')));
+        QObject::connect(script.get(), &wltcl::ui::ScriptRunner::finished, &application, [&script](int code) {
+            if (code != 0) std::fprintf(stderr, "wltcl: %s\n", qPrintable(script->error()));
+            QCoreApplication::exit(code);
+        });
+        script->start();
+    }
 
     const bool locate = parser.isSet(QStringLiteral("locate")) && status == 0;
     if (locate) QTimer::singleShot(0, &window, &wltcl::ui::MainWindow::locateTruck);

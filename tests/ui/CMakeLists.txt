@@ -21,6 +21,10 @@ target_link_libraries(wltcl_ui_history_test PRIVATE Qt6::Sql)
 wltcl_add_qttest(wltcl_ui_translation_test LABELS gui PLATFORM offscreen
   SOURCES window/translation_test.cpp)
 target_compile_definitions(wltcl_ui_translation_test PRIVATE WLTCL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+wltcl_add_qttest(wltcl_ui_script_test LABELS gui PLATFORM offscreen
+  SOURCES window/script_test.cpp)
+target_compile_definitions(wltcl_ui_script_test PRIVATE WLTCL_BINARY_DIR="${PROJECT_BINARY_DIR}/bin")
+add_dependencies(wltcl_ui_script_test wltcl)
 wltcl_add_qttest(wltcl_ui_locate_test LABELS gui PLATFORM offscreen
   SOURCES window/locate_test.cpp)
 # The same operator path with the real 3-D view under Xvfb: the key points must be drawn.

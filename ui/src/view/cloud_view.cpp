@@ -10,6 +10,7 @@
 #include <vtkMatrix4x4.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkProp.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
 
 #include "wltcl/core/world_frame/screen_selection.h"
@@ -59,7 +60,7 @@ void CloudView::showCloud(const core::Cloud& cloud) {
     for (const auto& actor : resultActors_) renderer_->RemoveViewProp(actor);
     resultActors_.clear();
     if (cloudActor_) renderer_->RemoveActor(cloudActor_);
-    cloudActor_ = makeHeightColouredCloudActor(cloud);
+    cloudActor_ = makeHeightColouredCloudActor(cloud, pointSize_);
     renderer_->AddActor(cloudActor_);
     resetCamera();
 }
@@ -90,6 +91,13 @@ void CloudView::setCameraPreset(CameraPreset preset) {
             break;
     }
     renderer_->ResetCamera();
+    bridge_->update();
+}
+
+void CloudView::setPointSize(float pixels) {
+    pointSize_ = std::clamp(pixels, 1.0f, 10.0f);
+    if (!bridge_ || !cloudActor_) return;
+    cloudActor_->GetProperty()->SetPointSize(pointSize_);
     bridge_->update();
 }
 

@@ -64,6 +64,10 @@ void MainWindow::createActions() {
     openAction_->setToolTip(tr("Open a PCD or PLY point cloud"));
     connect(openAction_, &QAction::triggered, this, &MainWindow::chooseCloudFile);
 
+    saveAction_ = new QAction(tr("&Save cloud..."), this);
+    saveAction_->setShortcut(QKeySequence::Save);
+    connect(saveAction_, &QAction::triggered, this, &MainWindow::chooseSaveFile);
+
     locateAction_ = new QAction(tr("&Locate truck"), this);
     locateAction_->setShortcut(QKeySequence(Qt::Key_F5));
     connect(locateAction_, &QAction::triggered, this, &MainWindow::locateTruck);
@@ -77,8 +81,10 @@ void MainWindow::createActions() {
 
     QMenu* fileMenu = menuBar()->addMenu(tr("&File"));
     fileMenu->addAction(openAction_);
+    fileMenu->addAction(saveAction_);
     fileMenu->addSeparator();
     fileMenu->addAction(quitAction_);
+    createViewMenu();
     QMenu* truckMenu = menuBar()->addMenu(tr("&Truck"));
     truckMenu->addAction(locateAction_);
     QMenu* helpMenu = menuBar()->addMenu(tr("&Help"));
@@ -88,6 +94,35 @@ void MainWindow::createActions() {
     toolBar->setObjectName(QStringLiteral("mainToolBar"));
     toolBar->addAction(openAction_);
     toolBar->addAction(locateAction_);
+}
+
+void MainWindow::createViewMenu() {
+    QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
+    using Preset = CloudView::CameraPreset;
+    const struct {
+        const char* text;
+        Preset preset;
+        Qt::Key key;
+    } presets[] = {{QT_TR_NOOP("&Top"), Preset::Top, Qt::Key_1},
+                   {QT_TR_NOOP("&Side"), Preset::Side, Qt::Key_2},
+                   {QT_TR_NOOP("&Front"), Preset::Front, Qt::Key_3},
+                   {QT_TR_NOOP("&Isometric"), Preset::Iso, Qt::Key_4}};
+    for (const auto& p : presets) {
+        QAction* action = viewMenu->addAction(tr(p.text));
+        action->setShortcut(QKeySequence(Qt::CTRL | p.key));
+        const Preset preset = p.preset;
+        connect(action, &QAction::triggered, this, [this, preset] { view_->setCameraPreset(preset); });
+    }
+    viewMenu->addSeparator();
+    QAction* reset = viewMenu->addAction(tr("&Reset camera"));
+    reset->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
+    connect(reset, &QAction::triggered, view_, &CloudView::resetCamera);
+    QAction* larger = viewMenu->addAction(tr("&Larger points"));
+    larger->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Plus));
+    connect(larger, &QAction::triggered, this, [this] { view_->setPointSize(view_->pointSize() + 1.0f); });
+    QAction* smaller = viewMenu->addAction(tr("S&maller points"));
+    smaller->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Minus));
+    connect(smaller, &QAction::triggered, this, [this] { view_->setPointSize(view_->pointSize() - 1.0f); });
 }
 
 void MainWindow::createDocks() {
@@ -118,6 +153,8 @@ void MainWindow::updateActionStates() {
                               : hasCloud ? tr("Find the compartment's 8 corners in the loaded cloud (F5)")
                                          : tr("Open a vehicle cloud first"));
     openAction_->setEnabled(!running);
+    saveAction_->setEnabled(hasCloud);
+    saveAction_->setToolTip(hasCloud ? tr("Save the loaded cloud as PCD") : tr("Open or scan a cloud first"));
 }
 
 void MainWindow::log(const QString& message) {
@@ -128,6 +165,22 @@ void MainWindow::chooseCloudFile() {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open cloud"), QString(),
                                                       tr("Point clouds (*.pcd *.ply)"));
     if (!path.isEmpty()) openCloudFile(path);
+}
+
+void MainWindow::chooseSaveFile() {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save cloud"), QString(), tr("PCD (*.pcd)"));
+    if (!path.isEmpty()) saveCloudFile(path);
+}
+
+bool MainWindow::saveCloudFile(const QString& path) {
+    try {
+        core::saveCloud(*cloud_, path.toStdString());
+    } catch (const core::InputError& error) {
+        reportError(tr("Cannot save cloud"), QString::fromStdString(error.what()));
+        return false;
+    }
+    log(tr("Saved %1").arg(path));
+    return true;
 }
 
 bool MainWindow::openCloudFile(const QString& path) {

@@ -9,6 +9,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <cstdio>
+
 #include "wltcl/core/io/atomic_file.h"
 #include "wltcl/core/keypoints/locator_result_json.h"
 
@@ -28,8 +30,14 @@ ResultDock::ResultDock(QWidget* parent) : QDockWidget(tr("Result"), parent) {
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     copy_ = new QPushButton(tr("Copy corners"), body);
     export_ = new QPushButton(tr("Export JSON..."), body);
+    exportCsv_ = new QPushButton(tr("Export CSV..."), body);
     copy_->setEnabled(false);
     export_->setEnabled(false);
+    exportCsv_->setEnabled(false);
+    connect(exportCsv_, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Export corners"), QString(), tr("CSV (*.csv)"));
+        if (!path.isEmpty()) exportCsv(path);
+    });
     connect(copy_, &QPushButton::clicked, this, [this] { QApplication::clipboard()->setText(cornersAsText()); });
     connect(export_, &QPushButton::clicked, this, [this] {
         const QString path = QFileDialog::getSaveFileName(this, tr("Export result"), QString(), tr("JSON (*.json)"));
@@ -40,6 +48,7 @@ ResultDock::ResultDock(QWidget* parent) : QDockWidget(tr("Result"), parent) {
     layout->addWidget(region_);
     layout->addWidget(copy_);
     layout->addWidget(export_);
+    layout->addWidget(exportCsv_);
     setWidget(body);
 }
 
@@ -50,6 +59,7 @@ void ResultDock::clear() {
     region_->clear();
     copy_->setEnabled(false);
     export_->setEnabled(false);
+    exportCsv_->setEnabled(false);
 }
 
 void ResultDock::showResult(const core::LocatorResult& result) {
@@ -61,6 +71,7 @@ void ResultDock::showResult(const core::LocatorResult& result) {
         status_->setText(tr("No compartment found: %1").arg(QString::fromStdString(result.reason)));
         region_->clear();
         copy_->setEnabled(false);
+        exportCsv_->setEnabled(false);
         return;
     }
     status_->setText(tr("Located a %1 truck in %2 ms (quality %3).")
@@ -81,6 +92,7 @@ void ResultDock::showResult(const core::LocatorResult& result) {
                          .arg(box.volume, 0, 'f', 1)
                          .arg(box.yawDegrees, 0, 'f', 1));
     copy_->setEnabled(true);
+    exportCsv_->setEnabled(true);
 }
 
 QString ResultDock::cornersAsText() const {
@@ -97,6 +109,23 @@ bool ResultDock::exportJson(const QString& path) const {
     if (!hasResult_) return false;
     try {
         core::writeTextAtomically(path.toStdString(), core::locatorResultToJson(last_) + "\n");
+    } catch (const std::exception&) {
+        return false;
+    }
+    return true;
+}
+
+bool ResultDock::exportCsv(const QString& path) const {
+    if (!hasResult_ || !last_.located()) return false;
+    std::string text = "corner,x_mm,y_mm,z_mm\n";
+    for (std::size_t i = 0; i < 8; ++i) {
+        char line[160];
+        const auto& p = last_.keyPoints[i];
+        std::snprintf(line, sizeof line, "%s,%.1f,%.1f,%.1f\n", core::kKeyPointLabels[i], p.x() * 1000, p.y() * 1000, p.z() * 1000);
+        text += line;
+    }
+    try {
+        core::writeTextAtomically(path.toStdString(), text);
     } catch (const std::exception&) {
         return false;
     }

@@ -45,6 +45,9 @@ public:
     // Looks at the whole scene from above, from the vehicle's side (-y), from the front (+x) or
     // obliquely, z up on screen except from above.
     void setCameraPreset(CameraPreset preset);
+    // Size of the cloud's points on screen, in pixels (1..10).
+    void setPointSize(float pixels);
+    float pointSize() const { return pointSize_; }
 
     // The camera's world-to-clip matrix (VTK's composite projection for the view's aspect).
     Eigen::Matrix4d viewProjection() const;
@@ -63,6 +66,7 @@ private:
     vtkSmartPointer<vtkActor> cloudActor_;
     std::vector<vtkSmartPointer<vtkProp>> resultActors_;
     CameraPreset preset_ = CameraPreset::Iso;
+    float pointSize_ = 2.0f;
 };
 
 }  // namespace wltcl::ui

@@ -42,6 +42,8 @@ public:
 public slots:
     // Loads a PCD/PLY file into the view; returns false and tells the user why on failure.
     bool openCloudFile(const QString& path);
+    // Writes the loaded cloud as binary PCD (x y z intensity).
+    bool saveCloudFile(const QString& path);
     // Locates the compartment in the loaded cloud on a worker thread.
     void locateTruck();
     void cancelLocate();
@@ -59,6 +61,8 @@ private:
     void createActions();
     void createDocks();
     void chooseCloudFile();
+    void chooseSaveFile();
+    void createViewMenu();
     void showAbout();
     void reportError(const QString& title, const QString& message);
     void log(const QString& message);
@@ -76,6 +80,7 @@ private:
     core::Cloud::Ptr cloud_;
     QAction* openAction_ = nullptr;
     QAction* locateAction_ = nullptr;
+    QAction* saveAction_ = nullptr;
     QAction* quitAction_ = nullptr;
     QAction* aboutAction_ = nullptr;
     QtProgress* progress_ = nullptr;

@@ -23,6 +23,8 @@ public:
     // Tab-separated label and x y z in mm, one corner per line: what Copy puts on the clipboard.
     QString cornersAsText() const;
     bool exportJson(const QString& path) const;
+    // label, x, y, z in mm: one line per corner, with a header line.
+    bool exportCsv(const QString& path) const;
 
     QTableWidget* cornerTable() const { return table_; }
     QString statusText() const;
@@ -33,6 +35,7 @@ private:
     QTableWidget* table_ = nullptr;
     QPushButton* copy_ = nullptr;
     QPushButton* export_ = nullptr;
+    QPushButton* exportCsv_ = nullptr;
     core::LocatorResult last_;
     bool hasResult_ = false;
 };

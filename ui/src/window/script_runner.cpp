@@ -1,0 +1,46 @@
+#include "wltcl/ui/window/script_runner.h"
+
+#include <QTimer>
+
+#include "wltcl/ui/window/main_window.h"
+#include "wltcl/ui/window/result_dock.h"
+
+namespace wltcl::ui {
+
+ScriptRunner::ScriptRunner(MainWindow& window, QStringList lines, QObject* parent)
+    : QObject(parent), window_(window), lines_(std::move(lines)) {
+    connect(&window_, &MainWindow::locateFinished, this, [this] { QTimer::singleShot(0, this, &ScriptRunner::runNext); });
+}
+
+void ScriptRunner::start() { QTimer::singleShot(0, this, &ScriptRunner::runNext); }
+
+void ScriptRunner::fail(const QString& message) {
+    error_ = QStringLiteral("script line %1: %2").arg(next_).arg(message);
+    emit finished(2);
+}
+
+void ScriptRunner::runNext() {
+    while (next_ < lines_.size()) {
+        const QString line = lines_[next_++].trimmed();
+        if (line.isEmpty() || line.startsWith(QLatin1Char('#'))) continue;
+        const QString command = line.section(QLatin1Char(' '), 0, 0);
+        const QString argument = line.section(QLatin1Char(' '), 1).trimmed();
+        if (command == QLatin1String("quit")) break;
+        if (command == QLatin1String("locate")) {
+            if (window_.cloud().empty()) return fail(QStringLiteral("locate needs an open cloud"));
+            window_.locateTruck();
+            return;  // resumes on locateFinished
+        }
+        if (argument.isEmpty()) return fail(QStringLiteral("'%1' needs a file name").arg(command));
+        bool ok = false;
+        if (command == QLatin1String("open")) ok = window_.openCloudFile(argument);
+        else if (command == QLatin1String("save-result")) ok = window_.resultDock()->exportJson(argument);
+        else if (command == QLatin1String("save-csv")) ok = window_.resultDock()->exportCsv(argument);
+        else if (command == QLatin1String("save-cloud")) ok = window_.saveCloudFile(argument);
+        else return fail(QStringLiteral("unknown command '%1'").arg(command));
+        if (!ok) return fail(QStringLiteral("'%1' failed").arg(line));
+    }
+    emit finished(0);
+}
+
+}  // namespace wltcl::ui
