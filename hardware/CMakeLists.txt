@@ -8,6 +8,7 @@ add_library(wltcl_hardware
   src/publishing/result_server.cpp
   src/lidar/lakibeam_receiver.cpp
   src/lidar/simulated_lakibeam.cpp
+  src/plc/plc_emulator.cpp
 )
 add_library(wltcl::hardware ALIAS wltcl_hardware)
 target_include_directories(wltcl_hardware PUBLIC

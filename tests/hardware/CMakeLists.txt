@@ -12,3 +12,6 @@ wltcl_add_gtest(wltcl_hardware_lidar_test LABELS unit
 add_executable(wltcl_hardware_udp_test lidar/lakibeam_udp_test.cpp)
 target_link_libraries(wltcl_hardware_udp_test PRIVATE wltcl::hardware GTest::gtest wltcl::warnings)
 gtest_discover_tests(wltcl_hardware_udp_test PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+wltcl_add_gtest(wltcl_hardware_plc_test LABELS integration
+  SOURCES plc/plc_emulator_test.cpp
+  LIBRARIES wltcl::hardware PkgConfig::MODBUS)

@@ -1,0 +1,85 @@
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "wltcl/hardware/plc/register_map.h"
+
+typedef struct _modbus modbus_t;
+typedef struct _modbus_mapping_t modbus_mapping_t;
+
+namespace wltcl::hardware {
+
+// A simulated S7-1200 with the platform servo, serving the register map over Modbus TCP on
+// loopback: commands executed once per sequence number and acknowledged, a 5 ms physics tick
+// with trapezoidal moves and software limits, homing, the PC heartbeat watchdog (controlled
+// stop, PC_COMM_LOST latched), and faults for tests: E-stop, drive fault, dropped connections.
+// Commands are read once per 5 ms tick, as a PLC scan cycle would.
+class PlcEmulator {
+public:
+    struct Settings {
+        std::int32_t limitMinMdeg = -5'000, limitMaxMdeg = 365'000;
+        std::int32_t homeMdeg = 0;
+        std::int32_t homingSpeedMdps = 90'000;
+    };
+
+    PlcEmulator();
+    explicit PlcEmulator(Settings settings);
+    ~PlcEmulator();
+    PlcEmulator(const PlcEmulator&) = delete;
+    PlcEmulator& operator=(const PlcEmulator&) = delete;
+
+    bool start(const std::string& address = "127.0.0.1", int port = 0);
+    void stop();
+    int port() const { return port_; }
+    const std::string& error() const { return error_; }
+
+    // Fault injection.
+    void setEmergencyStop(bool active);
+    void setDriveFault(std::uint16_t code);
+    void dropConnection() { dropRequested_ = true; }
+
+    double angleDegrees() const;          // the platform's true angle, for the simulated LiDAR
+    std::uint32_t clockMs() const;        // the PLC's millisecond clock
+
+private:
+    struct Motion {
+        double angle = 0, speed = 0, target = 0, cruise = 0, accel = 0;
+        bool moving = false, sweeping = false, homing = false;
+    };
+
+    void serve();
+    void physics();
+    void step(double dt);
+    void readCommandBlock();
+    void watchHeartbeat();
+    plc::CommandResult execute(plc::Command command);
+    plc::CommandResult startMove(double target, double speed, double accel);
+    void haltImmediately();
+    void publishStatus();
+    std::uint32_t clockMsLocked() const;
+    std::int32_t get32(int address) const;
+    void set32(int address, std::int32_t value);
+
+    Settings settings_;
+    modbus_t* context_ = nullptr;
+    modbus_mapping_t* mapping_ = nullptr;
+    int listenSocket_ = -1;
+    int port_ = 0;
+    std::string error_;
+    mutable std::mutex mutex_;
+    std::thread server_, ticker_;
+    std::atomic<bool> running_{false}, dropRequested_{false};
+    Motion motion_;
+    std::uint16_t faultCode_ = 0, lastSeq_ = 0, lastHeartbeat_ = 0;
+    std::uint32_t sweepId_ = 0;
+    bool estop_ = false, enabled_ = false, homed_ = false, commLost_ = false, sweepDone_ = false;
+    bool heartbeatArmed_ = false;
+    std::chrono::steady_clock::time_point started_, heartbeatSeen_;
+};
+
+}  // namespace wltcl::hardware

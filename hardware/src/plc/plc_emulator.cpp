@@ -1,0 +1,320 @@
+#include "wltcl/hardware/plc/plc_emulator.h"
+
+#include <modbus.h>
+#include <netinet/in.h>
+#include <sys/select.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+
+#include "wltcl/hardware/publishing/register_codec.h"
+
+namespace wltcl::hardware {
+namespace {
+
+using namespace plc;
+
+constexpr int kPollMicroseconds = 100'000;
+constexpr auto kTick = std::chrono::milliseconds(5);
+constexpr double kDefaultAccelerationDps2 = 90.0;
+constexpr double kInPositionToleranceDegrees = 0.01;
+constexpr std::uint16_t kEstopFaultCode = 1;
+
+double degrees(std::int32_t milliDegrees) { return milliDegrees / 1000.0; }
+std::int32_t milliDegrees(double degrees) { return static_cast<std::int32_t>(std::lround(degrees * 1000.0)); }
+
+bool isMotion(Command command) {
+    return command == Command::Home || command == Command::MoveAbs || command == Command::StartSweep;
+}
+
+}  // namespace
+
+PlcEmulator::PlcEmulator() : PlcEmulator(Settings{}) {}
+
+PlcEmulator::PlcEmulator(Settings settings) : settings_(settings) {
+    motion_.angle = degrees(settings_.homeMdeg) + 12.345;  // unhomed: somewhere near home
+}
+
+PlcEmulator::~PlcEmulator() { stop(); }
+
+bool PlcEmulator::start(const std::string& address, int port) {
+    stop();
+    context_ = modbus_new_tcp(address.c_str(), port);
+    mapping_ = modbus_mapping_new_start_address(0, 0, 0, 0, 0, kRegisterCount, 0, 0);
+    if (!context_ || !mapping_) {
+        error_ = "cannot create the Modbus server";
+        stop();
+        return false;
+    }
+    listenSocket_ = modbus_tcp_listen(context_, 1);
+    if (listenSocket_ < 0) {
+        error_ = "cannot listen on " + address + ":" + std::to_string(port) + ": " + modbus_strerror(errno);
+        stop();
+        return false;
+    }
+    sockaddr_in bound{};
+    socklen_t length = sizeof bound;
+    getsockname(listenSocket_, reinterpret_cast<sockaddr*>(&bound), &length);
+    port_ = ntohs(bound.sin_port);
+    started_ = heartbeatSeen_ = std::chrono::steady_clock::now();
+    publishStatus();
+    running_ = true;
+    server_ = std::thread([this] { serve(); });
+    ticker_ = std::thread([this] { physics(); });
+    return true;
+}
+
+void PlcEmulator::stop() {
+    running_ = false;
+    if (server_.joinable()) server_.join();
+    if (ticker_.joinable()) ticker_.join();
+    if (listenSocket_ >= 0) ::close(listenSocket_);
+    listenSocket_ = -1;
+    if (mapping_) modbus_mapping_free(mapping_);
+    mapping_ = nullptr;
+    if (context_) modbus_free(context_);
+    context_ = nullptr;
+}
+
+// One client at a time, as one S7-1200 MB_SERVER instance serves one connection.
+void PlcEmulator::serve() {
+    std::uint8_t query[MODBUS_TCP_MAX_ADU_LENGTH];
+    while (running_) {
+        fd_set readable;
+        FD_ZERO(&readable);
+        FD_SET(listenSocket_, &readable);
+        timeval wait{0, kPollMicroseconds};
+        if (select(listenSocket_ + 1, &readable, nullptr, nullptr, &wait) <= 0) continue;
+        if (modbus_tcp_accept(context_, &listenSocket_) < 0) continue;
+        modbus_set_indication_timeout(context_, 0, kPollMicroseconds);
+        dropRequested_ = false;
+        while (running_ && !dropRequested_) {
+            const int size = modbus_receive(context_, query);
+            if (size < 0) {
+                if (errno == ETIMEDOUT) continue;
+                break;  // the client went away
+            }
+            if (size == 0 || dropRequested_) continue;
+            std::lock_guard<std::mutex> lock(mutex_);
+            modbus_reply(context_, query, size, mapping_);
+        }
+        ::close(modbus_get_socket(context_));
+        modbus_set_socket(context_, -1);
+    }
+}
+
+void PlcEmulator::physics() {
+    auto next = std::chrono::steady_clock::now();
+    while (running_) {
+        next += kTick;
+        std::this_thread::sleep_until(next);
+        std::lock_guard<std::mutex> lock(mutex_);
+        readCommandBlock();
+        watchHeartbeat();
+        step(std::chrono::duration<double>(kTick).count());
+        publishStatus();
+    }
+}
+
+void PlcEmulator::readCommandBlock() {
+    const std::uint16_t* registers = mapping_->tab_registers;
+    const std::uint16_t heartbeat = registers[kPcHeartbeat];
+    if (heartbeat != lastHeartbeat_) {
+        lastHeartbeat_ = heartbeat;
+        heartbeatSeen_ = std::chrono::steady_clock::now();
+        heartbeatArmed_ = true;
+    }
+    const std::uint16_t sequence = registers[kCmdSeq];
+    if (sequence == 0 || sequence == lastSeq_) return;  // edge-triggered: once per new CMD_SEQ
+    lastSeq_ = sequence;
+    const std::uint16_t code = registers[kCmdCode];
+    const CommandResult result =
+        code > static_cast<std::uint16_t>(Command::ResetFault) ? CommandResult::Unknown : execute(static_cast<Command>(code));
+    mapping_->tab_registers[kCmdAckSeq] = sequence;
+    mapping_->tab_registers[kCmdResult] = static_cast<std::uint16_t>(result);
+}
+
+void PlcEmulator::watchHeartbeat() {
+    if (!heartbeatArmed_ || commLost_) return;
+    const int requested = mapping_->tab_registers[kWatchdogMs];
+    const int timeoutMs = requested == 0 ? 1000 : std::clamp(requested, 200, 2000);
+    if (std::chrono::steady_clock::now() - heartbeatSeen_ < std::chrono::milliseconds(timeoutMs)) return;
+    commLost_ = true;
+    execute(Command::Stop);
+}
+
+CommandResult PlcEmulator::execute(Command command) {
+    const bool faulted = estop_ || faultCode_ != 0;
+    if (isMotion(command) && (faulted || !enabled_ || commLost_)) return CommandResult::NotReady;
+    if (isMotion(command) && motion_.moving) return CommandResult::Busy;
+    switch (command) {
+    case Command::Nop: return CommandResult::Ok;
+    case Command::Enable:
+        if (faulted) return CommandResult::NotReady;
+        enabled_ = true;
+        return CommandResult::Ok;
+    case Command::Disable:
+        haltImmediately();
+        enabled_ = false;
+        return CommandResult::Ok;
+    case Command::Home: {
+        motion_.homing = true;
+        const double speed = degrees(settings_.homingSpeedMdps);
+        return startMove(degrees(settings_.homeMdeg), speed, kDefaultAccelerationDps2);
+    }
+    case Command::MoveAbs: {
+        if (!homed_) return CommandResult::NotReady;
+        return startMove(degrees(get32(kTarget)), degrees(get32(kSpeed)), degrees(get32(kAccel)));
+    }
+    case Command::StartSweep: {
+        if (!homed_) return CommandResult::NotReady;
+        const double start = degrees(get32(kSweepStart)), end = degrees(get32(kSweepEnd));
+        if (start < degrees(settings_.limitMinMdeg) || start > degrees(settings_.limitMaxMdeg)) return CommandResult::OutOfLimits;
+        if (std::abs(motion_.angle - start) > kInPositionToleranceDegrees) return CommandResult::NotReady;
+        const CommandResult result = startMove(end, degrees(get32(kSpeed)), degrees(get32(kAccel)));
+        if (result != CommandResult::Ok) return result;
+        motion_.sweeping = true;
+        sweepDone_ = false;
+        ++sweepId_;
+        return result;
+    }
+    case Command::Stop:
+        if (motion_.moving) {  // a controlled ramp: the target becomes the stopping point
+            const double stopping = motion_.speed * std::abs(motion_.speed) / (2.0 * motion_.accel);
+            motion_.target = motion_.angle + stopping;
+            motion_.cruise = 0.0;
+        }
+        motion_.sweeping = motion_.homing = false;
+        return CommandResult::Ok;
+    case Command::ResetFault:
+        if (estop_) return CommandResult::NotReady;
+        faultCode_ = 0;
+        commLost_ = false;
+        heartbeatSeen_ = std::chrono::steady_clock::now();
+        return CommandResult::Ok;
+    }
+    return CommandResult::Unknown;
+}
+
+CommandResult PlcEmulator::startMove(double target, double speed, double accel) {
+    if (target < degrees(settings_.limitMinMdeg) || target > degrees(settings_.limitMaxMdeg)) {
+        motion_.homing = false;
+        return CommandResult::OutOfLimits;
+    }
+    if (speed <= 0.0) {
+        motion_.homing = false;
+        return CommandResult::NotReady;
+    }
+    motion_.target = target;
+    motion_.cruise = speed;
+    motion_.accel = accel > 0.0 ? accel : kDefaultAccelerationDps2;
+    motion_.moving = true;
+    return CommandResult::Ok;
+}
+
+// Trapezoidal profile: the speed never exceeds what still lets the platform stop at the target.
+void PlcEmulator::step(double dt) {
+    if (!motion_.moving) return;
+    const double remaining = motion_.target - motion_.angle;
+    const double direction = remaining >= 0.0 ? 1.0 : -1.0;
+    const double brakeLimited = std::sqrt(2.0 * motion_.accel * std::abs(remaining));
+    const double desired = direction * std::min(std::max(motion_.cruise, 0.0), brakeLimited);
+    const double change = std::clamp(desired - motion_.speed, -motion_.accel * dt, motion_.accel * dt);
+    motion_.speed += change;
+    const double advance = motion_.speed * dt;
+    const bool arrives = std::abs(advance) >= std::abs(remaining) || std::abs(remaining) < 1e-6 ||
+                         (motion_.cruise == 0.0 && std::abs(motion_.speed) < motion_.accel * dt);
+    if (!arrives) {
+        motion_.angle += advance;
+        return;
+    }
+    if (motion_.cruise > 0.0) motion_.angle = motion_.target;  // a stop ramp ends wherever it ends
+    motion_.speed = 0.0;
+    motion_.moving = false;
+    if (motion_.homing) homed_ = true;
+    if (motion_.sweeping) sweepDone_ = true;
+    motion_.homing = motion_.sweeping = false;
+}
+
+void PlcEmulator::haltImmediately() {
+    motion_.speed = 0.0;
+    motion_.moving = motion_.sweeping = motion_.homing = false;
+}
+
+void PlcEmulator::publishStatus() {
+    std::uint16_t* registers = mapping_->tab_registers;
+    const bool faulted = estop_ || faultCode_ != 0;
+    std::uint16_t bits = kRemoteEnabled;
+    if (!faulted) bits |= kReady;
+    if (enabled_) bits |= kEnabled;
+    if (homed_) bits |= kHomed;
+    if (motion_.moving) bits |= kMoving;
+    if (enabled_ && !motion_.moving && std::abs(motion_.angle - motion_.target) <= kInPositionToleranceDegrees)
+        bits |= kInPosition;
+    if (motion_.sweeping) bits |= kSweepActive;
+    if (sweepDone_) bits |= kSweepDone;
+    if (faulted) bits |= kFault;
+    if (estop_) bits |= kEstopActive;
+    if (motion_.angle >= degrees(settings_.limitMaxMdeg)) bits |= kLimitPos;
+    if (motion_.angle <= degrees(settings_.limitMinMdeg)) bits |= kLimitNeg;
+    if (commLost_) bits |= kPcCommLost;
+    const std::uint32_t now = clockMsLocked();
+    registers[kProtoVer] = kProtocolVersion;
+    registers[kStatus] = bits;
+    registers[kFaultCode] = faultCode_;
+    registers[kHbEcho] = lastHeartbeat_;
+    registers[kPlcAlive] = static_cast<std::uint16_t>(now / 10);
+    set32(kActAngle, milliDegrees(motion_.angle));
+    set32(kActSpeed, milliDegrees(motion_.speed));
+    set32(kAngleTime, static_cast<std::int32_t>(now));
+    set32(kSweepId, static_cast<std::int32_t>(sweepId_));
+    set32(kLimitMin, settings_.limitMinMdeg);
+    set32(kLimitMax, settings_.limitMaxMdeg);
+}
+
+void PlcEmulator::setEmergencyStop(bool active) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    estop_ = active;
+    if (!active) return;
+    haltImmediately();  // the safety circuit cuts the drive: no ramp
+    enabled_ = false;
+    if (faultCode_ == 0) faultCode_ = kEstopFaultCode;
+}
+
+void PlcEmulator::setDriveFault(std::uint16_t code) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (code == 0) return;  // faults are latched; only RESET_FAULT clears them
+    faultCode_ = code;
+    haltImmediately();
+    enabled_ = false;
+}
+
+double PlcEmulator::angleDegrees() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return motion_.angle;
+}
+
+std::uint32_t PlcEmulator::clockMs() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return clockMsLocked();
+}
+
+std::uint32_t PlcEmulator::clockMsLocked() const {
+    return static_cast<std::uint32_t>(
+        std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - started_).count());
+}
+
+std::int32_t PlcEmulator::get32(int address) const {
+    return unpackInt32({mapping_->tab_registers[address], mapping_->tab_registers[address + 1]}, WordOrder::HighWordFirst);
+}
+
+void PlcEmulator::set32(int address, std::int32_t value) {
+    const RegisterPair pair = packInt32(value, WordOrder::HighWordFirst);
+    mapping_->tab_registers[address] = pair.first;
+    mapping_->tab_registers[address + 1] = pair.second;
+}
+
+}  // namespace wltcl::hardware
