@@ -9,6 +9,7 @@ add_library(wltcl_hardware
   src/lidar/lakibeam_receiver.cpp
   src/lidar/simulated_lakibeam.cpp
   src/plc/plc_emulator.cpp
+  src/plc/plc_client.cpp
 )
 add_library(wltcl::hardware ALIAS wltcl_hardware)
 target_include_directories(wltcl_hardware PUBLIC

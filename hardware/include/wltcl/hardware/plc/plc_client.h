@@ -1,0 +1,106 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "wltcl/hardware/plc/register_map.h"
+
+typedef struct _modbus modbus_t;
+
+namespace wltcl::hardware {
+
+// Block S as the PC sees it (hardware-interface.md 3.2).
+struct PlcStatus {
+    std::uint16_t protocolVersion = 0, bits = 0, faultCode = 0, acknowledgedSequence = 0, commandResult = 0;
+    std::uint16_t heartbeatEcho = 0, plcAlive = 0;
+    std::int32_t angleMdeg = 0, speedMdps = 0, limitMinMdeg = 0, limitMaxMdeg = 0;
+    std::uint32_t angleTimeMs = 0, sweepId = 0;
+
+    bool has(plc::StatusBit bit) const { return (bits & bit) != 0; }
+    // What step 1 of the sweep sequence (3.5) requires before any motion.
+    bool readyForMotion() const;
+};
+
+PlcStatus decodePlcStatus(const std::uint16_t* registers);
+
+enum class PlcErrorKind {
+    None,
+    Configuration,       // our settings are wrong (address, port)
+    Link,                // the connection is down: reconnect with back-off, platform state unknown
+    Protocol,            // a Modbus exception: wrong register map or address, do not reconnect
+    AcknowledgeTimeout,  // CMD_ACK_SEQ did not follow CMD_SEQ in time: platform state unknown
+    Rejected,            // the PLC acknowledged and refused (CMD_RESULT != OK)
+};
+
+struct PlcError {
+    PlcErrorKind kind = PlcErrorKind::None;
+    std::string message;
+};
+
+// errno after a failed libmodbus call → which of the two classes of 4.1 it is.
+PlcErrorKind classifyModbusErrno(int error);
+
+// 65535 → 1: 0 means "no command" to the PLC.
+std::uint16_t nextCommandSequence(std::uint16_t sequence);
+
+struct PlcCommandArguments {
+    std::int32_t targetMdeg = 0, speedMdps = 0, accelerationMdps2 = 0;
+    std::int32_t sweepStartMdeg = 0, sweepEndMdeg = 0;
+};
+
+// The PC's Modbus TCP client of the PLC's MB_SERVER. Not thread-safe, like the libmodbus context
+// it owns: one worker thread drives it. Link errors close the connection; reconnecting (with
+// ReconnectBackoff) is the caller's decision.
+class PlcClient {
+public:
+    struct Settings {
+        std::string address = "127.0.0.1";
+        int port = 502;
+        int unitId = 1;
+        std::chrono::milliseconds responseTimeout{500};
+        std::chrono::milliseconds acknowledgeTimeout{1000};
+        std::uint16_t watchdogMs = 1000;
+    };
+
+    explicit PlcClient(Settings settings);
+    ~PlcClient();
+    PlcClient(const PlcClient&) = delete;
+    PlcClient& operator=(const PlcClient&) = delete;
+
+    // Connects and continues the command sequence from the PLC's CMD_ACK_SEQ (3.3).
+    bool connect();
+    void disconnect();
+    bool connected() const { return context_ != nullptr; }
+
+    // One poll: heartbeat (FC06) then block S (one FC03 of 24 registers).
+    std::optional<PlcStatus> poll();
+
+    // Writes block C in one FC16 and waits for the acknowledgement.
+    bool send(plc::Command command, const PlcCommandArguments& arguments = {});
+
+    const PlcError& lastError() const { return error_; }
+    std::uint16_t lastSequence() const { return sequence_; }
+
+private:
+    bool fail(PlcErrorKind kind, const std::string& message);
+    bool failFromErrno(const std::string& what);
+
+    Settings settings_;
+    modbus_t* context_ = nullptr;
+    PlcError error_;
+    std::uint16_t sequence_ = 0, heartbeat_ = 0;
+};
+
+// 0.2 s doubling to a 2 s cap (hardware-interface.md 4.1).
+class ReconnectBackoff {
+public:
+    std::chrono::milliseconds next();
+    void reset() { attempts_ = 0; }
+
+private:
+    int attempts_ = 0;
+};
+
+}  // namespace wltcl::hardware
