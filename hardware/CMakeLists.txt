@@ -10,6 +10,7 @@ add_library(wltcl_hardware
   src/lidar/simulated_lakibeam.cpp
   src/plc/plc_emulator.cpp
   src/plc/plc_client.cpp
+  src/plc/platform_sweep.cpp
 )
 add_library(wltcl::hardware ALIAS wltcl_hardware)
 target_include_directories(wltcl_hardware PUBLIC

@@ -31,7 +31,9 @@ enum class PlcErrorKind {
     Link,                // the connection is down: reconnect with back-off, platform state unknown
     Protocol,            // a Modbus exception: wrong register map or address, do not reconnect
     AcknowledgeTimeout,  // CMD_ACK_SEQ did not follow CMD_SEQ in time: platform state unknown
-    Rejected,            // the PLC acknowledged and refused (CMD_RESULT != OK)
+    Rejected,            // the PLC acknowledged and refused (CMD_RESULT != OK), or is not ready
+    Aborted,             // the PLC ended a sweep itself: fault, E-stop, lost PC heartbeat
+    SweepTimeout,        // SWEEP_DONE did not come in the time the plan allows
 };
 
 struct PlcError {

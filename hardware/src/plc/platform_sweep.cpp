@@ -1,0 +1,169 @@
+#include "wltcl/hardware/plc/platform_sweep.h"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+#include "wltcl/core/measurement/clock_mapper.h"
+
+namespace wltcl::hardware {
+namespace {
+
+using namespace plc;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kRadiansPerMilliDegree = M_PI / 180'000.0;
+constexpr std::int32_t kPositionToleranceMdeg = 10;
+constexpr std::int32_t kMinimumPositioningSpeedMdps = 30'000;
+
+std::chrono::milliseconds travelTime(std::int64_t spanMdeg, std::int64_t speedMdps, std::int64_t accelerationMdps2) {
+    const double seconds = static_cast<double>(std::llabs(spanMdeg)) / static_cast<double>(std::max<std::int64_t>(speedMdps, 1)) +
+                           2.0 * static_cast<double>(speedMdps) / static_cast<double>(std::max<std::int64_t>(accelerationMdps2, 1));
+    return std::chrono::milliseconds(static_cast<long long>(std::ceil(seconds * 1000.0)));
+}
+
+std::string missingForMotion(const PlcStatus& status) {
+    std::string missing;
+    const auto need = [&](bool ok, const std::string& what) {
+        if (!ok) missing += (missing.empty() ? "" : ", ") + what;
+    };
+    need(status.protocolVersion == kProtocolVersion, "register map 1.0");
+    need(status.has(kReady), "ready");
+    need(status.has(kEnabled), "drive enabled");
+    need(status.has(kHomed), "homed");
+    need(status.has(kRemoteEnabled), "remote control enabled");
+    need(!status.has(kFault), "no fault (active code " + std::to_string(status.faultCode) + ")");
+    return missing;
+}
+
+std::string abortReason(const PlcStatus& status) {
+    if (status.has(kEstopActive)) return "emergency stop pressed";
+    if (status.has(kPcCommLost)) return "the PLC lost the PC heartbeat";
+    if (status.has(kFault)) return "drive fault, code " + std::to_string(status.faultCode);
+    return "the PLC ended the sweep before its end angle";
+}
+
+// Maps PLC readings to the PC clock and keeps them strictly in time order.
+class AngleRecorder {
+public:
+    explicit AngleRecorder(const std::function<void(const core::AngleSample&)>& onAngle) : onAngle_(onAngle) {}
+
+    void record(const PlcStatus& status, std::uint64_t receivedUs, std::vector<core::AngleSample>& angles) {
+        const std::uint64_t plcUs = unwrapper_.unwrap(status.angleTimeMs) * 1000;
+        mapper_.observe(plcUs, receivedUs);
+        const core::AngleSample sample{mapper_.toPc(plcUs), status.angleMdeg * kRadiansPerMilliDegree};
+        if (!angles.empty() && sample.timeUs <= angles.back().timeUs) return;  // same latch read twice
+        angles.push_back(sample);
+        if (onAngle_) onAngle_(sample);
+    }
+
+private:
+    const std::function<void(const core::AngleSample&)>& onAngle_;
+    core::SensorClockUnwrapper unwrapper_;
+    core::ClockMapper mapper_;
+};
+
+class SweepRun {
+public:
+    SweepRun(PlcClient& plc, const SweepPlan& plan, core::Progress& progress) : plc_(plc), plan_(plan), progress_(progress) {}
+
+    bool fail(PlcErrorKind kind, const std::string& message) {
+        result.error = {kind, message};
+        return false;
+    }
+    bool failFromClient() { return fail(plc_.lastError().kind, plc_.lastError().message); }
+
+    // Polls until `done` holds; a false return has set the error.
+    template <typename Done>
+    bool pollUntil(Done done, std::chrono::milliseconds timeout, const std::function<void(const PlcStatus&)>& each = {}) {
+        const auto deadline = Clock::now() + timeout;
+        while (true) {
+            const auto status = plc_.poll();
+            if (!status) return failFromClient();
+            if (each) each(*status);
+            if (done(*status)) return true;
+            if (status->has(kFault) || status->has(kPcCommLost)) return stopAnd(PlcErrorKind::Aborted, abortReason(*status));
+            if (progress_.cancelRequested()) {
+                result.cancelled = true;
+                return stopAnd(PlcErrorKind::None, "cancelled by the operator");
+            }
+            if (Clock::now() > deadline) return stopAnd(PlcErrorKind::SweepTimeout, timeoutMessage(timeout));
+            std::this_thread::sleep_for(plan_.pollInterval);
+        }
+    }
+
+    bool stopAnd(PlcErrorKind kind, const std::string& message) {
+        if (plc_.connected()) plc_.send(Command::Stop);
+        return fail(kind, message);
+    }
+
+    static std::string timeoutMessage(std::chrono::milliseconds timeout) {
+        return "the platform did not finish within " + std::to_string(timeout.count()) + " ms; stopped";
+    }
+
+    PlcClient& plc_;
+    const SweepPlan& plan_;
+    core::Progress& progress_;
+    PlatformSweepResult result;
+};
+
+}  // namespace
+
+std::chrono::milliseconds SweepPlan::timeout() const {
+    return travelTime(std::int64_t{endMdeg} - startMdeg, speedMdps, accelerationMdps2) + timeoutMargin;
+}
+
+std::uint64_t pcClockMicroseconds() {
+    return static_cast<std::uint64_t>(
+        std::chrono::duration_cast<std::chrono::microseconds>(Clock::now().time_since_epoch()).count());
+}
+
+PlatformSweepResult runPlatformSweep(PlcClient& plc, const SweepPlan& plan, core::Progress& progress,
+                                     const std::function<void()>& beforeStart,
+                                     const std::function<void(const core::AngleSample&)>& onAngle) {
+    SweepRun run(plc, plan, progress);
+    const auto initial = plc.poll();
+    if (!initial) return run.failFromClient(), run.result;
+    if (!initial->readyForMotion()) {
+        run.fail(PlcErrorKind::Rejected, "platform not ready for a sweep; missing: " + missingForMotion(*initial));
+        return run.result;
+    }
+
+    progress.report(0.0, "Moving the platform to the start angle");
+    const std::int32_t positioningSpeed = std::max(plan.speedMdps, kMinimumPositioningSpeedMdps);
+    if (!plc.send(Command::MoveAbs, {plan.startMdeg, positioningSpeed, plan.accelerationMdps2}))
+        return run.failFromClient(), run.result;
+    const auto inPosition = [&](const PlcStatus& s) {
+        return s.has(kInPosition) && std::abs(s.angleMdeg - plan.startMdeg) <= kPositionToleranceMdeg;
+    };
+    const auto positioning =
+        travelTime(std::int64_t{plan.startMdeg} - initial->angleMdeg, positioningSpeed, plan.accelerationMdps2) + plan.timeoutMargin;
+    if (!run.pollUntil(inPosition, positioning)) return run.result;
+
+    // A reading at rest on the start angle, so the angle table brackets the first LiDAR lines.
+    AngleRecorder recorder(onAngle);
+    const auto atStart = plc.poll();
+    if (!atStart) return run.failFromClient(), run.result;
+    recorder.record(*atStart, pcClockMicroseconds(), run.result.angles);
+    if (beforeStart) beforeStart();
+    if (!plc.send(Command::StartSweep, {0, plan.speedMdps, plan.accelerationMdps2, plan.startMdeg, plan.endMdeg}))
+        return run.failFromClient(), run.result;
+    run.result.sweepId = initial->sweepId + 1;
+
+    const double span = static_cast<double>(plan.endMdeg - plan.startMdeg);
+    const auto record = [&](const PlcStatus& s) {
+        recorder.record(s, pcClockMicroseconds(), run.result.angles);
+        run.result.sweepId = s.sweepId;
+        progress.report(std::clamp((s.angleMdeg - plan.startMdeg) / span, 0.0, 1.0), "Sweeping");
+    };
+    const auto done = [&](const PlcStatus& s) { return s.has(kSweepDone) && !s.has(kSweepActive); };
+    const auto aborted = [&](const PlcStatus& s) { return !s.has(kSweepActive) && !s.has(kSweepDone); };
+    if (!run.pollUntil([&](const PlcStatus& s) { return done(s) || aborted(s); }, plan.timeout(), record)) return run.result;
+    const auto last = plc.poll();
+    if (!last) return run.failFromClient(), run.result;
+    if (!done(*last)) return run.fail(PlcErrorKind::Aborted, abortReason(*last)), run.result;
+    run.result.completed = true;
+    return run.result;
+}
+
+}  // namespace wltcl::hardware
