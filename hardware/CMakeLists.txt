@@ -11,6 +11,8 @@ add_library(wltcl_hardware
   src/plc/plc_emulator.cpp
   src/plc/plc_client.cpp
   src/plc/platform_sweep.cpp
+  src/plc/plc_link.cpp
+  include/wltcl/hardware/plc/plc_link.h
 )
 add_library(wltcl::hardware ALIAS wltcl_hardware)
 target_include_directories(wltcl_hardware PUBLIC

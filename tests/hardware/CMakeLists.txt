@@ -13,5 +13,5 @@ add_executable(wltcl_hardware_udp_test lidar/lakibeam_udp_test.cpp)
 target_link_libraries(wltcl_hardware_udp_test PRIVATE wltcl::hardware GTest::gtest wltcl::warnings)
 gtest_discover_tests(wltcl_hardware_udp_test PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
 wltcl_add_gtest(wltcl_hardware_plc_test LABELS integration
-  SOURCES plc/plc_emulator_test.cpp plc/plc_client_test.cpp plc/platform_sweep_test.cpp
+  SOURCES plc/plc_emulator_test.cpp plc/plc_client_test.cpp plc/platform_sweep_test.cpp plc/plc_link_test.cpp
   LIBRARIES wltcl::hardware PkgConfig::MODBUS)

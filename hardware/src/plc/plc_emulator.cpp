@@ -111,6 +111,7 @@ void PlcEmulator::physics() {
     while (running_) {
         next += kTick;
         std::this_thread::sleep_until(next);
+        if (frozen_) continue;
         std::lock_guard<std::mutex> lock(mutex_);
         readCommandBlock();
         watchHeartbeat();

@@ -42,6 +42,8 @@ public:
     void setEmergencyStop(bool active);
     void setDriveFault(std::uint16_t code);
     void dropConnection() { dropRequested_ = true; }
+    // A hung PLC task: Modbus still answers, but nothing in block S changes any more.
+    void freezeProgram(bool frozen) { frozen_ = frozen; }
 
     double angleDegrees() const;          // the platform's true angle, for the simulated LiDAR
     std::uint32_t clockMs() const;        // the PLC's millisecond clock
@@ -73,7 +75,7 @@ private:
     std::string error_;
     mutable std::mutex mutex_;
     std::thread server_, ticker_;
-    std::atomic<bool> running_{false}, dropRequested_{false};
+    std::atomic<bool> running_{false}, dropRequested_{false}, frozen_{false};
     Motion motion_;
     std::uint16_t faultCode_ = 0, lastSeq_ = 0, lastHeartbeat_ = 0;
     std::uint32_t sweepId_ = 0;

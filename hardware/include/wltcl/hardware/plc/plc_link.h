@@ -1,0 +1,68 @@
+#pragma once
+
+#include <QObject>
+#include <QString>
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <thread>
+
+#include "wltcl/hardware/plc/plc_client.h"
+
+namespace wltcl::hardware {
+
+// The one Modbus worker thread of hardware-interface.md 4.1: it owns the PlcClient (a libmodbus
+// context is not thread-safe), polls block S with the heartbeat, reconnects with back-off, and
+// declares the PLC lost on a link error or when PLC_ALIVE stops counting. Other work on the PLC
+// (commands, a sweep) is posted to run on this thread between polls, so one connection serves
+// everything, as the S7-1200's MB_SERVER allows only one. Signals are emitted from the worker;
+// connect them queued to GUI objects.
+class PlcLink : public QObject {
+    Q_OBJECT
+public:
+    using Job = std::function<void(PlcClient&)>;
+
+    explicit PlcLink(PlcClient::Settings settings, std::chrono::milliseconds pollInterval = std::chrono::milliseconds(100),
+                     QObject* parent = nullptr);
+    ~PlcLink() override;
+
+    void start();
+    void stop();
+    // Runs `job` on the worker with the connected client; jobs wait while the link is down.
+    void post(Job job);
+
+    // Polls without change of PLC_ALIVE after which the PLC counts as lost (3.6: about 0.5 s).
+    static constexpr int kFrozenPollLimit = 5;
+
+signals:
+    void statusChanged(const wltcl::hardware::PlcStatus& status);
+    void linkLost(const QString& reason);
+    void linkRestored();  // connected and PLC_ALIVE counting
+
+private:
+    void run();
+    bool ensureConnected();
+    void pollOnce();
+    void runJobs();
+    void lose(const std::string& reason);
+    void waitFor(std::chrono::milliseconds duration);
+
+    PlcClient client_;
+    std::chrono::milliseconds pollInterval_;
+    ReconnectBackoff backoff_;
+    std::thread worker_;
+    std::mutex mutex_;
+    std::condition_variable wake_;
+    std::deque<Job> jobs_;
+    bool running_ = false;
+    bool lossReported_ = false, confirmed_ = false, haveAlive_ = false;
+    int frozenPolls_ = 0;
+    std::uint16_t lastAlive_ = 0;
+};
+
+}  // namespace wltcl::hardware
+
+Q_DECLARE_METATYPE(wltcl::hardware::PlcStatus)

@@ -1,0 +1,112 @@
+#include "wltcl/hardware/plc/plc_link.h"
+
+namespace wltcl::hardware {
+
+PlcLink::PlcLink(PlcClient::Settings settings, std::chrono::milliseconds pollInterval, QObject* parent)
+    : QObject(parent), client_(std::move(settings)), pollInterval_(pollInterval) {
+    qRegisterMetaType<wltcl::hardware::PlcStatus>();
+}
+
+PlcLink::~PlcLink() { stop(); }
+
+void PlcLink::start() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (running_) return;
+    running_ = true;
+    worker_ = std::thread([this] { run(); });
+}
+
+void PlcLink::stop() {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        running_ = false;
+    }
+    wake_.notify_all();
+    if (worker_.joinable()) worker_.join();
+    client_.disconnect();
+}
+
+void PlcLink::post(Job job) {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        jobs_.push_back(std::move(job));
+    }
+    wake_.notify_all();
+}
+
+void PlcLink::run() {
+    while (true) {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (!running_) return;
+        }
+        if (!ensureConnected()) continue;
+        pollOnce();
+        if (client_.connected()) runJobs();
+        waitFor(pollInterval_);
+    }
+}
+
+bool PlcLink::ensureConnected() {
+    if (client_.connected()) return true;
+    if (client_.connect()) {
+        backoff_.reset();
+        frozenPolls_ = 0;
+        confirmed_ = haveAlive_ = false;  // up only once PLC_ALIVE is seen counting
+        return true;
+    }
+    lose(client_.lastError().message);
+    waitFor(backoff_.next());
+    return false;
+}
+
+void PlcLink::pollOnce() {
+    const auto status = client_.poll();
+    if (!status) {
+        lose(client_.lastError().message);
+        return;
+    }
+    // A PLC whose program stopped still answers Modbus; only its counter tells.
+    const bool counting = haveAlive_ && status->plcAlive != lastAlive_;
+    frozenPolls_ = counting || !haveAlive_ ? 0 : frozenPolls_ + 1;
+    lastAlive_ = status->plcAlive;
+    haveAlive_ = true;
+    if (frozenPolls_ >= kFrozenPollLimit) {
+        client_.disconnect();
+        lose("PLC_ALIVE has not changed for " + std::to_string(frozenPolls_) + " polls: the PLC program is not running");
+        return;
+    }
+    if (counting && !confirmed_) {
+        confirmed_ = true;
+        lossReported_ = false;
+        emit linkRestored();
+    }
+    if (confirmed_) emit statusChanged(*status);
+}
+
+void PlcLink::runJobs() {
+    while (true) {
+        Job job;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (jobs_.empty() || !running_) return;
+            job = std::move(jobs_.front());
+            jobs_.pop_front();
+        }
+        job(client_);
+        if (!client_.connected()) return;  // the job hit a link error: reconnect first
+    }
+}
+
+void PlcLink::lose(const std::string& reason) {
+    if (lossReported_) return;  // once per loss, not once per retry
+    lossReported_ = true;
+    emit linkLost(QString::fromStdString(reason));
+}
+
+void PlcLink::waitFor(std::chrono::milliseconds duration) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    wake_.wait_for(lock, duration, [this] { return !running_ || (!jobs_.empty() && client_.connected()); });
+}
+
+}  // namespace wltcl::hardware

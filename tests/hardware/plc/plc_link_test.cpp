@@ -1,0 +1,110 @@
+// The Modbus worker thread against the simulated PLC: status flow, loss, recovery, posted jobs.
+#include <gtest/gtest.h>
+
+#include <condition_variable>
+#include <mutex>
+
+#include "wltcl/hardware/plc/plc_emulator.h"
+#include "wltcl/hardware/plc/plc_link.h"
+
+namespace wltcl::hardware {
+namespace {
+
+using namespace plc;
+using namespace std::chrono_literals;
+
+// Records what the link reports, from the worker thread (direct connections).
+class Observer {
+public:
+    explicit Observer(PlcLink& link) {
+        QObject::connect(&link, &PlcLink::statusChanged, &link, [this](const PlcStatus& s) { update([&] { last_ = s, ++statuses_; }); },
+                         Qt::DirectConnection);
+        QObject::connect(&link, &PlcLink::linkLost, &link, [this](const QString& r) { update([&] { reasons_.push_back(r.toStdString()); }); },
+                         Qt::DirectConnection);
+        QObject::connect(&link, &PlcLink::linkRestored, &link, [this] { update([&] { ++restored_; }); }, Qt::DirectConnection);
+    }
+    template <typename Condition>
+    bool waitFor(Condition condition, std::chrono::milliseconds limit = 10s) {
+        std::unique_lock<std::mutex> lock(mutex_);
+        return changed_.wait_for(lock, limit, [&] { return condition(*this); });
+    }
+    PlcStatus last_;
+    int statuses_ = 0, restored_ = 0;
+    std::vector<std::string> reasons_;
+
+private:
+    template <typename Change>
+    void update(Change change) {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            change();
+        }
+        changed_.notify_all();
+    }
+    std::mutex mutex_;
+    std::condition_variable changed_;
+};
+
+PlcClient::Settings settingsFor(int port) {
+    PlcClient::Settings settings;
+    settings.port = port;
+    settings.responseTimeout = 300ms;
+    return settings;
+}
+
+TEST(PlcLinkTest, StatusFlowsAndPostedCommandsRunOnTheWorker) {
+    PlcEmulator plc;
+    ASSERT_TRUE(plc.start());
+    PlcLink link(settingsFor(plc.port()), 50ms);
+    Observer observer(link);
+    link.start();
+    ASSERT_TRUE(observer.waitFor([](const Observer& o) { return o.restored_ == 1 && o.statuses_ >= 3; }));
+    link.post([](PlcClient& client) {
+        client.send(Command::Enable);
+        client.send(Command::Home);
+    });
+    EXPECT_TRUE(observer.waitFor([](const Observer& o) { return o.last_.has(kHomed) && o.last_.has(kInPosition); }));
+    // Polling alone feeds the watchdog: well past its 1 s, no PC_COMM_LOST.
+    const int seen = observer.statuses_;
+    EXPECT_TRUE(observer.waitFor([&](const Observer& o) { return o.statuses_ > seen + 25; }));
+    EXPECT_FALSE(observer.last_.has(kPcCommLost));
+    EXPECT_TRUE(observer.reasons_.empty());
+}
+
+TEST(PlcLinkTest, ALostPlcIsReportedOnceAndTheLinkComesBack) {
+    auto plc = std::make_unique<PlcEmulator>();
+    ASSERT_TRUE(plc->start());
+    const int port = plc->port();
+    PlcLink link(settingsFor(port), 50ms);
+    Observer observer(link);
+    link.start();
+    ASSERT_TRUE(observer.waitFor([](const Observer& o) { return o.restored_ == 1; }));
+    plc.reset();  // the PLC goes away
+    ASSERT_TRUE(observer.waitFor([](const Observer& o) { return !o.reasons_.empty(); }));
+    std::this_thread::sleep_for(1500ms);  // several reconnect attempts
+    EXPECT_EQ(observer.reasons_.size(), 1u) << "one alarm per loss, not one per retry";
+
+    PlcEmulator again;
+    ASSERT_TRUE(again.start("127.0.0.1", port)) << again.error();
+    EXPECT_TRUE(observer.waitFor([](const Observer& o) { return o.restored_ == 2 && o.last_.protocolVersion == kProtocolVersion; }));
+}
+
+TEST(PlcLinkTest, AFrozenPlcProgramCountsAsLost) {
+    PlcEmulator plc;
+    ASSERT_TRUE(plc.start());
+    PlcLink link(settingsFor(plc.port()), 50ms);
+    Observer observer(link);
+    link.start();
+    ASSERT_TRUE(observer.waitFor([](const Observer& o) { return o.statuses_ >= 2; }));
+    plc.freezeProgram(true);
+    ASSERT_TRUE(observer.waitFor([](const Observer& o) { return !o.reasons_.empty(); }));
+    EXPECT_NE(observer.reasons_.front().find("PLC_ALIVE"), std::string::npos) << observer.reasons_.front();
+    std::this_thread::sleep_for(1000ms);  // Modbus still answers, but a frozen PLC is not "back"
+    EXPECT_EQ(observer.restored_, 1);
+    EXPECT_EQ(observer.reasons_.size(), 1u);
+    plc.freezeProgram(false);
+    EXPECT_TRUE(observer.waitFor([](const Observer& o) { return o.restored_ >= 2; }));
+}
+
+}  // namespace
+}  // namespace wltcl::hardware
