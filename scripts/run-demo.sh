@@ -32,9 +32,9 @@ echo "    full result: $demo/result.json (exit code $status)"
 
 if [ -n "${DISPLAY:-}" ]; then
   echo "==> Starting the GUI on the scanned truck (close the window to finish)"
-  "$build/bin/wltcl" --locate "$demo/truck_0000.pcd"
+  "$build/bin/wltcl" --simulated-plc --locate "$demo/truck_0000.pcd"
 else
   echo "==> No display: starting the GUI headless (wltcl --offscreen) to check it runs"
-  "$build/bin/wltcl" --offscreen --locate --quit-after 3000 "$demo/truck_0000.pcd" 2>/dev/null
+  "$build/bin/wltcl" --offscreen --simulated-plc --locate --quit-after 3000 "$demo/truck_0000.pcd" 2>/dev/null
   echo "    the GUI started and stopped cleanly"
 fi

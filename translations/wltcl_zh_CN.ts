@@ -223,6 +223,21 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp"/>
+        <source>PLC lost: %1</source>
+        <translation>PLC 连接丢失：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp"/>
+        <source>Connected to %1</source>
+        <translation>已连接到 %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/main_window.cpp"/>
+        <source>Cannot start the simulated PLC: %1</source>
+        <translation>无法启动模拟 PLC：%1</translation>
+    </message>
 </context>
 <context>
     <name>wltcl::ui::ResultDock</name>
@@ -338,6 +353,99 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
     <message>
         <source>located</source>
         <translation>已定位</translation>
+    </message>
+</context>
+<context>
+    <name>wltcl::ui::DeviceStatusDock</name>
+    <message>
+        <location filename="../ui/src/window/device_status_dock.cpp"/>
+        <source>Devices</source>
+        <translation>设备</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/device_status_dock.cpp"/>
+        <source>No PLC configured</source>
+        <translation>未配置 PLC</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/device_status_dock.cpp"/>
+        <source>PLC</source>
+        <translation>PLC</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/device_status_dock.cpp"/>
+        <source>Platform angle</source>
+        <translation>平台角度</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/device_status_dock.cpp"/>
+        <source>State</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/device_status_dock.cpp"/>
+        <source>Connecting to %1...</source>
+        <translation>正在连接 %1...</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/device_status_dock.cpp"/>
+        <source>Connected to %1</source>
+        <translation>已连接到 %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/device_status_dock.cpp"/>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/device_status_dock.cpp"/>
+        <source>Emergency stop pressed</source>
+        <translation>急停已按下</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/device_status_dock.cpp"/>
+        <source>Fault, code %1: reset it at the PLC</source>
+        <translation>故障，代码 %1：请在 PLC 处复位</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/device_status_dock.cpp"/>
+        <source>The PLC lost this PC's heartbeat; reset the fault</source>
+        <translation>PLC 丢失了本机心跳；请复位故障</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/device_status_dock.cpp"/>
+        <source>Sweeping</source>
+        <translation>正在扫描</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/device_status_dock.cpp"/>
+        <source>Moving</source>
+        <translation>正在运动</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/device_status_dock.cpp"/>
+        <source>Drive disabled</source>
+        <translation>驱动未使能</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/device_status_dock.cpp"/>
+        <source>Not homed</source>
+        <translation>未回零</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/device_status_dock.cpp"/>
+        <source>Ready for a scan</source>
+        <translation>可以扫描</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/device_status_dock.cpp"/>
+        <source>PLC lost: %1</source>
+        <translation>PLC 连接丢失：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/window/device_status_dock.cpp"/>
+        <source>Unknown: the platform state cannot be read</source>
+        <translation>未知：无法读取平台状态</translation>
     </message>
 </context>
 </TS>

@@ -19,6 +19,8 @@ add_library(wltcl_ui
   include/wltcl/ui/window/script_runner.h
   src/window/script_runner.cpp
   include/wltcl/ui/history/history_dock.h
+  include/wltcl/ui/window/device_status_dock.h
+  src/window/device_status_dock.cpp
 )
 add_library(wltcl::ui ALIAS wltcl_ui)
 target_include_directories(wltcl_ui PUBLIC

@@ -2,11 +2,13 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFile>
+#include <QHostAddress>
 #include <QSettings>
 #include <QTimer>
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <cstring>
 
 #include "wltcl/ui/view/cloud_view.h"
@@ -22,6 +24,21 @@ namespace {
 void selectOffscreenPlatformIfAsked(int argc, char** argv) {
     for (int i = 1; i < argc; ++i)
         if (std::strcmp(argv[i], "--offscreen") == 0) qputenv("QT_QPA_PLATFORM", "offscreen");
+}
+
+// "192.168.0.10" or "192.168.0.10:1502"; the client itself checks the address is a dotted quad.
+std::optional<wltcl::hardware::PlcClient::Settings> plcSettings(const QString& value) {
+    wltcl::hardware::PlcClient::Settings settings;
+    const QStringList parts = value.split(QLatin1Char(':'));
+    const bool dottedQuad = parts.front().count(QLatin1Char('.')) == 3 && QHostAddress(parts.front()).protocol() == QAbstractSocket::IPv4Protocol;
+    if (parts.size() > 2 || !dottedQuad) return std::nullopt;
+    settings.address = parts.front().toStdString();
+    if (parts.size() == 2) {
+        bool ok = false;
+        settings.port = parts.back().toInt(&ok);
+        if (!ok || settings.port < 1 || settings.port > 65535) return std::nullopt;
+    }
+    return settings;
 }
 
 }  // namespace
@@ -55,6 +72,11 @@ int main(int argc, char** argv) {
                                      "save-cloud, quit), then exit."),
                       QStringLiteral("file")});
     parser.addOption({QStringLiteral("locate"), QStringLiteral("Locate the truck in the opened cloud at once.")});
+    parser.addOption({QStringLiteral("plc"),
+                      QStringLiteral("Watch the platform PLC at <address>[:port] (Modbus TCP, port 502)."),
+                      QStringLiteral("address")});
+    parser.addOption({QStringLiteral("simulated-plc"),
+                      QStringLiteral("Start the built-in simulated PLC on loopback and watch it.")});
     parser.addOption({QStringLiteral("quit-after"),
                       QStringLiteral("Quit after <ms> milliseconds (smoke tests)."),
                       QStringLiteral("ms")});
@@ -74,6 +96,17 @@ int main(int argc, char** argv) {
     wltcl::ui::MainWindow window;
     window.show();
     int status = 0;
+    if (parser.isSet(QStringLiteral("plc"))) {
+        const auto settings = plcSettings(parser.value(QStringLiteral("plc")));
+        if (!settings) {
+            std::fprintf(stderr, "wltcl: --plc expects <IPv4 address>[:port], e.g. 192.168.0.10:502, not '%s'\n",
+                         qPrintable(parser.value(QStringLiteral("plc"))));
+            return 2;
+        }
+        window.connectPlc(*settings);
+    } else if (parser.isSet(QStringLiteral("simulated-plc")) && !window.connectSimulatedPlc()) {
+        status = 2;
+    }
     if (!parser.positionalArguments().isEmpty() &&
         !window.openCloudFile(parser.positionalArguments().constFirst()))
         status = 2;

@@ -31,3 +31,5 @@ wltcl_add_qttest(wltcl_ui_locate_test LABELS gui PLATFORM offscreen
 add_test(NAME wltcl_ui_locate_render_test COMMAND wltcl_ui_locate_test)
 set_tests_properties(wltcl_ui_locate_render_test PROPERTIES LABELS render ENVIRONMENT "QT_QPA_PLATFORM=xcb"
                      TIMEOUT 300)
+wltcl_add_qttest(wltcl_ui_device_status_test LABELS gui integration PLATFORM offscreen
+  SOURCES window/device_status_test.cpp)

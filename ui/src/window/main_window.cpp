@@ -19,10 +19,13 @@
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/io/cloud_io.h"
 #include "wltcl/core/keypoints/compartment_locator.h"
+#include "wltcl/hardware/plc/plc_emulator.h"
+#include "wltcl/hardware/plc/plc_link.h"
 #include "wltcl/ui/history/history_dock.h"
 #include "wltcl/ui/history/run_history.h"
 #include "wltcl/ui/jobs/qt_progress.h"
 #include "wltcl/ui/view/cloud_view.h"
+#include "wltcl/ui/window/device_status_dock.h"
 #include "wltcl/ui/window/result_dock.h"
 
 namespace wltcl::ui {
@@ -56,6 +59,32 @@ MainWindow::~MainWindow() {
     // The worker reads the cloud and reports to progress_: let it stop before they go.
     progress_->cancel();
     watcher_.waitForFinished();
+}
+
+void MainWindow::connectPlc(const hardware::PlcClient::Settings& settings) {
+    plcLink_.reset();
+    plcLink_ = std::make_unique<hardware::PlcLink>(settings);
+    const QString where = QStringLiteral("%1:%2").arg(QString::fromStdString(settings.address)).arg(settings.port);
+    deviceDock_->attach(plcLink_.get(), where);
+    connect(plcLink_.get(), &hardware::PlcLink::linkLost, this, [this](const QString& reason) { log(tr("PLC lost: %1").arg(reason)); },
+            Qt::QueuedConnection);
+    connect(plcLink_.get(), &hardware::PlcLink::linkRestored, this, [this, where] { log(tr("Connected to %1").arg(where)); },
+            Qt::QueuedConnection);
+    plcLink_->start();
+}
+
+bool MainWindow::connectSimulatedPlc() {
+    plcLink_.reset();
+    simulatedPlc_ = std::make_unique<hardware::PlcEmulator>();
+    if (!simulatedPlc_->start()) {
+        log(tr("Cannot start the simulated PLC: %1").arg(QString::fromStdString(simulatedPlc_->error())));
+        simulatedPlc_.reset();
+        return false;
+    }
+    hardware::PlcClient::Settings settings;
+    settings.port = simulatedPlc_->port();
+    connectPlc(settings);
+    return true;
 }
 
 void MainWindow::createActions() {
@@ -143,6 +172,8 @@ void MainWindow::createDocks() {
     logView_->setMaximumBlockCount(5000);
     logDock->setWidget(logView_);
     addDockWidget(Qt::BottomDockWidgetArea, logDock);
+    deviceDock_ = new DeviceStatusDock(this);
+    addDockWidget(Qt::RightDockWidgetArea, deviceDock_);
 }
 
 void MainWindow::updateActionStates() {

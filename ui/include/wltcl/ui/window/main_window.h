@@ -9,6 +9,7 @@
 
 #include "wltcl/core/common/point_types.h"
 #include "wltcl/core/keypoints/locator_result.h"
+#include "wltcl/hardware/plc/plc_client.h"
 
 class QAction;
 class QLabel;
@@ -16,9 +17,15 @@ class QPlainTextEdit;
 class QProgressBar;
 class QPushButton;
 
+namespace wltcl::hardware {
+class PlcEmulator;
+class PlcLink;
+}  // namespace wltcl::hardware
+
 namespace wltcl::ui {
 
 class CloudView;
+class DeviceStatusDock;
 class HistoryDock;
 class QtProgress;
 class ResultDock;
@@ -35,6 +42,7 @@ public:
     CloudView* cloudView() const { return view_; }
     ResultDock* resultDock() const { return resultDock_; }
     HistoryDock* historyDock() const { return historyDock_; }
+    DeviceStatusDock* deviceDock() const { return deviceDock_; }
     const core::Cloud& cloud() const { return *cloud_; }
     QAction* locateAction() const { return locateAction_; }
     bool isLocating() const { return watcher_.isRunning(); }
@@ -47,6 +55,10 @@ public slots:
     // Locates the compartment in the loaded cloud on a worker thread.
     void locateTruck();
     void cancelLocate();
+    // Watches the PLC at `settings` in the device dock; the link runs on its own thread.
+    void connectPlc(const hardware::PlcClient::Settings& settings);
+    // Starts the built-in simulated PLC on loopback and watches it; false if it cannot listen.
+    bool connectSimulatedPlc();
 
 signals:
     void cloudLoaded(int pointCount);
@@ -72,6 +84,9 @@ private:
     CloudView* view_ = nullptr;
     ResultDock* resultDock_ = nullptr;
     HistoryDock* historyDock_ = nullptr;
+    DeviceStatusDock* deviceDock_ = nullptr;
+    std::unique_ptr<hardware::PlcEmulator> simulatedPlc_;  // declared before the link: it outlives it
+    std::unique_ptr<hardware::PlcLink> plcLink_;
     std::shared_ptr<RunHistory> history_;
     QString cloudPath_;
     QPlainTextEdit* logView_ = nullptr;
