@@ -98,6 +98,7 @@ void PlcEmulator::serve() {
                 break;  // the client went away
             }
             if (size == 0 || dropRequested_) continue;
+            if (const int delay = replyDelayMs_; delay > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay));
             std::lock_guard<std::mutex> lock(mutex_);
             modbus_reply(context_, query, size, mapping_);
         }

@@ -131,6 +131,24 @@ TEST(PlcClientTest, ADroppedLinkIsReportedAndRecoverable) {
     EXPECT_TRUE(client.poll());
 }
 
+TEST(PlcClientTest, RepliesLaterThanTheResponseTimeoutAreALinkErrorAndDropped) {
+    PlcEmulator plc;
+    ASSERT_TRUE(plc.start());
+    PlcClient::Settings settings = settingsFor(plc.port());
+    settings.responseTimeout = std::chrono::milliseconds(200);
+    PlcClient client(settings);
+    ASSERT_TRUE(client.connect());
+    plc.setReplyDelay(std::chrono::milliseconds(500));
+    EXPECT_FALSE(client.poll());
+    EXPECT_EQ(client.lastError().kind, PlcErrorKind::Link);
+    EXPECT_NE(client.lastError().message.find("timed out"), std::string::npos) << client.lastError().message;
+    EXPECT_FALSE(client.connected()) << "closing drops the late reply, so it cannot be misread as the next one";
+    plc.setReplyDelay(std::chrono::milliseconds(0));
+    std::this_thread::sleep_for(std::chrono::milliseconds(600));  // the emulator finishes the late reply
+    ASSERT_TRUE(client.connect()) << client.lastError().message;
+    EXPECT_TRUE(client.poll());
+}
+
 TEST(PlcClientTest, AServerThatNeverAcknowledgesTimesOut) {
     // Our robot-side result server holds registers but runs no PLC program: nothing acknowledges.
     ResultServer server;

@@ -17,7 +17,8 @@ namespace wltcl::hardware {
 // A simulated S7-1200 with the platform servo, serving the register map over Modbus TCP on
 // loopback: commands executed once per sequence number and acknowledged, a 5 ms physics tick
 // with trapezoidal moves and software limits, homing, the PC heartbeat watchdog (controlled
-// stop, PC_COMM_LOST latched), and faults for tests: E-stop, drive fault, dropped connections.
+// stop, PC_COMM_LOST latched), and faults for tests: E-stop, drive fault, dropped connections,
+// delayed replies, a frozen program.
 // Commands are read once per 5 ms tick, as a PLC scan cycle would.
 class PlcEmulator {
 public:
@@ -44,6 +45,8 @@ public:
     void dropConnection() { dropRequested_ = true; }
     // A hung PLC task: Modbus still answers, but nothing in block S changes any more.
     void freezeProgram(bool frozen) { frozen_ = frozen; }
+    // Every reply waits this long: past the client's response timeout it looks like a dead link.
+    void setReplyDelay(std::chrono::milliseconds delay) { replyDelayMs_ = static_cast<int>(delay.count()); }
 
     double angleDegrees() const;          // the platform's true angle, for the simulated LiDAR
     std::uint32_t clockMs() const;        // the PLC's millisecond clock
@@ -76,6 +79,7 @@ private:
     mutable std::mutex mutex_;
     std::thread server_, ticker_;
     std::atomic<bool> running_{false}, dropRequested_{false}, frozen_{false};
+    std::atomic<int> replyDelayMs_{0};
     Motion motion_;
     std::uint16_t faultCode_ = 0, lastSeq_ = 0, lastHeartbeat_ = 0;
     std::uint32_t sweepId_ = 0;
