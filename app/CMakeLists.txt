@@ -7,6 +7,7 @@ add_executable(wltcl-cli
   cli/dataset_command.cpp
   cli/site_command.cpp
   cli/calibrate_command.cpp
+  cli/plc_command.cpp
 )
 target_link_libraries(wltcl-cli PRIVATE wltcl::core wltcl::hardware Qt6::Core
                       nlohmann_json::nlohmann_json wltcl::warnings)

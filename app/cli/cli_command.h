@@ -37,5 +37,6 @@ int runSite(const QStringList& arguments);
 int runCalibrate(const QStringList& arguments);
 int runAssemble(const QStringList& arguments);
 int runSimulateCalibration(const QStringList& arguments);
+int runPlc(const QStringList& arguments);
 
 }  // namespace wltcl::cli

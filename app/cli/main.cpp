@@ -21,6 +21,7 @@ const std::vector<wltcl::cli::CliCommand>& commands() {
         {"calibrate", "calibrate the LiDAR mounting from raw sweeps of boards", wltcl::cli::runCalibrate},
         {"assemble", "assemble a raw sweep into a PCD cloud with a calibration", wltcl::cli::runAssemble},
         {"simulate-calibration", "write a simulated calibration sweep", wltcl::cli::runSimulateCalibration},
+        {"plc", "read the platform PLC's status, optionally send it one command", wltcl::cli::runPlc},
     };
     return all;
 }

@@ -2,7 +2,6 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFile>
-#include <QHostAddress>
 #include <QSettings>
 #include <QTimer>
 
@@ -24,21 +23,6 @@ namespace {
 void selectOffscreenPlatformIfAsked(int argc, char** argv) {
     for (int i = 1; i < argc; ++i)
         if (std::strcmp(argv[i], "--offscreen") == 0) qputenv("QT_QPA_PLATFORM", "offscreen");
-}
-
-// "192.168.0.10" or "192.168.0.10:1502"; the client itself checks the address is a dotted quad.
-std::optional<wltcl::hardware::PlcClient::Settings> plcSettings(const QString& value) {
-    wltcl::hardware::PlcClient::Settings settings;
-    const QStringList parts = value.split(QLatin1Char(':'));
-    const bool dottedQuad = parts.front().count(QLatin1Char('.')) == 3 && QHostAddress(parts.front()).protocol() == QAbstractSocket::IPv4Protocol;
-    if (parts.size() > 2 || !dottedQuad) return std::nullopt;
-    settings.address = parts.front().toStdString();
-    if (parts.size() == 2) {
-        bool ok = false;
-        settings.port = parts.back().toInt(&ok);
-        if (!ok || settings.port < 1 || settings.port > 65535) return std::nullopt;
-    }
-    return settings;
 }
 
 }  // namespace
@@ -97,7 +81,7 @@ int main(int argc, char** argv) {
     window.show();
     int status = 0;
     if (parser.isSet(QStringLiteral("plc"))) {
-        const auto settings = plcSettings(parser.value(QStringLiteral("plc")));
+        const auto settings = wltcl::hardware::parsePlcAddress(parser.value(QStringLiteral("plc")).toStdString());
         if (!settings) {
             std::fprintf(stderr, "wltcl: --plc expects <IPv4 address>[:port], e.g. 192.168.0.10:502, not '%s'\n",
                          qPrintable(parser.value(QStringLiteral("plc"))));

@@ -183,6 +183,32 @@ bool PlcClient::failFromErrno(const std::string& what) {
     return fail(kind, message);
 }
 
+std::optional<PlcClient::Settings> parsePlcAddress(const std::string& text) {
+    PlcClient::Settings settings;
+    const auto colon = text.find(':');
+    settings.address = text.substr(0, colon);
+    in_addr parsed{};
+    if (inet_pton(AF_INET, settings.address.c_str(), &parsed) != 1) return std::nullopt;
+    if (colon == std::string::npos) return settings;
+    const std::string port = text.substr(colon + 1);
+    if (port.empty() || port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+    settings.port = std::stoi(port);
+    if (settings.port < 1 || settings.port > 65535) return std::nullopt;
+    return settings;
+}
+
+std::vector<std::string> statusBitNames(const PlcStatus& status) {
+    static const std::pair<StatusBit, const char*> kNames[] = {
+        {kReady, "ready"}, {kEnabled, "enabled"}, {kHomed, "homed"}, {kMoving, "moving"}, {kInPosition, "in_position"},
+        {kSweepActive, "sweep_active"}, {kSweepDone, "sweep_done"}, {kFault, "fault"}, {kEstopActive, "estop_active"},
+        {kLimitPos, "limit_positive"}, {kLimitNeg, "limit_negative"}, {kPcCommLost, "pc_comm_lost"},
+        {kRemoteEnabled, "remote_enabled"}};
+    std::vector<std::string> names;
+    for (const auto& [bit, name] : kNames)
+        if (status.has(bit)) names.emplace_back(name);
+    return names;
+}
+
 std::chrono::milliseconds ReconnectBackoff::next() {
     const int exponent = std::min(attempts_, 4);
     ++attempts_;

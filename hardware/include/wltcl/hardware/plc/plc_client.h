@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "wltcl/hardware/plc/register_map.h"
 
@@ -94,6 +95,12 @@ private:
     PlcError error_;
     std::uint16_t sequence_ = 0, heartbeat_ = 0;
 };
+
+// "192.168.0.10" or "192.168.0.10:1502" (default port 502); nullopt when it is neither.
+std::optional<PlcClient::Settings> parsePlcAddress(const std::string& text);
+
+// The names of the set status bits ("ready", "enabled", ...), for logs and JSON.
+std::vector<std::string> statusBitNames(const PlcStatus& status);
 
 // 0.2 s doubling to a 2 s cap (hardware-interface.md 4.1).
 class ReconnectBackoff {
