@@ -6,6 +6,7 @@ add_library(wltcl_hardware
   src/lidar/msop_packet.cpp
   src/publishing/result_block.cpp
   src/publishing/result_server.cpp
+  src/publishing/plc_result_publisher.cpp
   src/lidar/lakibeam_receiver.cpp
   src/lidar/simulated_lakibeam.cpp
   src/plc/plc_emulator.cpp

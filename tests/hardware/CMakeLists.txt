@@ -2,7 +2,7 @@ wltcl_add_gtest(wltcl_hardware_publishing_test LABELS unit
   SOURCES publishing/register_codec_test.cpp
   LIBRARIES wltcl::hardware)
 wltcl_add_gtest(wltcl_hardware_result_server_test LABELS integration
-  SOURCES publishing/result_server_test.cpp
+  SOURCES publishing/result_server_test.cpp publishing/plc_result_publisher_test.cpp
   LIBRARIES wltcl::hardware PkgConfig::MODBUS)
 wltcl_add_gtest(wltcl_hardware_lidar_test LABELS unit
   SOURCES lidar/msop_packet_test.cpp

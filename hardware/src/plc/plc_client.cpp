@@ -168,6 +168,26 @@ bool PlcClient::send(Command command, const PlcCommandArguments& arguments) {
                                                       " ms; platform state unknown");
 }
 
+bool PlcClient::writeResultBlock(const ResultBlock& block) {
+    if (!context_) return fail(PlcErrorKind::Link, "not connected to the PLC");
+    if (modbus_write_registers(context_, kResultBlockAddress, kResultBlockRegisters, block.data()) != kResultBlockRegisters)
+        return failFromErrno("write the result block");
+    return true;
+}
+
+std::optional<std::uint16_t> PlcClient::readResultSequence() {
+    if (!context_) {
+        fail(PlcErrorKind::Link, "not connected to the PLC");
+        return std::nullopt;
+    }
+    std::uint16_t sequence = 0;
+    if (modbus_read_registers(context_, kResultBlockAddress, 1, &sequence) != 1) {
+        failFromErrno("read RESULT_SEQ");
+        return std::nullopt;
+    }
+    return sequence;
+}
+
 bool PlcClient::fail(PlcErrorKind kind, const std::string& message) {
     error_ = {kind, message};
     return false;

@@ -294,6 +294,13 @@ void PlcEmulator::setDriveFault(std::uint16_t code) {
     enabled_ = false;
 }
 
+ResultBlock PlcEmulator::resultBlock() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ResultBlock block{};
+    std::copy_n(mapping_->tab_registers + kResultBlockAddress, block.size(), block.begin());
+    return block;
+}
+
 double PlcEmulator::angleDegrees() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return motion_.angle;

@@ -1,5 +1,7 @@
 #include "wltcl/hardware/publishing/result_block.h"
 
+#include <chrono>
+
 #include "wltcl/hardware/publishing/register_codec.h"
 
 namespace wltcl::hardware {
@@ -47,6 +49,15 @@ ResultBlock encodeResultBlock(const core::LocatorResult& result, std::uint16_t s
         offset += 2;
     }
     return block;
+}
+
+std::uint16_t nextResultSequence(std::uint16_t sequence) {
+    return sequence == 0xFFFF ? std::uint16_t{1} : static_cast<std::uint16_t>(sequence + 1);
+}
+
+std::uint32_t resultTimeNow() {
+    return static_cast<std::uint32_t>(
+        std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count());
 }
 
 }  // namespace wltcl::hardware

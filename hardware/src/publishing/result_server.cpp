@@ -20,11 +20,6 @@ bool touchesResultBlock(int address, int count) {
     return address < kResultBlockAddress + kResultBlockRegisters && address + count > kResultBlockAddress;
 }
 
-std::uint32_t unixNow() {
-    return static_cast<std::uint32_t>(
-        std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count());
-}
-
 }  // namespace
 
 ResultServer::ResultServer() = default;
@@ -103,8 +98,7 @@ void ResultServer::serve() {
 }
 
 std::uint16_t ResultServer::nextSequence() {
-    sequence_ = static_cast<std::uint16_t>(sequence_ + 1);
-    if (sequence_ == 0) sequence_ = 1;  // 0 would read as "never written"
+    sequence_ = nextResultSequence(sequence_);
     return sequence_;
 }
 
@@ -114,11 +108,11 @@ void ResultServer::write(const ResultBlock& block) {
 }
 
 void ResultServer::publish(const core::LocatorResult& result, std::uint16_t scanId) {
-    write(encodeResultBlock(result, nextSequence(), unixNow(), scanId));
+    write(encodeResultBlock(result, nextSequence(), resultTimeNow(), scanId));
 }
 
 void ResultServer::publishNoResult(ResultStatus status, std::uint16_t scanId) {
-    write(encodeNoResult(status, nextSequence(), unixNow(), scanId));
+    write(encodeNoResult(status, nextSequence(), resultTimeNow(), scanId));
 }
 
 }  // namespace wltcl::hardware

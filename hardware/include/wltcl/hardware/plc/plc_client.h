@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "wltcl/hardware/plc/register_map.h"
+#include "wltcl/hardware/publishing/result_block.h"
 
 typedef struct _modbus modbus_t;
 
@@ -82,6 +83,11 @@ public:
 
     // Writes block C in one FC16 and waits for the acknowledgement.
     bool send(plc::Command command, const PlcCommandArguments& arguments = {});
+
+    // Block R in one FC16 of 68 registers, so the PLC never sees half a result.
+    bool writeResultBlock(const ResultBlock& block);
+    // RESULT_SEQ as the PLC holds it, to continue the sequence after a PC restart.
+    std::optional<std::uint16_t> readResultSequence();
 
     const PlcError& lastError() const { return error_; }
     std::uint16_t lastSequence() const { return sequence_; }

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "wltcl/hardware/plc/register_map.h"
+#include "wltcl/hardware/publishing/result_block.h"
 
 typedef struct _modbus modbus_t;
 typedef struct _modbus_mapping_t modbus_mapping_t;
@@ -48,6 +49,8 @@ public:
     // Every reply waits this long: past the client's response timeout it looks like a dead link.
     void setReplyDelay(std::chrono::milliseconds delay) { replyDelayMs_ = static_cast<int>(delay.count()); }
 
+    // Block R as the PLC program would read it from its DB.
+    ResultBlock resultBlock() const;
     double angleDegrees() const;          // the platform's true angle, for the simulated LiDAR
     std::uint32_t clockMs() const;        // the PLC's millisecond clock
 

@@ -32,4 +32,10 @@ ResultBlock encodeResultBlock(const core::LocatorResult& result, std::uint16_t s
 // any abort, so old corners are never left under status 1 (hardware-interface.md 3.4).
 ResultBlock encodeNoResult(ResultStatus status, std::uint16_t sequence, std::uint32_t unixSeconds, std::uint16_t scanId);
 
+// RESULT_SEQ after `sequence`: 65535 wraps to 1, as 0 would read as "never written".
+std::uint16_t nextResultSequence(std::uint16_t sequence);
+
+// RESULT_TIME: the PC's Unix seconds now.
+std::uint32_t resultTimeNow();
+
 }  // namespace wltcl::hardware
