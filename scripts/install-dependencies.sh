@@ -10,6 +10,7 @@ packages=(
   libembree-dev libtinygltf-dev libnanoflann-dev zlib1g-dev
   libgtest-dev googletest libbenchmark-dev
   xvfb xauth libgl1-mesa-dri libglx-mesa0
+  mbpoll python3-pymodbus python3-serial-asyncio
 )
 
 missing=()

@@ -15,3 +15,6 @@ gtest_discover_tests(wltcl_hardware_udp_test PROPERTIES LABELS integration DISCO
 wltcl_add_gtest(wltcl_hardware_plc_test LABELS integration
   SOURCES plc/plc_emulator_test.cpp plc/plc_client_test.cpp plc/platform_sweep_test.cpp plc/plc_link_test.cpp
   LIBRARIES wltcl::hardware PkgConfig::MODBUS)
+wltcl_add_gtest(wltcl_hardware_external_clients_test LABELS integration
+  SOURCES publishing/external_clients_test.cpp
+  LIBRARIES wltcl::hardware)
