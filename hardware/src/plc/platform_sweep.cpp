@@ -33,6 +33,7 @@ std::string missingForMotion(const PlcStatus& status) {
     need(status.has(kHomed), "homed");
     need(status.has(kRemoteEnabled), "remote control enabled");
     need(!status.has(kFault), "no fault (active code " + std::to_string(status.faultCode) + ")");
+    need(!status.has(kPcCommLost), "PC heartbeat not lost (send RESET_FAULT)");
     return missing;
 }
 

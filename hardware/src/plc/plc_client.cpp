@@ -42,7 +42,7 @@ const char* resultText(CommandResult result) {
 
 bool PlcStatus::readyForMotion() const {
     return protocolVersion == kProtocolVersion && has(kReady) && has(kEnabled) && has(kHomed) && has(kRemoteEnabled) &&
-           !has(kFault);
+           !has(kFault) && !has(kPcCommLost);
 }
 
 PlcStatus decodePlcStatus(const std::uint16_t* registers) {

@@ -96,6 +96,19 @@ TEST_F(PlatformSweepTest, ANotReadyPlatformIsRefusedWithWhatIsMissing) {
     EXPECT_TRUE(result.angles.empty());
 }
 
+TEST_F(PlatformSweepTest, ALatchedHeartbeatLossMustBeResetFirst) {
+    enableAndHome();
+    plc_.dropConnection();  // the PC goes quiet for longer than the 1 s watchdog
+    std::this_thread::sleep_for(std::chrono::milliseconds(1300));
+    ASSERT_TRUE(client_->connect());
+    core::NullProgress progress;
+    const PlatformSweepResult result = runPlatformSweep(*client_, quickPlan(), progress);
+    EXPECT_EQ(result.error.kind, PlcErrorKind::Rejected);
+    EXPECT_NE(result.error.message.find("heartbeat"), std::string::npos) << result.error.message;
+    ASSERT_TRUE(client_->send(Command::ResetFault));
+    EXPECT_TRUE(runPlatformSweep(*client_, quickPlan(), progress).completed);
+}
+
 TEST_F(PlatformSweepTest, CancelStopsThePlatformMidSweep) {
     enableAndHome();
     CancelAfter progress(0.3);
