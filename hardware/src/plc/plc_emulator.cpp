@@ -233,7 +233,10 @@ void PlcEmulator::step(double dt) {
         motion_.angle += advance;
         return;
     }
-    if (motion_.cruise > 0.0) motion_.angle = motion_.target;  // a stop ramp ends wherever it ends
+    if (motion_.cruise > 0.0)
+        motion_.angle = motion_.target;
+    else
+        motion_.target = motion_.angle;  // a stop ramp ends wherever it ends, and is in position there
     motion_.speed = 0.0;
     motion_.moving = false;
     if (motion_.homing) homed_ = true;

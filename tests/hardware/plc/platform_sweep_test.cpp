@@ -119,6 +119,7 @@ TEST_F(PlatformSweepTest, CancelStopsThePlatformMidSweep) {
     const auto status = client_->poll();
     ASSERT_TRUE(status);
     EXPECT_FALSE(status->has(kMoving));
+    EXPECT_TRUE(status->has(kInPosition)) << "stopped is in position where it stopped";
     EXPECT_FALSE(status->has(kSweepDone));
     EXPECT_LT(status->angleMdeg, 40'000);
 }
