@@ -2,6 +2,7 @@
 set(CMAKE_AUTOMOC ON)
 add_library(wltcl_hardware
   include/wltcl/hardware/lidar/lakibeam_receiver.h
+  src/modbus/register_server.cpp
   src/publishing/register_codec.cpp
   src/lidar/msop_packet.cpp
   src/publishing/result_block.cpp

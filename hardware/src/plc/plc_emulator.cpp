@@ -1,13 +1,6 @@
 #include "wltcl/hardware/plc/plc_emulator.h"
 
-#include <modbus.h>
-#include <netinet/in.h>
-#include <sys/select.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 
 #include "wltcl/hardware/publishing/register_codec.h"
@@ -17,7 +10,6 @@ namespace {
 
 using namespace plc;
 
-constexpr int kPollMicroseconds = 100'000;
 constexpr auto kTick = std::chrono::milliseconds(5);
 constexpr double kDefaultAccelerationDps2 = 90.0;
 constexpr double kInPositionToleranceDegrees = 0.01;
@@ -42,69 +34,24 @@ PlcEmulator::~PlcEmulator() { stop(); }
 
 bool PlcEmulator::start(const std::string& address, int port) {
     stop();
-    context_ = modbus_new_tcp(address.c_str(), port);
-    mapping_ = modbus_mapping_new_start_address(0, 0, 0, 0, 0, kRegisterCount, 0, 0);
-    if (!context_ || !mapping_) {
-        error_ = "cannot create the Modbus server";
-        stop();
-        return false;
-    }
-    listenSocket_ = modbus_tcp_listen(context_, 1);
-    if (listenSocket_ < 0) {
-        error_ = "cannot listen on " + address + ":" + std::to_string(port) + ": " + modbus_strerror(errno);
-        stop();
-        return false;
-    }
-    sockaddr_in bound{};
-    socklen_t length = sizeof bound;
-    getsockname(listenSocket_, reinterpret_cast<sockaddr*>(&bound), &length);
-    port_ = ntohs(bound.sin_port);
+    if (!modbus_.open(address, port)) return false;
     started_ = heartbeatSeen_ = std::chrono::steady_clock::now();
     publishStatus();
+    RegisterServer::Hooks hooks;
+    hooks.beforeReply = [this] {
+        if (const int delay = replyDelayMs_; delay > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay));
+    };
+    hooks.dropConnection = [this] { return dropRequested_.exchange(false); };
+    modbus_.start(std::move(hooks));
     running_ = true;
-    server_ = std::thread([this] { serve(); });
     ticker_ = std::thread([this] { physics(); });
     return true;
 }
 
 void PlcEmulator::stop() {
     running_ = false;
-    if (server_.joinable()) server_.join();
     if (ticker_.joinable()) ticker_.join();
-    if (listenSocket_ >= 0) ::close(listenSocket_);
-    listenSocket_ = -1;
-    if (mapping_) modbus_mapping_free(mapping_);
-    mapping_ = nullptr;
-    if (context_) modbus_free(context_);
-    context_ = nullptr;
-}
-
-// One client at a time, as one S7-1200 MB_SERVER instance serves one connection.
-void PlcEmulator::serve() {
-    std::uint8_t query[MODBUS_TCP_MAX_ADU_LENGTH];
-    while (running_) {
-        fd_set readable;
-        FD_ZERO(&readable);
-        FD_SET(listenSocket_, &readable);
-        timeval wait{0, kPollMicroseconds};
-        if (select(listenSocket_ + 1, &readable, nullptr, nullptr, &wait) <= 0) continue;
-        if (modbus_tcp_accept(context_, &listenSocket_) < 0) continue;
-        modbus_set_indication_timeout(context_, 0, kPollMicroseconds);
-        dropRequested_ = false;
-        while (running_ && !dropRequested_) {
-            const int size = modbus_receive(context_, query);
-            if (size < 0) {
-                if (errno == ETIMEDOUT) continue;
-                break;  // the client went away
-            }
-            if (size == 0 || dropRequested_) continue;
-            if (const int delay = replyDelayMs_; delay > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay));
-            std::lock_guard<std::mutex> lock(mutex_);
-            modbus_reply(context_, query, size, mapping_);
-        }
-        ::close(modbus_get_socket(context_));
-        modbus_set_socket(context_, -1);
-    }
+    modbus_.close();
 }
 
 void PlcEmulator::physics() {
@@ -114,6 +61,7 @@ void PlcEmulator::physics() {
         std::this_thread::sleep_until(next);
         if (frozen_) continue;
         std::lock_guard<std::mutex> lock(mutex_);
+        const auto registersLock = modbus_.lock();
         readCommandBlock();
         watchHeartbeat();
         step(std::chrono::duration<double>(kTick).count());
@@ -122,7 +70,7 @@ void PlcEmulator::physics() {
 }
 
 void PlcEmulator::readCommandBlock() {
-    const std::uint16_t* registers = mapping_->tab_registers;
+    const std::uint16_t* registers = modbus_.registers();
     const std::uint16_t heartbeat = registers[kPcHeartbeat];
     if (heartbeat != lastHeartbeat_) {
         lastHeartbeat_ = heartbeat;
@@ -135,13 +83,13 @@ void PlcEmulator::readCommandBlock() {
     const std::uint16_t code = registers[kCmdCode];
     const CommandResult result =
         code > static_cast<std::uint16_t>(Command::ResetFault) ? CommandResult::Unknown : execute(static_cast<Command>(code));
-    mapping_->tab_registers[kCmdAckSeq] = sequence;
-    mapping_->tab_registers[kCmdResult] = static_cast<std::uint16_t>(result);
+    modbus_.registers()[kCmdAckSeq] = sequence;
+    modbus_.registers()[kCmdResult] = static_cast<std::uint16_t>(result);
 }
 
 void PlcEmulator::watchHeartbeat() {
     if (!heartbeatArmed_ || commLost_) return;
-    const int requested = mapping_->tab_registers[kWatchdogMs];
+    const int requested = modbus_.registers()[kWatchdogMs];
     const int timeoutMs = requested == 0 ? 1000 : std::clamp(requested, 200, 2000);
     if (std::chrono::steady_clock::now() - heartbeatSeen_ < std::chrono::milliseconds(timeoutMs)) return;
     commLost_ = true;
@@ -250,7 +198,7 @@ void PlcEmulator::haltImmediately() {
 }
 
 void PlcEmulator::publishStatus() {
-    std::uint16_t* registers = mapping_->tab_registers;
+    std::uint16_t* registers = modbus_.registers();
     const bool faulted = estop_ || faultCode_ != 0;
     std::uint16_t bits = kRemoteEnabled;
     if (!faulted) bits |= kReady;
@@ -298,9 +246,9 @@ void PlcEmulator::setDriveFault(std::uint16_t code) {
 }
 
 ResultBlock PlcEmulator::resultBlock() const {
-    std::lock_guard<std::mutex> lock(mutex_);
+    const auto lock = modbus_.lock();
     ResultBlock block{};
-    std::copy_n(mapping_->tab_registers + kResultBlockAddress, block.size(), block.begin());
+    std::copy_n(modbus_.registers() + kResultBlockAddress, block.size(), block.begin());
     return block;
 }
 
@@ -320,13 +268,13 @@ std::uint32_t PlcEmulator::clockMsLocked() const {
 }
 
 std::int32_t PlcEmulator::get32(int address) const {
-    return unpackInt32({mapping_->tab_registers[address], mapping_->tab_registers[address + 1]}, WordOrder::HighWordFirst);
+    return unpackInt32({modbus_.registers()[address], modbus_.registers()[address + 1]}, WordOrder::HighWordFirst);
 }
 
 void PlcEmulator::set32(int address, std::int32_t value) {
     const RegisterPair pair = packInt32(value, WordOrder::HighWordFirst);
-    mapping_->tab_registers[address] = pair.first;
-    mapping_->tab_registers[address + 1] = pair.second;
+    modbus_.registers()[address] = pair.first;
+    modbus_.registers()[address + 1] = pair.second;
 }
 
 }  // namespace wltcl::hardware

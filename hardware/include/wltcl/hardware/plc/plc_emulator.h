@@ -7,11 +7,10 @@
 #include <string>
 #include <thread>
 
+#include "wltcl/hardware/modbus/register_server.h"
 #include "wltcl/hardware/plc/register_map.h"
 #include "wltcl/hardware/publishing/result_block.h"
 
-typedef struct _modbus modbus_t;
-typedef struct _modbus_mapping_t modbus_mapping_t;
 
 namespace wltcl::hardware {
 
@@ -37,8 +36,8 @@ public:
 
     bool start(const std::string& address = "127.0.0.1", int port = 0);
     void stop();
-    int port() const { return port_; }
-    const std::string& error() const { return error_; }
+    int port() const { return modbus_.port(); }
+    const std::string& error() const { return modbus_.error(); }
 
     // Fault injection.
     void setEmergencyStop(bool active);
@@ -60,7 +59,6 @@ private:
         bool moving = false, sweeping = false, homing = false;
     };
 
-    void serve();
     void physics();
     void step(double dt);
     void readCommandBlock();
@@ -74,13 +72,9 @@ private:
     void set32(int address, std::int32_t value);
 
     Settings settings_;
-    modbus_t* context_ = nullptr;
-    modbus_mapping_t* mapping_ = nullptr;
-    int listenSocket_ = -1;
-    int port_ = 0;
-    std::string error_;
-    mutable std::mutex mutex_;
-    std::thread server_, ticker_;
+    RegisterServer modbus_;
+    mutable std::mutex mutex_;  // the platform state; taken before the register lock
+    std::thread ticker_;
     std::atomic<bool> running_{false}, dropRequested_{false}, frozen_{false};
     std::atomic<int> replyDelayMs_{0};
     Motion motion_;

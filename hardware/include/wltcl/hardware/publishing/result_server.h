@@ -1,15 +1,10 @@
 #pragma once
 
-#include <atomic>
 #include <cstdint>
-#include <mutex>
 #include <string>
-#include <thread>
 
+#include "wltcl/hardware/modbus/register_server.h"
 #include "wltcl/hardware/publishing/result_block.h"
-
-typedef struct _modbus modbus_t;
-typedef struct _modbus_mapping_t modbus_mapping_t;
 
 namespace wltcl::hardware {
 
@@ -28,8 +23,8 @@ public:
     // Starts listening; false with the reason in error() when the address cannot be bound.
     bool start(const std::string& address = "127.0.0.1", int port = 502);
     void stop();
-    int port() const { return port_; }
-    const std::string& error() const { return error_; }
+    int port() const { return server_.port(); }
+    const std::string& error() const { return server_.error(); }
 
     // Replaces block R in one step (under the mapping's lock) with a new sequence number.
     void publish(const core::LocatorResult& result, std::uint16_t scanId);
@@ -37,18 +32,10 @@ public:
     std::uint16_t sequence() const { return sequence_; }
 
 private:
-    void serve();
     void write(const ResultBlock& block);
     std::uint16_t nextSequence();
 
-    modbus_t* context_ = nullptr;
-    modbus_mapping_t* mapping_ = nullptr;
-    int listenSocket_ = -1;
-    int port_ = 0;
-    std::string error_;
-    std::mutex mutex_;
-    std::thread thread_;
-    std::atomic<bool> running_{false};
+    RegisterServer server_;
     std::uint16_t sequence_ = 0;
 };
 

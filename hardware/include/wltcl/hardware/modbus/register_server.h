@@ -1,0 +1,65 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+
+typedef struct _modbus modbus_t;
+typedef struct _modbus_mapping_t modbus_mapping_t;
+
+namespace wltcl::hardware {
+
+// A Modbus TCP server of 200 holding registers from address 0 on its own thread, serving one
+// client at a time (as one S7-1200 MB_SERVER instance does). Port 0 picks a free port. The
+// owners (our result server, the simulated PLC) shape its behaviour through hooks and share
+// the registers under its lock.
+class RegisterServer {
+public:
+    static constexpr int kRegisterCount = 200;
+
+    struct Hooks {
+        // True refuses a write of `count` registers at `address` with an illegal-address exception.
+        std::function<bool(int address, int count)> refuseWrite;
+        // Runs before each reply, outside the lock (fault injection: late replies).
+        std::function<void()> beforeReply;
+        // True closes the current connection (fault injection: a dropped link).
+        std::function<bool()> dropConnection;
+    };
+
+    RegisterServer();
+    ~RegisterServer();
+    RegisterServer(const RegisterServer&) = delete;
+    RegisterServer& operator=(const RegisterServer&) = delete;
+
+    // Allocates the registers and listens; false with the reason in error().
+    bool open(const std::string& address, int port);
+    // Starts serving on the thread; call after open() once the registers are initialised.
+    void start(Hooks hooks = {});
+    void close();
+    int port() const { return port_; }
+    const std::string& error() const { return error_; }
+
+    // The registers; touch them only while holding lock().
+    std::uint16_t* registers() const;
+    std::unique_lock<std::mutex> lock() const { return std::unique_lock<std::mutex>(mutex_); }
+
+private:
+    void serve();
+    void serveClient(std::uint8_t* query);
+    bool refused(const std::uint8_t* query) const;
+
+    Hooks hooks_;
+    modbus_t* context_ = nullptr;
+    modbus_mapping_t* mapping_ = nullptr;
+    int listenSocket_ = -1;
+    int port_ = 0;
+    std::string error_;
+    mutable std::mutex mutex_;
+    std::thread thread_;
+    std::atomic<bool> running_{false};
+};
+
+}  // namespace wltcl::hardware
