@@ -9,19 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "sample_result.h"
 #include "wltcl/hardware/plc/plc_emulator.h"
 #include "wltcl/hardware/publishing/result_server.h"
 
 namespace wltcl::hardware {
 namespace {
 
-core::LocatorResult sampleResult() {
-    core::LocatorResult result;
-    result.status = core::LocateStatus::Located;
-    for (int i = 0; i < 8; ++i)
-        result.keyPoints[static_cast<std::size_t>(i)] = Eigen::Vector3d(1.25 + i, -2.5 - 0.5 * i, i >= 4 ? 2.1 : 1.3);
-    return result;
-}
+using testing::sampleResult;
 
 std::vector<double> expectedCornersMm() {
     std::vector<double> values;

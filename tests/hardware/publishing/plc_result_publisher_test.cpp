@@ -3,6 +3,7 @@
 
 #include <thread>
 
+#include "sample_result.h"
 #include "wltcl/hardware/plc/plc_emulator.h"
 #include "wltcl/hardware/publishing/plc_result_publisher.h"
 #include "wltcl/hardware/publishing/register_codec.h"
@@ -10,14 +11,7 @@
 namespace wltcl::hardware {
 namespace {
 
-core::LocatorResult sampleResult() {
-    core::LocatorResult result;
-    result.status = core::LocateStatus::Located;
-    for (int i = 0; i < 8; ++i)
-        result.keyPoints[static_cast<std::size_t>(i)] = Eigen::Vector3d(1.0 + i, -2.0, i >= 4 ? 2.0 : 1.2);
-    result.loadableRegion.length = 6.0;
-    return result;
-}
+using testing::sampleResult;
 
 float floatAt(const ResultBlock& block, int address) {
     const auto i = static_cast<std::size_t>(address - kResultBlockAddress);
@@ -49,7 +43,7 @@ TEST_F(PlcResultPublisherTest, CornersArriveInOneBlockWithANewSequence) {
     EXPECT_EQ(block[1], static_cast<std::uint16_t>(ResultStatus::Ok));
     EXPECT_EQ(block[5], 42);
     EXPECT_FLOAT_EQ(floatAt(block, 106), 1000.0f);   // K1.x, mm
-    EXPECT_FLOAT_EQ(floatAt(block, 108), -2000.0f);  // K1.y
+    EXPECT_FLOAT_EQ(floatAt(block, 108), -2500.0f);  // K1.y
     EXPECT_FLOAT_EQ(floatAt(block, 106 + 7 * 6 + 4), 2000.0f);  // K8.z
 }
 
