@@ -155,7 +155,7 @@ PlatformSweepResult runPlatformSweep(PlcClient& plc, const SweepPlan& plan, core
     const auto record = [&](const PlcStatus& s) {
         recorder.record(s, pcClockMicroseconds(), run.result.angles);
         run.result.sweepId = s.sweepId;
-        progress.report(std::clamp((s.angleMdeg - plan.startMdeg) / span, 0.0, 1.0), "Sweeping");
+        progress.report(span == 0.0 ? 1.0 : std::clamp((s.angleMdeg - plan.startMdeg) / span, 0.0, 1.0), "Sweeping");
     };
     const auto done = [&](const PlcStatus& s) { return s.has(kSweepDone) && !s.has(kSweepActive); };
     const auto aborted = [&](const PlcStatus& s) { return !s.has(kSweepActive) && !s.has(kSweepDone); };
