@@ -32,6 +32,7 @@ add_library(wltcl_core
   src/world_frame/world_frame.cpp
   src/world_frame/parking_area.cpp
   src/world_frame/site_file.cpp
+  src/world_frame/site_setup.cpp
   src/world_frame/screen_selection.cpp
   src/simulation/triangle_mesh.cpp
   src/simulation/ray_caster.cpp
@@ -40,6 +41,7 @@ add_library(wltcl_core
   src/simulation/truck_scene.cpp
   src/simulation/gltf_mesh.cpp
   src/simulation/raw_sweep_simulator.cpp
+  src/simulation/loading_bay.cpp
   src/evaluation/add_metric.cpp
   src/evaluation/evaluation_report.cpp
   src/evaluation/dataset.cpp

@@ -1,6 +1,7 @@
 # wltcl_hardware: device drivers, simulated devices on the real protocols, result publishing.
 set(CMAKE_AUTOMOC ON)
 add_library(wltcl_hardware
+  src/common/pc_clock.cpp
   include/wltcl/hardware/lidar/lakibeam_receiver.h
   src/modbus/register_server.cpp
   src/publishing/register_codec.cpp
@@ -10,10 +11,13 @@ add_library(wltcl_hardware
   src/publishing/plc_result_publisher.cpp
   src/lidar/lakibeam_receiver.cpp
   src/lidar/simulated_lakibeam.cpp
+  src/lidar/lidar_emulator.cpp
   src/plc/plc_emulator.cpp
   src/plc/plc_client.cpp
   src/plc/platform_sweep.cpp
   src/plc/plc_link.cpp
+  src/sweep/sweep_orchestrator.cpp
+  src/simulation/simulated_devices.cpp
   include/wltcl/hardware/plc/plc_link.h
 )
 add_library(wltcl::hardware ALIAS wltcl_hardware)

@@ -4,9 +4,7 @@
 #include "cli_command.h"
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/io/cloud_io.h"
-#include "wltcl/core/world_frame/reflector_fit.h"
-#include "wltcl/core/world_frame/site_file.h"
-#include "wltcl/core/world_frame/world_frame.h"
+#include "wltcl/core/world_frame/site_setup.h"
 
 namespace wltcl::cli {
 namespace {
@@ -64,31 +62,19 @@ int runSite(const QStringList& arguments) {
         // Boards on the ground are seen at grazing incidence; accumulating sweeps adds points.
         core::LoadedCloud loaded = core::loadCloud(parser.values(QStringLiteral("cloud")).constFirst().toStdString());
         for (const QString& more : parser.values(QStringLiteral("cloud")).mid(1)) *loaded.cloud += *core::loadCloud(more.toStdString()).cloud;
-        core::ReflectorFitSettings settings;
-        settings.intensityThreshold = readNumber(parser, QStringLiteral("intensity-threshold"), 0.0);
-        settings.nominalRadius = readNumber(parser, QStringLiteral("radius"), settings.nominalRadius);
-        core::Site site;
+        core::SiteSetupRequest request;
+        request.fit.intensityThreshold = readNumber(parser, QStringLiteral("intensity-threshold"), 0.0);
+        request.fit.nominalRadius = readNumber(parser, QStringLiteral("radius"), request.fit.nominalRadius);
         for (int i = 0; i < 4; ++i) {
             const auto box = parseBox(boxes[i], i + 1);
-            site.reflectorBoxes[static_cast<std::size_t>(i)] = box;
-            const auto region = core::SelectionRegion::box({box[0], box[1], box[2]}, {box[3], box[4], box[5]});
-            const auto fit = core::fitReflector(*loaded.cloud, region, settings, "P" + std::to_string(i + 1));
-            site.reflectorCentres[static_cast<std::size_t>(i)] = fit.centre;
-            site.reflectorPoints[static_cast<std::size_t>(i)] = fit.pointCount;
-            site.reflectorUncertainty[static_cast<std::size_t>(i)] = fit.uncertainty;
-            site.warnings.insert(site.warnings.end(), fit.warnings.begin(), fit.warnings.end());
+            request.boards[static_cast<std::size_t>(i)] =
+                core::SelectionRegion::box({box[0], box[1], box[2]}, {box[3], box[4], box[5]});
         }
-        const core::WorldFrame frame = core::buildWorldFrame(site.reflectorCentres);
-        site.warnings.insert(site.warnings.end(), frame.warnings.begin(), frame.warnings.end());
-        site.worldFromPlatform = frame.worldFromPlatform;
-        site.parkingArea = {frame.parkingLength, frame.parkingWidth,
-                            readNumber(parser, QStringLiteral("zmin"), 0.3), readNumber(parser, QStringLiteral("zmax"), 4.0)};
-        if (site.parkingArea.highest <= site.parkingArea.lowest)
-            throw core::InputError("--zmax must be above --zmin");
-        site.calibrationId = parser.isSet(QStringLiteral("calibration-id"))
-                                 ? parser.value(QStringLiteral("calibration-id")).toStdString()
-                                 : "uncalibrated";
-        site.created = core::utcNow();
+        request.cropLowest = readNumber(parser, QStringLiteral("zmin"), 0.3);
+        request.cropHighest = readNumber(parser, QStringLiteral("zmax"), 4.0);
+        if (parser.isSet(QStringLiteral("calibration-id")))
+            request.calibrationId = parser.value(QStringLiteral("calibration-id")).toStdString();
+        const core::Site site = core::setUpSite(*loaded.cloud, request).site;
         for (const auto& warning : site.warnings) std::cerr << "wltcl-cli: warning: " << warning << '\n';
         if (parser.isSet(QStringLiteral("output")))
             core::saveSite(site, parser.value(QStringLiteral("output")).toStdString());

@@ -18,3 +18,8 @@ wltcl_add_gtest(wltcl_hardware_plc_test LABELS integration
 wltcl_add_gtest(wltcl_hardware_external_clients_test LABELS integration
   SOURCES publishing/external_clients_test.cpp
   LIBRARIES wltcl::hardware)
+
+# Whole scans against the simulated devices: real UDP and Modbus TCP on loopback.
+add_executable(wltcl_hardware_sweep_test sweep/sweep_orchestrator_test.cpp)
+target_link_libraries(wltcl_hardware_sweep_test PRIVATE wltcl::hardware GTest::gtest wltcl::warnings)
+gtest_discover_tests(wltcl_hardware_sweep_test PROPERTIES LABELS "integration;slow" DISCOVERY_TIMEOUT 60)

@@ -4,6 +4,11 @@
 
 namespace wltcl::core {
 
+void TriangleMesh::transform(const Eigen::Isometry3d& pose) {
+    const Eigen::Isometry3f single = pose.cast<float>();
+    for (auto& vertex : vertices) vertex = single * vertex;
+}
+
 void TriangleMesh::append(const TriangleMesh& other) {
     const auto offset = static_cast<std::uint32_t>(vertices.size());
     vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());

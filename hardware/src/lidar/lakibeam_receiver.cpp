@@ -5,6 +5,8 @@
 #include <QUdpSocket>
 #include <QVariant>
 
+#include "wltcl/hardware/common/pc_clock.h"
+
 namespace wltcl::hardware {
 namespace {
 
@@ -50,9 +52,15 @@ void LakibeamReceiver::readPending() {
     std::vector<LidarPoint> points;
     while (socket_->hasPendingDatagrams()) {
         const QNetworkDatagram datagram = socket_->receiveDatagram(kMsopPacketBytes + 64);
+        const std::uint64_t arrivedUs = pcClockMicroseconds();
         const QByteArray data = datagram.data();
         std::lock_guard<std::mutex> lock(mutex_);
-        decoder_.feed(reinterpret_cast<const std::uint8_t*>(data.constData()), static_cast<std::size_t>(data.size()), points);
+        const std::size_t before = points.size();
+        if (decoder_.feed(reinterpret_cast<const std::uint8_t*>(data.constData()), static_cast<std::size_t>(data.size()), points)) {
+            clock_.observe(decoder_.newestStampUs(), arrivedUs);
+            lastPacketPcUs_ = arrivedUs;
+        }
+        for (std::size_t i = before; i < points.size(); ++i) points[i].pcTimeUs = clock_.toPc(points[i].sensorTimeUs);
     }
     if (points.empty()) return;
     {

@@ -68,11 +68,11 @@ std::vector<std::uint8_t> encodeMsop(const MsopPacket& packet) {
     return data;
 }
 
-void MsopDecoder::feed(const std::uint8_t* data, std::size_t size, std::vector<LidarPoint>& points) {
+bool MsopDecoder::feed(const std::uint8_t* data, std::size_t size, std::vector<LidarPoint>& points) {
     const auto packet = decodeMsop(data, size);
     if (!packet) {
         ++statistics_.malformed;
-        return;
+        return false;
     }
     ++statistics_.packets;
     // Unwrap the stamp: a drop of more than half the range is the u32 roll-over.
@@ -81,7 +81,7 @@ void MsopDecoder::feed(const std::uint8_t* data, std::size_t size, std::vector<L
         if (packet->timestampUs < lastStamp_ && lastStamp_ - packet->timestampUs > 0x80000000u) ++wraps_;
         else if (packet->timestampUs < lastStamp_) {
             ++statistics_.outOfOrder;
-            return;  // late: its neighbours are already out
+            return false;  // late: its neighbours are already out
         }
     }
     started_ = true;
@@ -111,6 +111,7 @@ void MsopDecoder::feed(const std::uint8_t* data, std::size_t size, std::vector<L
             const std::uint32_t step = (std::uint32_t{packet->blocks[b + 1].azimuth} + kFullCircle - packet->blocks[b].azimuth) % kFullCircle;
             if (step > 0 && step <= kMaximumBlockStep) lastStep_ = step;
         }
+    return true;
 }
 
 void MsopDecoder::flush(std::vector<LidarPoint>& points) {

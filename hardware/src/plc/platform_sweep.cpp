@@ -114,11 +114,6 @@ std::chrono::milliseconds SweepPlan::timeout() const {
     return travelTime(std::int64_t{endMdeg} - startMdeg, speedMdps, accelerationMdps2) + timeoutMargin;
 }
 
-std::uint64_t pcClockMicroseconds() {
-    return static_cast<std::uint64_t>(
-        std::chrono::duration_cast<std::chrono::microseconds>(Clock::now().time_since_epoch()).count());
-}
-
 PlatformSweepResult runPlatformSweep(PlcClient& plc, const SweepPlan& plan, core::Progress& progress,
                                      const std::function<void()>& beforeStart,
                                      const std::function<void(const core::AngleSample&)>& onAngle) {

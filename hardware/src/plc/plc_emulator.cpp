@@ -11,6 +11,8 @@ namespace {
 using namespace plc;
 
 constexpr auto kTick = std::chrono::milliseconds(5);
+constexpr std::size_t kHistoryTicks = 200;
+constexpr auto kLongestExtrapolation = std::chrono::milliseconds(50);
 constexpr double kDefaultAccelerationDps2 = 90.0;
 constexpr double kInPositionToleranceDegrees = 0.01;
 constexpr std::uint16_t kEstopFaultCode = 1;
@@ -35,7 +37,8 @@ PlcEmulator::~PlcEmulator() { stop(); }
 bool PlcEmulator::start(const std::string& address, int port) {
     stop();
     if (!modbus_.open(address, port)) return false;
-    started_ = heartbeatSeen_ = std::chrono::steady_clock::now();
+    started_ = heartbeatSeen_ = tickTime_ = std::chrono::steady_clock::now();
+    history_.clear();
     publishStatus();
     RegisterServer::Hooks hooks;
     hooks.beforeReply = [this] {
@@ -55,16 +58,19 @@ void PlcEmulator::stop() {
 }
 
 void PlcEmulator::physics() {
-    auto next = std::chrono::steady_clock::now();
+    auto next = tickTime_;
     while (running_) {
         next += kTick;
         std::this_thread::sleep_until(next);
         if (frozen_) continue;
         std::lock_guard<std::mutex> lock(mutex_);
         const auto registersLock = modbus_.lock();
+        tickTime_ = next;
         readCommandBlock();
         watchHeartbeat();
         step(std::chrono::duration<double>(kTick).count());
+        history_.push_back({tickTime_, motion_.angle, motion_.speed});
+        if (history_.size() > kHistoryTicks) history_.pop_front();
         publishStatus();
     }
 }
@@ -214,7 +220,8 @@ void PlcEmulator::publishStatus() {
     if (motion_.angle >= degrees(settings_.limitMaxMdeg)) bits |= kLimitPos;
     if (motion_.angle <= degrees(settings_.limitMinMdeg)) bits |= kLimitNeg;
     if (commLost_) bits |= kPcCommLost;
-    const std::uint32_t now = clockMsLocked();
+    // The angle belongs to the tick, so its time stamp is the tick's, not the moment of writing.
+    const auto now = static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::milliseconds>(tickTime_ - started_).count());
     registers[kProtoVer] = kProtocolVersion;
     registers[kStatus] = bits;
     registers[kFaultCode] = faultCode_;
@@ -255,6 +262,22 @@ ResultBlock PlcEmulator::resultBlock() const {
 double PlcEmulator::angleDegrees() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return motion_.angle;
+}
+
+double PlcEmulator::angleDegreesAt(std::chrono::steady_clock::time_point time) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (history_.empty()) return motion_.angle;
+    const auto seconds = [](auto duration) { return std::chrono::duration<double>(duration).count(); };
+    if (time >= history_.back().time) {
+        const auto ahead = std::min<std::chrono::steady_clock::duration>(time - history_.back().time, kLongestExtrapolation);
+        return history_.back().angle + history_.back().speed * seconds(ahead);
+    }
+    if (time <= history_.front().time) return history_.front().angle;
+    const auto after = std::lower_bound(history_.begin(), history_.end(), time,
+                                        [](const AngleAt& sample, auto t) { return sample.time < t; });
+    const auto before = std::prev(after);
+    const double fraction = seconds(time - before->time) / seconds(after->time - before->time);
+    return before->angle + fraction * (after->angle - before->angle);
 }
 
 std::uint32_t PlcEmulator::clockMs() const {

@@ -29,6 +29,8 @@ struct TriangleMesh {
     std::vector<std::uint16_t> parts; // per triangle: a caller-defined part id (0 = none)
 
     void append(const TriangleMesh& other);
+    // Moves every vertex by `pose` (e.g. from the world into the platform frame).
+    void transform(const Eigen::Isometry3d& pose);
     void addTriangle(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c,
                      Material material, std::uint16_t part);
     // An oriented box: pose maps the box frame (centred, axis-aligned, size extents) to the

@@ -3,9 +3,11 @@
 #include <QHostAddress>
 #include <QObject>
 
+#include <atomic>
 #include <mutex>
 #include <vector>
 
+#include "wltcl/core/measurement/clock_mapper.h"
 #include "wltcl/hardware/lidar/msop_packet.h"
 
 class QThread;
@@ -16,7 +18,8 @@ namespace wltcl::hardware {
 // Receives the Lakibeam 1 UDP stream on its own thread (hardware-interface.md 2.2): binds
 // host:port (port 0 picks a free one), asks for a large socket buffer, decodes every datagram and
 // queues the points. The queue is bounded: when nobody takes points, the oldest go and are
-// counted, so hostile or unread traffic cannot grow memory.
+// counted, so hostile or unread traffic cannot grow memory. Every point also gets its time on the
+// PC clock: the sensor clock is mapped by the smallest arrival delay (core::ClockMapper).
 class LakibeamReceiver : public QObject {
     Q_OBJECT
 public:
@@ -33,6 +36,9 @@ public:
     std::vector<LidarPoint> takePoints();
     MsopDecoder::Statistics statistics() const;
     std::uint64_t droppedPoints() const;
+    // PC time (pcClockMicroseconds) of the newest valid packet; 0 before the first one. A sweep
+    // uses it to notice a silent LiDAR.
+    std::uint64_t lastPacketPcUs() const { return lastPacketPcUs_.load(); }
 
     static constexpr std::size_t kMaximumQueuedPoints = 4'000'000;  // about 2 min of data
 
@@ -48,6 +54,8 @@ private:
     QString error_;
     mutable std::mutex mutex_;
     MsopDecoder decoder_;
+    core::ClockMapper clock_;
+    std::atomic<std::uint64_t> lastPacketPcUs_{0};
     std::vector<LidarPoint> queue_;
     std::uint64_t dropped_ = 0;
 };

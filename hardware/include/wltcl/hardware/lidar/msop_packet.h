@@ -50,6 +50,7 @@ struct LidarPoint {
     std::uint8_t rssi = 0;
     std::uint64_t sensorTimeUs = 0;  // unwrapped
     std::uint32_t revolution = 0;
+    std::uint64_t pcTimeUs = 0;      // sensorTimeUs on the PC clock, set by the receiver
 };
 
 // Turns a packet stream into points: per-point azimuth interpolated within each block (the
@@ -63,8 +64,11 @@ public:
     };
 
     // Feeds one datagram; points of the previous packet are appended to `points` (a packet is
-    // completed when the next one tells its last block's step and its time span).
-    void feed(const std::uint8_t* data, std::size_t size, std::vector<LidarPoint>& points);
+    // completed when the next one tells its last block's step and its time span). Returns
+    // whether the datagram was accepted as the newest packet.
+    bool feed(const std::uint8_t* data, std::size_t size, std::vector<LidarPoint>& points);
+    // The unwrapped stamp of the newest accepted packet, for mapping the sensor clock.
+    std::uint64_t newestStampUs() const { return heldTime_; }
     // Emits the held packet with the last known steps.
     void flush(std::vector<LidarPoint>& points);
     const Statistics& statistics() const { return statistics_; }

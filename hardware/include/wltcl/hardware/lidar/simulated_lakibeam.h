@@ -23,6 +23,9 @@ public:
 
     // The next packet, advancing the simulated mirror and clock.
     std::vector<std::uint8_t> nextPacket();
+    // Sets the sensor's free-running clock (it wraps at 2^32 us in the packets).
+    void setClockUs(std::uint64_t timeUs) { timeUs_ = timeUs; }
+    std::uint64_t clockUs() const { return timeUs_; }
     // Sends `packets` packets to the host and port over UDP, returns how many went out.
     int send(const QHostAddress& host, quint16 port, int packets);
 

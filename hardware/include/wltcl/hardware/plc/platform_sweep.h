@@ -8,6 +8,7 @@
 
 #include "wltcl/core/common/progress.h"
 #include "wltcl/core/measurement/raw_sweep.h"
+#include "wltcl/hardware/common/pc_clock.h"
 #include "wltcl/hardware/plc/plc_client.h"
 
 namespace wltcl::hardware {
@@ -33,9 +34,6 @@ struct PlatformSweepResult {
     std::uint32_t sweepId = 0;               // SWEEP_ID of this sweep; the result's SCAN_ID
     std::vector<core::AngleSample> angles;   // on the PC clock, in time order
 };
-
-// The PC's microsecond clock that LiDAR samples and platform angles share.
-std::uint64_t pcClockMicroseconds();
 
 // Steps 1, 3, 5 and 6 of the sweep sequence (hardware-interface.md 3.5) on a connected client:
 // require a ready platform, move to the start angle, start the sweep, record every

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <deque>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -51,6 +52,9 @@ public:
     // Block R as the PLC program would read it from its DB.
     ResultBlock resultBlock() const;
     double angleDegrees() const;          // the platform's true angle, for the simulated LiDAR
+    // The true angle at any moment of the last second, interpolated between physics ticks, so a
+    // simulated LiDAR can give every point of a packet its own platform angle.
+    double angleDegreesAt(std::chrono::steady_clock::time_point time) const;
     std::uint32_t clockMs() const;        // the PLC's millisecond clock
 
 private:
@@ -83,6 +87,12 @@ private:
     bool estop_ = false, enabled_ = false, homed_ = false, commLost_ = false, sweepDone_ = false;
     bool heartbeatArmed_ = false;
     std::chrono::steady_clock::time_point started_, heartbeatSeen_;
+    std::chrono::steady_clock::time_point tickTime_;  // the physics' own time: ticks are exactly 5 ms apart
+    struct AngleAt {
+        std::chrono::steady_clock::time_point time;
+        double angle, speed;
+    };
+    std::deque<AngleAt> history_;  // the last second of ticks
 };
 
 }  // namespace wltcl::hardware

@@ -1,0 +1,33 @@
+#include "wltcl/core/world_frame/site_setup.h"
+
+#include "wltcl/core/common/input_error.h"
+
+namespace wltcl::core {
+
+SiteSetupResult setUpSite(const Cloud& scene, const SiteSetupRequest& request) {
+    if (!(request.cropHighest > request.cropLowest))
+        throw InputError("the crop ceiling (" + std::to_string(request.cropHighest) + " m) must be above its floor (" +
+                         std::to_string(request.cropLowest) + " m)");
+    SiteSetupResult result;
+    Site& site = result.site;
+    for (std::size_t i = 0; i < 4; ++i) {
+        const SelectionRegion& region = request.boards[i];
+        const ReflectorFit fit = fitReflector(scene, region, request.fit, "P" + std::to_string(i + 1));
+        result.fits[i] = fit;
+        if (region.kind == SelectionRegion::Kind::Box)
+            site.reflectorBoxes[i] = {region.low.x(), region.low.y(), region.low.z(), region.high.x(), region.high.y(), region.high.z()};
+        site.reflectorCentres[i] = fit.centre;
+        site.reflectorPoints[i] = fit.pointCount;
+        site.reflectorUncertainty[i] = fit.uncertainty;
+        site.warnings.insert(site.warnings.end(), fit.warnings.begin(), fit.warnings.end());
+    }
+    result.frame = buildWorldFrame(site.reflectorCentres, request.fit.sensorOrigin);
+    site.warnings.insert(site.warnings.end(), result.frame.warnings.begin(), result.frame.warnings.end());
+    site.worldFromPlatform = result.frame.worldFromPlatform;
+    site.parkingArea = {result.frame.parkingLength, result.frame.parkingWidth, request.cropLowest, request.cropHighest};
+    site.calibrationId = request.calibrationId;
+    site.created = utcNow();
+    return result;
+}
+
+}  // namespace wltcl::core

@@ -1,0 +1,33 @@
+#include "wltcl/hardware/simulation/simulated_devices.h"
+
+namespace wltcl::hardware {
+
+SimulatedDevices::SimulatedDevices() = default;
+
+SimulatedDevices::~SimulatedDevices() { stop(); }
+
+bool SimulatedDevices::start(const Settings& settings) {
+    stop();
+    bay_ = core::makeLoadingBay(settings.seed, settings.truck);
+    plc_ = std::make_unique<PlcEmulator>();
+    if (!plc_->start(settings.plcAddress, settings.plcPort)) {
+        error_ = "simulated PLC: " + plc_->error();
+        plc_.reset();
+        return false;
+    }
+    PlcEmulator* plc = plc_.get();
+    lidar_ = std::make_unique<LidarEmulator>(
+        core::platformFrameMesh(bay_), bay_.mounting,
+        [plc](std::chrono::steady_clock::time_point time) { return plc->angleDegreesAt(time); }, settings.lidar);
+    lidar_->start(settings.lidarDestination, settings.lidarPort);
+    return true;
+}
+
+void SimulatedDevices::stop() {
+    if (lidar_) lidar_->stop();  // first: it reads the PLC emulator
+    lidar_.reset();
+    if (plc_) plc_->stop();
+    plc_.reset();
+}
+
+}  // namespace wltcl::hardware
