@@ -17,6 +17,7 @@ add_library(wltcl_hardware
   src/plc/platform_sweep.cpp
   src/plc/plc_link.cpp
   src/sweep/sweep_orchestrator.cpp
+  src/sweep/truck_locating.cpp
   src/simulation/simulated_devices.cpp
   include/wltcl/hardware/plc/plc_link.h
 )

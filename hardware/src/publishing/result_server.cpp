@@ -37,12 +37,14 @@ void ResultServer::write(const ResultBlock& block) {
     std::memcpy(server_.registers() + kResultBlockAddress, block.data(), sizeof(std::uint16_t) * block.size());
 }
 
-void ResultServer::publish(const core::LocatorResult& result, std::uint16_t scanId) {
+bool ResultServer::publish(const core::LocatorResult& result, std::uint16_t scanId) {
     write(encodeResultBlock(result, nextSequence(), resultTimeNow(), scanId));
+    return true;
 }
 
-void ResultServer::publishNoResult(ResultStatus status, std::uint16_t scanId) {
+bool ResultServer::publishNoResult(ResultStatus status, std::uint16_t scanId) {
     write(encodeNoResult(status, nextSequence(), resultTimeNow(), scanId));
+    return true;
 }
 
 }  // namespace wltcl::hardware

@@ -76,9 +76,3 @@ TEST(LakibeamUdpTest, ABusyPortIsReportedNotIgnored) {
 
 }  // namespace
 }  // namespace wltcl::hardware
-
-int main(int argc, char** argv) {
-    QCoreApplication application(argc, argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    return RUN_ALL_TESTS();
-}

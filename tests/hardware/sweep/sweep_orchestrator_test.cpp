@@ -173,9 +173,3 @@ TEST_F(SweepOrchestratorTest, MalformedPacketsAtAHighRateAreCountedAndTheScanSti
 
 }  // namespace
 }  // namespace wltcl::hardware
-
-int main(int argc, char** argv) {
-    QCoreApplication application(argc, argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    return RUN_ALL_TESTS();
-}

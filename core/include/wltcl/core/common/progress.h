@@ -22,6 +22,19 @@ public:
     bool cancelRequested() const override { return false; }
 };
 
+// One stage's share of a longer job's bar: the stage reports 0..1, the job's bar moves from
+// `offset` to `offset + scale`. Cancel requests pass through.
+class ProgressShare final : public Progress {
+public:
+    ProgressShare(Progress& job, double offset, double scale) : job_(job), offset_(offset), scale_(scale) {}
+    void report(double fraction, std::string_view stage) override { job_.report(offset_ + scale_ * fraction, stage); }
+    bool cancelRequested() const override { return job_.cancelRequested(); }
+
+private:
+    Progress& job_;
+    double offset_, scale_;
+};
+
 // Thrown by core stages that notice cancelRequested(); callers treat it as a clean stop, not a
 // failure.
 struct Cancelled {};

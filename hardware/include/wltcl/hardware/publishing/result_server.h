@@ -5,6 +5,7 @@
 
 #include "wltcl/hardware/modbus/register_server.h"
 #include "wltcl/hardware/publishing/result_block.h"
+#include "wltcl/hardware/publishing/result_publisher.h"
 
 namespace wltcl::hardware {
 
@@ -13,7 +14,7 @@ namespace wltcl::hardware {
 // read anything; a write into block R is refused with an illegal-address exception, because
 // only the locator may change the result. Bound to 127.0.0.1 unless configured; port 0 picks a
 // free port. Serves one client at a time on its own thread.
-class ResultServer {
+class ResultServer final : public ResultPublisher {
 public:
     ResultServer();
     ~ResultServer();
@@ -27,8 +28,8 @@ public:
     const std::string& error() const { return server_.error(); }
 
     // Replaces block R in one step (under the mapping's lock) with a new sequence number.
-    void publish(const core::LocatorResult& result, std::uint16_t scanId);
-    void publishNoResult(ResultStatus status, std::uint16_t scanId);
+    bool publish(const core::LocatorResult& result, std::uint16_t scanId) override;
+    bool publishNoResult(ResultStatus status, std::uint16_t scanId) override;
     std::uint16_t sequence() const { return sequence_; }
 
 private:

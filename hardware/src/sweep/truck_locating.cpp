@@ -1,0 +1,54 @@
+#include "wltcl/hardware/sweep/truck_locating.h"
+
+#include "wltcl/core/world_frame/parking_area.h"
+
+namespace wltcl::hardware {
+namespace {
+
+constexpr double kScanShare = 0.8;  // of the progress bar; locating takes the rest
+
+void publishNoResult(ResultPublisher* publisher, ResultStatus status, std::uint16_t scanId, LocateTruckOutcome& outcome) {
+    outcome.published = status;
+    if (publisher && !publisher->publishNoResult(status, scanId)) outcome.publishFailed = true;
+}
+
+}  // namespace
+
+LocateTruckOutcome locateTruck(PlcClient& plc, SweepOrchestrator& orchestrator, const core::Site& site,
+                               const core::CompartmentLocator& locator, ResultPublisher* publisher, core::Progress& progress) {
+    LocateTruckOutcome outcome;
+    core::ProgressShare scanProgress(progress, 0.0, kScanShare);
+    outcome.scan = orchestrator.run(plc, scanProgress, [&] { publishNoResult(publisher, ResultStatus::None, 0, outcome); });
+    const auto scanId = static_cast<std::uint16_t>(outcome.scan.sweepId & 0xFFFF);
+    if (outcome.scan.state != SweepState::Done) {
+        publishNoResult(publisher, ResultStatus::None, scanId, outcome);
+        outcome.summary = std::string(outcome.scan.state == SweepState::Cancelled ? "Scan cancelled: " : "Scan failed: ") +
+                          outcome.scan.reason;
+        return outcome;
+    }
+    outcome.vehicle = core::cropToParkingArea(outcome.scan.cloud, site.worldFromPlatform, site.parkingArea);
+    if (outcome.vehicle.size() < kMinimumVehiclePoints) {
+        publishNoResult(publisher, ResultStatus::NoVehicle, scanId, outcome);
+        outcome.summary = "No vehicle in the parking area (" + std::to_string(outcome.vehicle.size()) + " points)";
+        return outcome;
+    }
+    core::ProgressShare locateProgress(progress, kScanShare, 1.0 - kScanShare);
+    try {
+        outcome.result = locator.locate(outcome.vehicle, locateProgress);
+    } catch (const core::Cancelled&) {
+        publishNoResult(publisher, ResultStatus::None, scanId, outcome);
+        outcome.summary = "Locating cancelled";
+        return outcome;
+    }
+    if (!outcome.result->located()) {
+        publishNoResult(publisher, ResultStatus::KeyPointsFailed, scanId, outcome);
+        outcome.summary = "No compartment found: " + outcome.result->reason;
+        return outcome;
+    }
+    outcome.published = ResultStatus::Ok;
+    if (publisher && !publisher->publish(*outcome.result, scanId)) outcome.publishFailed = true;
+    outcome.summary = "Located in " + std::to_string(static_cast<int>(outcome.result->timingMs["total"])) + " ms";
+    return outcome;
+}
+
+}  // namespace wltcl::hardware

@@ -1,0 +1,135 @@
+// "Locate truck" end to end on the real wire protocols: simulated PLC and LiDAR -> sweep ->
+// assembled cloud -> world frame and crop from the commissioned site -> key points -> block R
+// written into the PLC -> read back by the integrator's own tools, mbpoll and pymodbus.
+#include <gtest/gtest.h>
+
+#include <QCoreApplication>
+
+#include <thread>
+
+#include "../support/external_clients.h"
+#include "wltcl/core/evaluation/add_metric.h"
+#include "wltcl/hardware/plc/register_map.h"
+#include "wltcl/hardware/publishing/plc_result_publisher.h"
+#include "wltcl/hardware/publishing/register_codec.h"
+#include "wltcl/hardware/simulation/simulated_devices.h"
+#include "wltcl/hardware/sweep/truck_locating.h"
+
+namespace wltcl::hardware {
+namespace {
+
+using namespace testing;
+
+class LocateTruckTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(receiver_.start(QHostAddress::LocalHost, 0)) << receiver_.errorString().toStdString();
+        SimulatedDevices::Settings settings;
+        settings.seed = 21;
+        settings.lidarPort = receiver_.boundPort();
+        ASSERT_TRUE(devices_.start(settings)) << devices_.error();
+        site_ = core::commissionSite(devices_.bay(), 21);
+        PlcClient::Settings client;
+        client.port = devices_.plcPort();
+        plc_ = std::make_unique<PlcClient>(client);
+        ASSERT_TRUE(plc_->connect()) << plc_->lastError().message;
+        publisher_ = std::make_unique<PlcResultPublisher>(*plc_);
+        ASSERT_TRUE(publisher_->begin());
+        settings_.plan.speedMdps = 30'000;
+        settings_.plan.accelerationMdps2 = 120'000;
+    }
+
+    LocateTruckOutcome locate(core::Progress& progress) {
+        SweepOrchestrator orchestrator(receiver_, settings_);
+        return locateTruck(*plc_, orchestrator, site_, core::CompartmentLocator(), publisher_.get(), progress);
+    }
+
+    std::uint16_t publishedStatus() { return devices_.plc().resultBlock()[1]; }
+
+    LakibeamReceiver receiver_;
+    SimulatedDevices devices_;
+    core::Site site_;
+    std::unique_ptr<PlcClient> plc_;
+    std::unique_ptr<PlcResultPublisher> publisher_;
+    ScanSettings settings_;
+};
+
+std::vector<double> cornersMm(const core::LocatorResult& result) {
+    std::vector<double> values;
+    for (const auto& point : result.keyPoints)
+        for (int axis = 0; axis < 3; ++axis) values.push_back(static_cast<float>(point[axis] * 1000.0));
+    return values;
+}
+
+TEST_F(LocateTruckTest, TheRobotsToolsReadTheCornersOfTheTruckJustScanned) {
+    core::NullProgress progress;
+    const LocateTruckOutcome outcome = locate(progress);
+    ASSERT_TRUE(outcome.located()) << outcome.summary;
+    EXPECT_EQ(outcome.published, ResultStatus::Ok);
+    EXPECT_FALSE(outcome.publishFailed);
+    const auto& truth = devices_.bay().scene.truth;
+    const core::AddScore score =
+        core::scoreKeyPoints(outcome.result->keyPoints, truth.keyPoints, truth.forward, truth.length, truth.width, truth.height);
+    EXPECT_TRUE(score.correctAt(0.05)) << "ADD " << score.add << " m; the site was measured, not taken from the truth";
+    EXPECT_EQ(publishedStatus(), static_cast<std::uint16_t>(ResultStatus::Ok));
+
+    const std::vector<double> expected = cornersMm(*outcome.result);
+    // One connection per MB_SERVER instance, as on the S7-1200: the PC hangs up first.
+    publisher_.reset();
+    plc_.reset();
+    if (haveMbpoll()) {
+        const std::string output = runCommand(mbpollCornersCommand(devices_.plcPort()));
+        const std::vector<double> values = mbpollValues(output);
+        ASSERT_EQ(values.size(), 24u) << output;
+        for (std::size_t i = 0; i < 24; ++i) EXPECT_NEAR(values[i], expected[i], 0.1) << "mbpoll value " << i;  // it prints 6 digits
+    }
+    if (havePymodbus()) {
+        const std::string output = pymodbusCorners(devices_.plcPort());
+        const std::vector<double> values = parseValues(output, 24);
+        ASSERT_EQ(values.size(), 24u) << output;
+        for (std::size_t i = 0; i < 24; ++i) EXPECT_NEAR(values[i], expected[i], 1e-2) << "pymodbus value " << i;
+    }
+    if (!haveMbpoll() || !havePymodbus()) GTEST_SKIP() << "mbpoll or pymodbus missing: run scripts/install-dependencies.sh";
+}
+
+TEST_F(LocateTruckTest, AnAbortedScanLeavesNoResultWhereTheLastCornersWere) {
+    core::NullProgress progress;
+    ASSERT_TRUE(locate(progress).located());
+    const ResultBlock before = devices_.plc().resultBlock();
+
+    std::thread estop([this] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // mid-sweep
+        devices_.plc().setEmergencyStop(true);
+    });
+    const LocateTruckOutcome aborted = locate(progress);
+    estop.join();
+    EXPECT_FALSE(aborted.located());
+    EXPECT_NE(aborted.summary.find("emergency stop"), std::string::npos) << aborted.summary;
+    const ResultBlock after = devices_.plc().resultBlock();
+    EXPECT_EQ(after[1], static_cast<std::uint16_t>(ResultStatus::None));
+    EXPECT_NE(after[0], before[0]) << "RESULT_SEQ moves on, so the robot sees the change";
+    for (int i = 6; i < 54; ++i) EXPECT_EQ(after[static_cast<std::size_t>(i)], 0) << "corner register " << 100 + i;
+}
+
+TEST_F(LocateTruckTest, AnEmptyBayIsReportedAsNoVehicle) {
+    devices_.stop();
+    SimulatedDevices::Settings settings;
+    settings.seed = 21;
+    settings.truck.reset();
+    settings.lidarPort = receiver_.boundPort();
+    ASSERT_TRUE(devices_.start(settings));
+    PlcClient::Settings client;
+    client.port = devices_.plcPort();
+    plc_ = std::make_unique<PlcClient>(client);
+    ASSERT_TRUE(plc_->connect());
+    publisher_ = std::make_unique<PlcResultPublisher>(*plc_);
+    ASSERT_TRUE(publisher_->begin());
+    core::NullProgress progress;
+    const LocateTruckOutcome outcome = locate(progress);
+    EXPECT_FALSE(outcome.located());
+    EXPECT_EQ(outcome.published, ResultStatus::NoVehicle) << outcome.summary;
+    EXPECT_EQ(publishedStatus(), static_cast<std::uint16_t>(ResultStatus::NoVehicle));
+}
+
+}  // namespace
+}  // namespace wltcl::hardware
