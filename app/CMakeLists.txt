@@ -8,11 +8,17 @@ add_executable(wltcl-cli
   cli/site_command.cpp
   cli/calibrate_command.cpp
   cli/plc_command.cpp
+  cli/scan_command.cpp
 )
 target_link_libraries(wltcl-cli PRIVATE wltcl::core wltcl::hardware Qt6::Core
                       nlohmann_json::nlohmann_json wltcl::warnings)
 target_compile_definitions(wltcl-cli PRIVATE WLTCL_VERSION="${PROJECT_VERSION}")
 install(TARGETS wltcl-cli RUNTIME DESTINATION bin)
+
+add_executable(wltcl-sim sim/main.cpp)
+target_link_libraries(wltcl-sim PRIVATE wltcl::core wltcl::hardware Qt6::Core nlohmann_json::nlohmann_json wltcl::warnings)
+target_compile_definitions(wltcl-sim PRIVATE WLTCL_VERSION="${PROJECT_VERSION}")
+install(TARGETS wltcl-sim RUNTIME DESTINATION bin)
 
 if(WLTCL_BUILD_GUI)
   add_executable(wltcl gui/main.cpp)

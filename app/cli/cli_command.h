@@ -9,6 +9,7 @@
 namespace wltcl::cli {
 
 // Exit codes of wltcl-cli, a contract with the scripts that call it.
+// kFailure: a device failed or a scan was aborted (the reason on stderr).
 enum ExitCode : int { kSuccess = 0, kFailure = 1, kBadInput = 2, kNotFound = 3 };
 
 struct CliCommand {
@@ -38,5 +39,6 @@ int runCalibrate(const QStringList& arguments);
 int runAssemble(const QStringList& arguments);
 int runSimulateCalibration(const QStringList& arguments);
 int runPlc(const QStringList& arguments);
+int runScan(const QStringList& arguments);
 
 }  // namespace wltcl::cli

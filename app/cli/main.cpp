@@ -22,6 +22,7 @@ const std::vector<wltcl::cli::CliCommand>& commands() {
         {"assemble", "assemble a raw sweep into a PCD cloud with a calibration", wltcl::cli::runAssemble},
         {"simulate-calibration", "write a simulated calibration sweep", wltcl::cli::runSimulateCalibration},
         {"plc", "read the platform PLC's status, optionally send it one command", wltcl::cli::runPlc},
+        {"scan", "sweep the platform, assemble the cloud; with a site, locate and publish", wltcl::cli::runScan},
     };
     return all;
 }
@@ -32,7 +33,7 @@ void printUsage(std::ostream& out) {
     for (const auto& command : commands())
         out << "  " << command.name << std::string(22 - std::strlen(command.name), ' ')
             << command.summary << '\n';
-    out << "\nexit codes: 0 success, 2 bad input or arguments, 3 no compartment found\n";
+    out << "\nexit codes: 0 success, 1 device failure or aborted scan, 2 bad input or arguments, 3 no compartment found\n";
 }
 
 }  // namespace

@@ -23,7 +23,9 @@ TriangleMesh platformFrameMesh(const LoadingBay& bay) {
 
 Site commissionSite(const LoadingBay& bay, std::uint64_t seed) {
     std::mt19937_64 random(seed);
-    const TruckScene empty = makeEmptyYard(bay.yard, random);
+    YardSettings cleared = bay.yard;  // the engineer clears the bay before commissioning it
+    cleared.clutter = false;
+    const TruckScene empty = makeEmptyYard(cleared, random);
     ScannerSettings fine = bay.scanner;  // the site set-up's slow, dense sweep
     fine.thetaStepDegrees = 0.1;
     fine.phiStepDegrees = 0.1;

@@ -196,7 +196,9 @@ ScanOutcome SweepOrchestrator::run(PlcClient& plc, core::Progress& progress, con
         return finishWith(SweepState::Fault, outcome.lidar.packets == 0 ? "the LiDAR sent nothing during the sweep"
                                                                         : "no LiDAR point fell within the sweep");
     progress.report(1.0, "Cloud assembled");
-    return finishWith(SweepState::Done, std::to_string(outcome.cloud.size()) + " points");
+    outcome.state = SweepState::Done;
+    enter(SweepState::Done, std::to_string(outcome.cloud.size()) + " points");
+    return outcome;
 }
 
 }  // namespace wltcl::hardware

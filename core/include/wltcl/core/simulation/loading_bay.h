@@ -27,7 +27,8 @@ LoadingBay makeLoadingBay(std::uint64_t seed, std::optional<SizeClass> truck = S
 // The scene in the platform frame, for the LiDAR emulator.
 TriangleMesh platformFrameMesh(const LoadingBay& bay);
 
-// Commissions the bay as the engineer would: a fine sweep of the yard without the truck, a box
+// Commissions the bay as the engineer would: a fine sweep of the cleared yard (no truck, no
+// clutter), a box
 // of +-0.5 m drawn around each board, the reflector fit and the world frame. The result is a
 // measured site, not the simulation's truth.
 Site commissionSite(const LoadingBay& bay, std::uint64_t seed);

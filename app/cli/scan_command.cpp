@@ -1,0 +1,190 @@
+// wltcl-cli scan: one sweep on the devices (or the simulated bay), then, with a site, locate the
+// truck and publish the corners into the PLC, as the operator's "Locate truck" does.
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_command.h"
+#include "wltcl/core/calibration/platform_calibration.h"
+#include "wltcl/core/common/input_error.h"
+#include "wltcl/core/io/cloud_io.h"
+#include "wltcl/core/keypoints/locator_result_json.h"
+#include "wltcl/hardware/publishing/plc_result_publisher.h"
+#include "wltcl/hardware/simulation/simulated_devices.h"
+#include "wltcl/hardware/sweep/truck_locating.h"
+
+namespace wltcl::cli {
+namespace {
+
+using Json = nlohmann::json;
+
+double degreesOption(const QCommandLineParser& parser, const QString& name, double fallback, double low, double high) {
+    if (!parser.isSet(name)) return fallback;
+    bool ok = false;
+    const double value = parser.value(name).toDouble(&ok);
+    if (!ok || value < low || value > high)
+        throw core::InputError("--" + name.toStdString() + " expects degrees in [" + std::to_string(low) + ", " +
+                               std::to_string(high) + "], not '" + parser.value(name).toStdString() + "'");
+    return value;
+}
+
+const char* statusName(hardware::ResultStatus status) {
+    switch (status) {
+        case hardware::ResultStatus::None: return "no_result";
+        case hardware::ResultStatus::Ok: return "ok";
+        case hardware::ResultStatus::NoVehicle: return "no_vehicle";
+        case hardware::ResultStatus::ParkingAreaNotFound: return "parking_area_not_found";
+        case hardware::ResultStatus::KeyPointsFailed: return "key_points_failed";
+        case hardware::ResultStatus::Degraded: return "degraded";
+    }
+    return "unknown";
+}
+
+Json scanJson(const hardware::ScanOutcome& scan) {
+    return {{"state", hardware::toString(scan.state)},
+            {"reason", scan.reason},
+            {"sweep_id", scan.sweepId},
+            {"points", scan.cloud.size()},
+            {"last_line_to_cloud_ms", scan.lastLineToCloudMs},
+            {"lidar",
+             {{"packets", scan.lidar.packets},
+              {"malformed", scan.lidar.malformed},
+              {"lost_packets", scan.lidar.lostPackets},
+              {"out_of_order", scan.lidar.outOfOrder}}}};
+}
+
+void addOptions(QCommandLineParser& parser) {
+    parser.setApplicationDescription(QStringLiteral(
+        "Sweep the platform and assemble the cloud; with a site, also locate the truck and write the "
+        "corners into the PLC's result block. --simulated runs the simulated loading bay in-process."));
+    parser.addOption({QStringLiteral("plc"), QStringLiteral("PLC address, IPv4[:port]."), QStringLiteral("address")});
+    parser.addOption({QStringLiteral("simulated"), QStringLiteral("Scan the simulated loading bay instead of devices.")});
+    parser.addOption({QStringLiteral("seed"), QStringLiteral("Simulated bay: which truck (default 1)."), QStringLiteral("n")});
+    parser.addOption({QStringLiteral("lidar-port"), QStringLiteral("UDP port the LiDAR sends to (default 2368)."),
+                      QStringLiteral("port")});
+    parser.addOption({QStringLiteral("site"), QStringLiteral("Site file: locate and publish after the scan."),
+                      QStringLiteral("file")});
+    parser.addOption({QStringLiteral("calibration"), QStringLiteral("Calibration file (default: nominal mounting)."),
+                      QStringLiteral("file")});
+    parser.addOption({QStringLiteral("params"), QStringLiteral("Locator parameters (JSON)."), QStringLiteral("file")});
+    parser.addOption({QStringLiteral("start"), QStringLiteral("Sweep start, degrees (default 0)."), QStringLiteral("deg")});
+    parser.addOption({QStringLiteral("end"), QStringLiteral("Sweep end, degrees (default 180)."), QStringLiteral("deg")});
+    parser.addOption({QStringLiteral("speed"), QStringLiteral("Sweep speed, deg/s (default 7.5)."), QStringLiteral("deg/s")});
+    parser.addOption({QStringLiteral("no-publish"), QStringLiteral("Locate, but leave the PLC's result block alone.")});
+    parser.addOption({QStringLiteral("cloud-out"), QStringLiteral("Save the platform-frame cloud (.pcd/.ply)."),
+                      QStringLiteral("file")});
+    parser.addOption({QStringLiteral("raw-out"), QStringLiteral("Save the raw sweep (for re-assembly)."), QStringLiteral("file")});
+    parser.addOption({QStringLiteral("output"), QStringLiteral("Write the JSON here."), QStringLiteral("file")});
+}
+
+hardware::ScanSettings scanSettings(const QCommandLineParser& parser) {
+    hardware::ScanSettings settings;
+    const double start = degreesOption(parser, QStringLiteral("start"), 0.0, -5.0, 365.0);
+    const double end = degreesOption(parser, QStringLiteral("end"), 180.0, -5.0, 365.0);
+    const double speed = degreesOption(parser, QStringLiteral("speed"), 7.5, 0.5, 90.0);
+    if (end <= start) throw core::InputError("--end must be above --start");
+    settings.plan.startMdeg = static_cast<std::int32_t>(std::lround(start * 1000));
+    settings.plan.endMdeg = static_cast<std::int32_t>(std::lround(end * 1000));
+    settings.plan.speedMdps = static_cast<std::int32_t>(std::lround(speed * 1000));
+    settings.plan.accelerationMdps2 = std::max(30'000, settings.plan.speedMdps * 4);
+    if (parser.isSet(QStringLiteral("calibration")))
+        settings.mounting = core::loadCalibration(parser.value(QStringLiteral("calibration")).toStdString()).mounting;
+    return settings;
+}
+
+quint16 portOption(const QCommandLineParser& parser, const QString& name, quint16 fallback) {
+    if (!parser.isSet(name)) return fallback;
+    bool ok = false;
+    const uint value = parser.value(name).toUInt(&ok);
+    if (!ok || value > 65535) throw core::InputError("--" + name.toStdString() + " expects a port 0..65535");
+    return static_cast<quint16>(value);
+}
+
+}  // namespace
+
+int runScan(const QStringList& arguments) {
+    QCommandLineParser parser;
+    addOptions(parser);
+    if (!parseArguments(parser, arguments, {})) return kBadInput;
+    const bool simulated = parser.isSet(QStringLiteral("simulated"));
+    if (simulated == parser.isSet(QStringLiteral("plc"))) {
+        printError("give either --plc ADDRESS[:PORT] or --simulated");
+        return kBadInput;
+    }
+    try {
+        const hardware::ScanSettings settings = scanSettings(parser);
+        std::optional<core::Site> site;
+        if (parser.isSet(QStringLiteral("site"))) site = core::loadSite(parser.value(QStringLiteral("site")).toStdString());
+        core::LocatorParameters parameters;
+        if (parser.isSet(QStringLiteral("params")))
+            parameters = core::loadLocatorParameters(parser.value(QStringLiteral("params")).toStdString());
+
+        hardware::LakibeamReceiver receiver;
+        const quint16 lidarPort = portOption(parser, QStringLiteral("lidar-port"), simulated ? 0 : 2368);
+        if (!receiver.start(simulated ? QHostAddress::LocalHost : QHostAddress::Any, lidarPort)) {
+            printError("LiDAR receiver: " + receiver.errorString().toStdString());
+            return kFailure;
+        }
+        std::unique_ptr<hardware::SimulatedDevices> devices;
+        std::optional<hardware::PlcClient::Settings> plcAddress;
+        if (simulated) {
+            hardware::SimulatedDevices::Settings simulation;
+            simulation.seed = parser.value(QStringLiteral("seed")).toULongLong();
+            if (simulation.seed == 0) simulation.seed = 1;
+            simulation.lidarPort = receiver.boundPort();
+            devices = std::make_unique<hardware::SimulatedDevices>();
+            if (!devices->start(simulation)) {
+                printError(devices->error());
+                return kFailure;
+            }
+            plcAddress = hardware::PlcClient::Settings{};
+            plcAddress->port = devices->plcPort();
+            if (!site) site = core::commissionSite(devices->bay(), simulation.seed);
+        } else {
+            plcAddress = hardware::parsePlcAddress(parser.value(QStringLiteral("plc")).toStdString());
+            if (!plcAddress) throw core::InputError("--plc expects <IPv4 address>[:port], e.g. 192.168.0.10:502");
+        }
+
+        hardware::PlcClient plc(*plcAddress);
+        if (!plc.connect()) {
+            printError(plc.lastError().message);
+            return kFailure;
+        }
+        hardware::SweepOrchestrator orchestrator(receiver, settings, [](hardware::SweepState state, const std::string& detail) {
+            std::cerr << "wltcl-cli: " << hardware::toString(state) << (detail.empty() ? "" : ": " + detail) << '\n';
+        });
+        core::NullProgress progress;
+        Json document;
+        int exitCode = kSuccess;
+        hardware::ScanOutcome scan;
+        if (site) {
+            hardware::PlcResultPublisher publisher(plc);
+            const bool publish = !parser.isSet(QStringLiteral("no-publish")) && publisher.begin();
+            const core::CompartmentLocator locator(parameters);
+            const hardware::LocateTruckOutcome outcome =
+                hardware::locateTruck(plc, orchestrator, *site, locator, publish ? &publisher : nullptr, progress);
+            scan = outcome.scan;
+            document["summary"] = outcome.summary;
+            document["published"] = publish && !outcome.publishFailed ? statusName(outcome.published) : "not_published";
+            if (outcome.result) document["result"] = Json::parse(core::locatorResultToJson(*outcome.result, false));
+            exitCode = scan.state != hardware::SweepState::Done ? kFailure : outcome.located() ? kSuccess : kNotFound;
+        } else {
+            scan = orchestrator.run(plc, progress);
+            exitCode = scan.state == hardware::SweepState::Done ? kSuccess : kFailure;
+        }
+        document["scan"] = scanJson(scan);
+        if (parser.isSet(QStringLiteral("cloud-out")) && !scan.cloud.empty())
+            core::saveCloud(scan.cloud, parser.value(QStringLiteral("cloud-out")).toStdString());
+        if (parser.isSet(QStringLiteral("raw-out")) && !scan.raw.samples.empty())
+            core::saveRawSweep(scan.raw, parser.value(QStringLiteral("raw-out")).toStdString());
+        writeOutput(parser.value(QStringLiteral("output")), document.dump(2));
+        if (scan.state != hardware::SweepState::Done) printError(scan.reason);
+        return exitCode;
+    } catch (const core::InputError& error) {
+        printError(error.what());
+        return kBadInput;
+    }
+}
+
+}  // namespace wltcl::cli

@@ -1,0 +1,74 @@
+// wltcl-cli scan and wltcl-sim: a scan across processes on the real protocols, and the errors a
+// script gets for bad arguments or absent devices.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.h"
+
+namespace wltcl::testing {
+namespace {
+
+using Json = nlohmann::json;
+
+TEST(CliScanTest, ScansTheSimulatedBayInProcessAndLocatesTheTruck) {
+    const auto cloud = std::filesystem::temp_directory_path() / "wltcl_scan_test.pcd";
+    const CliRun run = runCli({"scan", "--simulated", "--seed", "4", "--speed", "30", "--cloud-out", cloud.string()});
+    ASSERT_EQ(run.exitCode, 0) << run.standardError;
+    const Json document = Json::parse(run.standardOutput);
+    EXPECT_EQ(document["scan"]["state"], "done");
+    EXPECT_EQ(document["published"], "ok");
+    EXPECT_EQ(document["result"]["status"], "ok");
+    EXPECT_EQ(document["result"]["keypoints"].size(), 8u);
+    EXPECT_NE(run.standardError.find("sweeping"), std::string::npos) << "state changes are logged";
+    EXPECT_TRUE(std::filesystem::exists(cloud));
+    std::filesystem::remove(cloud);
+}
+
+TEST(CliScanTest, ScansTheDevicesOfASeparateSimulatorProcess) {
+    const auto site = std::filesystem::temp_directory_path() / "wltcl_sim_site.json";
+    BackgroundProgram simulator("wltcl-sim", {"--plc-port", "0", "--lidar-destination", "127.0.0.1:23871", "--seed", "5",
+                                              "--site-out", site.string()});
+    const std::string ready = simulator.firstLine(30'000);
+    ASSERT_FALSE(ready.empty()) << "wltcl-sim did not report its ports";
+    const Json devices = Json::parse(ready);
+    const CliRun run = runCli({"scan", "--plc", devices["plc"].get<std::string>(), "--lidar-port", "23871", "--site", site.string(),
+                               "--speed", "30"});
+    ASSERT_EQ(run.exitCode, 0) << run.standardError;
+    const Json document = Json::parse(run.standardOutput);
+    EXPECT_EQ(document["result"]["status"], "ok");
+    EXPECT_EQ(document["scan"]["lidar"]["lost_packets"], 0);
+    EXPECT_EQ(simulator.stop(), 0) << "SIGTERM stops the simulator cleanly";
+    std::filesystem::remove(site);
+}
+
+TEST(CliScanTest, NeedsExactlyOneSourceOfDevices) {
+    const CliRun none = runCli({"scan"});
+    EXPECT_EQ(none.exitCode, 2);
+    EXPECT_NE(none.standardError.find("--plc ADDRESS[:PORT] or --simulated"), std::string::npos) << none.standardError;
+    const CliRun both = runCli({"scan", "--simulated", "--plc", "127.0.0.1"});
+    EXPECT_EQ(both.exitCode, 2);
+}
+
+TEST(CliScanTest, RejectsASweepThatEndsBeforeItStarts) {
+    const CliRun run = runCli({"scan", "--simulated", "--start", "90", "--end", "10"});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.standardError.find("--end must be above --start"), std::string::npos) << run.standardError;
+}
+
+TEST(CliScanTest, AnUnreachablePlcIsADeviceFailure) {
+    const CliRun run = runCli({"scan", "--plc", "127.0.0.1:1", "--lidar-port", "0"});
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_NE(run.standardError.find("127.0.0.1:1"), std::string::npos) << run.standardError;
+}
+
+TEST(CliScanTest, TheSimulatorRejectsABadDestination) {
+    const CliRun run = runProgram("wltcl-sim", {"--lidar-destination", "nowhere"});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.standardError.find("--lidar-destination expects <IPv4>:<port>"), std::string::npos) << run.standardError;
+}
+
+}  // namespace
+}  // namespace wltcl::testing
