@@ -30,11 +30,21 @@ if box:
 PY
 echo "    full result: $demo/result.json (exit code $status)"
 
+echo "==> A real sweep on the simulated devices (PLC over Modbus TCP, LiDAR over UDP): wltcl-cli scan --simulated"
+"$cli" scan --simulated --seed 42 --speed 30 --output "$demo/scan.json" 2>/dev/null || true
+python3 - "$demo/scan.json" <<'PY' || true
+import json, sys
+d = json.load(open(sys.argv[1]))
+print(f"    scan {d['scan']['state']}: {d['scan']['points']} points, {d['scan']['lidar']['packets']} LiDAR packets; "
+      f"{d.get('summary', '')}; published to the PLC: {d.get('published')}")
+PY
+
 if [ -n "${DISPLAY:-}" ]; then
-  echo "==> Starting the GUI on the scanned truck (close the window to finish)"
-  "$build/bin/wltcl" --simulated-plc --locate "$demo/truck_0000.pcd"
+  echo "==> Starting the GUI on the simulated bay: it scans and locates at once (close the window to finish)"
+  "$build/bin/wltcl" --simulated --seed 42 --locate
 else
-  echo "==> No display: starting the GUI headless (wltcl --offscreen) to check it runs"
-  "$build/bin/wltcl" --offscreen --simulated-plc --locate --quit-after 3000 "$demo/truck_0000.pcd" 2>/dev/null
-  echo "    the GUI started and stopped cleanly"
+  echo "==> No display: the GUI headless (wltcl --offscreen) scans and locates on the simulated bay"
+  printf 'locate\nsave-result %s\nquit\n' "$demo/gui_result.json" > "$demo/gui_script.txt"
+  "$build/bin/wltcl" --offscreen --simulated --seed 42 --script "$demo/gui_script.txt" 2>/dev/null
+  echo "    the GUI located the truck: $demo/gui_result.json"
 fi

@@ -1,451 +1,568 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
-<context>
-    <name>wltcl::ui::CloudView</name>
-    <message>
-        <location filename="../ui/src/view/cloud_view.cpp" line="34"/>
-        <source>3-D view unavailable: this display has no OpenGL.
+    <context>
+        <name>wltcl::ui::CloudView</name>
+        <message>
+            <location filename="../ui/src/view/cloud_view.cpp" line="34" />
+            <source>3-D view unavailable: this display has no OpenGL.
 Scanning, locating and results work as usual.</source>
-        <translation>三维视图不可用：此显示器不支持 OpenGL。
+            <translation>三维视图不可用：此显示器不支持 OpenGL。
 扫描、定位和结果照常工作。</translation>
-    </message>
-</context>
-<context>
-    <name>wltcl::ui::MainWindow</name>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="28"/>
-        <source>WLTCL truck compartment localisation</source>
-        <translation>WLTCL 货车车厢定位</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="36"/>
-        <source>Cancel</source>
-        <translation>取消</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="46"/>
-        <source>Ready. Open a cloud to view it.</source>
-        <translation>就绪。请打开点云进行查看。</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="58"/>
-        <source>&amp;Open cloud...</source>
-        <translation>打开点云(&amp;O)...</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="60"/>
-        <source>Open a PCD or PLY point cloud</source>
-        <translation>打开 PCD 或 PLY 点云</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="63"/>
-        <source>&amp;Locate truck</source>
-        <translation>定位货车(&amp;L)</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="67"/>
-        <source>&amp;Quit</source>
-        <translation>退出(&amp;Q)</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="71"/>
-        <source>&amp;About WLTCL</source>
-        <translation>关于 WLTCL(&amp;A)</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="74"/>
-        <source>&amp;File</source>
-        <translation>文件(&amp;F)</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="78"/>
-        <source>&amp;Truck</source>
-        <translation>货车(&amp;T)</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="80"/>
-        <source>&amp;Help</source>
-        <translation>帮助(&amp;H)</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="83"/>
-        <source>Main</source>
-        <translation>主工具栏</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="92"/>
-        <source>Log</source>
-        <translation>日志</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="105"/>
-        <source>A locate job is running</source>
-        <translation>定位任务正在运行</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="106"/>
-        <source>Find the compartment&apos;s 8 corners in the loaded cloud (F5)</source>
-        <translation>在已加载的点云中查找车厢的 8 个角点 (F5)</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="107"/>
-        <source>Open a vehicle cloud first</source>
-        <translation>请先打开车辆点云</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="116"/>
-        <source>Open cloud</source>
-        <translation>打开点云</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="117"/>
-        <source>Point clouds (*.pcd *.ply)</source>
-        <translation>点云 (*.pcd *.ply)</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="127"/>
-        <source>Cannot open cloud</source>
-        <translation>无法打开点云</translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/src/window/main_window.cpp" line="132"/>
-        <source>%1: %n points</source>
-        <translation>
-            <numerusform>%1：%n 个点</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/src/window/main_window.cpp" line="146"/>
-        <source>Locating the compartment in %n points</source>
-        <translation>
-            <numerusform>正在 %n 个点中定位车厢</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="166"/>
-        <source>Cancel requested</source>
-        <translation>已请求取消</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="175"/>
-        <source>Locate cancelled</source>
-        <translation>定位已取消</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="178"/>
-        <source>Cannot locate</source>
-        <translation>无法定位</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="186"/>
-        <source>Located in %1 ms</source>
-        <translation>定位完成，用时 %1 毫秒</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="187"/>
-        <source>No compartment found: %1</source>
-        <translation>未找到车厢：%1</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="203"/>
-        <source>About WLTCL</source>
-        <translation>关于 WLTCL</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp" line="204"/>
-        <source>WLTCL %1
+        </message>
+    </context>
+    <context>
+        <name>wltcl::ui::MainWindow</name>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="28" />
+            <source>WLTCL truck compartment localisation</source>
+            <translation>WLTCL 货车车厢定位</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="36" />
+            <source>Cancel</source>
+            <translation>取消</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="46" />
+            <source>Ready. Open a cloud to view it.</source>
+            <translation>就绪。请打开点云进行查看。</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="58" />
+            <source>&amp;Open cloud...</source>
+            <translation>打开点云(&amp;O)...</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="60" />
+            <source>Open a PCD or PLY point cloud</source>
+            <translation>打开 PCD 或 PLY 点云</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="63" />
+            <source>&amp;Locate truck</source>
+            <translation>定位货车(&amp;L)</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="67" />
+            <source>&amp;Quit</source>
+            <translation>退出(&amp;Q)</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="71" />
+            <source>&amp;About WLTCL</source>
+            <translation>关于 WLTCL(&amp;A)</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="74" />
+            <source>&amp;File</source>
+            <translation>文件(&amp;F)</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="78" />
+            <source>&amp;Truck</source>
+            <translation>货车(&amp;T)</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="80" />
+            <source>&amp;Help</source>
+            <translation>帮助(&amp;H)</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="83" />
+            <source>Main</source>
+            <translation>主工具栏</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="92" />
+            <source>Log</source>
+            <translation>日志</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="106" />
+            <source>Find the compartment's 8 corners in the loaded cloud (F5)</source>
+            <translation>在已加载的点云中查找车厢的 8 个角点 (F5)</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="116" />
+            <source>Open cloud</source>
+            <translation>打开点云</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="117" />
+            <source>Point clouds (*.pcd *.ply)</source>
+            <translation>点云 (*.pcd *.ply)</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="127" />
+            <source>Cannot open cloud</source>
+            <translation>无法打开点云</translation>
+        </message>
+        <message numerus="yes">
+            <location filename="../ui/src/window/main_window.cpp" line="132" />
+            <source>%1: %n points</source>
+            <translation>
+                <numerusform>%1：%n 个点</numerusform>
+            </translation>
+        </message>
+        <message numerus="yes">
+            <location filename="../ui/src/window/main_window.cpp" line="146" />
+            <source>Locating the compartment in %n points</source>
+            <translation>
+                <numerusform>正在 %n 个点中定位车厢</numerusform>
+            </translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="166" />
+            <source>Cancel requested</source>
+            <translation>已请求取消</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="175" />
+            <source>Locate cancelled</source>
+            <translation>定位已取消</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="178" />
+            <source>Cannot locate</source>
+            <translation>无法定位</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="186" />
+            <source>Located in %1 ms</source>
+            <translation>定位完成，用时 %1 毫秒</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="187" />
+            <source>No compartment found: %1</source>
+            <translation>未找到车厢：%1</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="203" />
+            <source>About WLTCL</source>
+            <translation>关于 WLTCL</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" line="204" />
+            <source>WLTCL %1
 Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
-        <translation>WLTCL %1
+            <translation>WLTCL %1
 使用旋转二维激光雷达定位栏板货车车厢。</translation>
-    </message>
-    <message>
-        <source>History: %1</source>
-        <translation>历史记录：%1</translation>
-    </message>
-    <message>
-        <source>&amp;Save cloud...</source>
-        <translation>保存点云(&amp;S)...</translation>
-    </message>
-    <message>
-        <source>&amp;View</source>
-        <translation>视图(&amp;V)</translation>
-    </message>
-    <message>
-        <source>&amp;Top</source>
-        <translation>俯视(&amp;T)</translation>
-    </message>
-    <message>
-        <source>&amp;Side</source>
-        <translation>侧视(&amp;S)</translation>
-    </message>
-    <message>
-        <source>&amp;Front</source>
-        <translation>前视(&amp;F)</translation>
-    </message>
-    <message>
-        <source>&amp;Isometric</source>
-        <translation>等轴测(&amp;I)</translation>
-    </message>
-    <message>
-        <source>&amp;Reset camera</source>
-        <translation>重置相机(&amp;R)</translation>
-    </message>
-    <message>
-        <source>&amp;Larger points</source>
-        <translation>放大点(&amp;L)</translation>
-    </message>
-    <message>
-        <source>S&amp;maller points</source>
-        <translation>缩小点(&amp;M)</translation>
-    </message>
-    <message>
-        <source>Save the loaded cloud as PCD</source>
-        <translation>将已加载的点云保存为 PCD</translation>
-    </message>
-    <message>
-        <source>Open or scan a cloud first</source>
-        <translation>请先打开或扫描点云</translation>
-    </message>
-    <message>
-        <source>Save cloud</source>
-        <translation>保存点云</translation>
-    </message>
-    <message>
-        <source>PCD (*.pcd)</source>
-        <translation>PCD (*.pcd)</translation>
-    </message>
-    <message>
-        <source>Cannot save cloud</source>
-        <translation>无法保存点云</translation>
-    </message>
-    <message>
-        <source>Saved %1</source>
-        <translation>已保存 %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp"/>
-        <source>PLC lost: %1</source>
-        <translation>PLC 连接丢失：%1</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp"/>
-        <source>Connected to %1</source>
-        <translation>已连接到 %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/main_window.cpp"/>
-        <source>Cannot start the simulated PLC: %1</source>
-        <translation>无法启动模拟 PLC：%1</translation>
-    </message>
-</context>
-<context>
-    <name>wltcl::ui::ResultDock</name>
-    <message>
-        <location filename="../ui/src/window/result_dock.cpp" line="17"/>
-        <source>Result</source>
-        <translation>结果</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/result_dock.cpp" line="21"/>
-        <location filename="../ui/src/window/result_dock.cpp" line="49"/>
-        <source>No result yet. Press Locate truck.</source>
-        <translation>尚无结果。请按“定位货车”。</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/result_dock.cpp" line="25"/>
-        <source>Corner</source>
-        <translation>角点</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/result_dock.cpp" line="25"/>
-        <source>x (mm)</source>
-        <translation>x (毫米)</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/result_dock.cpp" line="25"/>
-        <source>y (mm)</source>
-        <translation>y (毫米)</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/result_dock.cpp" line="25"/>
-        <source>z (mm)</source>
-        <translation>z (毫米)</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/result_dock.cpp" line="29"/>
-        <source>Copy corners</source>
-        <translation>复制角点</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/result_dock.cpp" line="30"/>
-        <source>Export JSON...</source>
-        <translation>导出 JSON...</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/result_dock.cpp" line="35"/>
-        <source>Export result</source>
-        <translation>导出结果</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/result_dock.cpp" line="35"/>
-        <source>JSON (*.json)</source>
-        <translation>JSON (*.json)</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/result_dock.cpp" line="61"/>
-        <source>No compartment found: %1</source>
-        <translation>未找到车厢：%1</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/result_dock.cpp" line="66"/>
-        <source>Located a %1 truck in %2 ms (quality %3).</source>
-        <translation>已定位 %1 货车，用时 %2 毫秒（质量 %3）。</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/result_dock.cpp" line="77"/>
-        <source>Loadable region %1 x %2 x %3 m, %4 m³, yaw %5°</source>
-        <translation>可装载区域 %1 × %2 × %3 米，%4 立方米，偏航 %5°</translation>
-    </message>
-    <message>
-        <source>Export CSV...</source>
-        <translation>导出 CSV...</translation>
-    </message>
-    <message>
-        <source>Export corners</source>
-        <translation>导出角点</translation>
-    </message>
-    <message>
-        <source>CSV (*.csv)</source>
-        <translation>CSV (*.csv)</translation>
-    </message>
-</context>
-<context>
-    <name>wltcl::ui::HistoryDock</name>
-    <message>
-        <source>History</source>
-        <translation>历史记录</translation>
-    </message>
-    <message>
-        <source>Filter by reason, site or file</source>
-        <translation>按原因、站点或文件筛选</translation>
-    </message>
-    <message>
-        <source>Time</source>
-        <translation>时间</translation>
-    </message>
-    <message>
-        <source>Result</source>
-        <translation>结果</translation>
-    </message>
-    <message>
-        <source>Duration (ms)</source>
-        <translation>耗时 (毫秒)</translation>
-    </message>
-    <message>
-        <source>Cloud</source>
-        <translation>点云</translation>
-    </message>
-    <message>
-        <source>History unavailable: %1</source>
-        <translation>历史记录不可用：%1</translation>
-    </message>
-    <message>
-        <source>located</source>
-        <translation>已定位</translation>
-    </message>
-</context>
-<context>
-    <name>wltcl::ui::DeviceStatusDock</name>
-    <message>
-        <location filename="../ui/src/window/device_status_dock.cpp"/>
-        <source>Devices</source>
-        <translation>设备</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/device_status_dock.cpp"/>
-        <source>No PLC configured</source>
-        <translation>未配置 PLC</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/device_status_dock.cpp"/>
-        <source>PLC</source>
-        <translation>PLC</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/device_status_dock.cpp"/>
-        <source>Platform angle</source>
-        <translation>平台角度</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/device_status_dock.cpp"/>
-        <source>State</source>
-        <translation>状态</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/device_status_dock.cpp"/>
-        <source>Connecting to %1...</source>
-        <translation>正在连接 %1...</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/device_status_dock.cpp"/>
-        <source>Connected to %1</source>
-        <translation>已连接到 %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/device_status_dock.cpp"/>
-        <source>%1°</source>
-        <translation>%1°</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/device_status_dock.cpp"/>
-        <source>Emergency stop pressed</source>
-        <translation>急停已按下</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/device_status_dock.cpp"/>
-        <source>Fault, code %1: reset it at the PLC</source>
-        <translation>故障，代码 %1：请在 PLC 处复位</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/device_status_dock.cpp"/>
-        <source>The PLC lost this PC's heartbeat; reset the fault</source>
-        <translation>PLC 丢失了本机心跳；请复位故障</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/device_status_dock.cpp"/>
-        <source>Sweeping</source>
-        <translation>正在扫描</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/device_status_dock.cpp"/>
-        <source>Moving</source>
-        <translation>正在运动</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/device_status_dock.cpp"/>
-        <source>Drive disabled</source>
-        <translation>驱动未使能</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/device_status_dock.cpp"/>
-        <source>Not homed</source>
-        <translation>未回零</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/device_status_dock.cpp"/>
-        <source>Ready for a scan</source>
-        <translation>可以扫描</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/device_status_dock.cpp"/>
-        <source>PLC lost: %1</source>
-        <translation>PLC 连接丢失：%1</translation>
-    </message>
-    <message>
-        <location filename="../ui/src/window/device_status_dock.cpp"/>
-        <source>Unknown: the platform state cannot be read</source>
-        <translation>未知：无法读取平台状态</translation>
-    </message>
-</context>
+        </message>
+        <message>
+            <source>History: %1</source>
+            <translation>历史记录：%1</translation>
+        </message>
+        <message>
+            <source>&amp;Save cloud...</source>
+            <translation>保存点云(&amp;S)...</translation>
+        </message>
+        <message>
+            <source>&amp;View</source>
+            <translation>视图(&amp;V)</translation>
+        </message>
+        <message>
+            <source>&amp;Top</source>
+            <translation>俯视(&amp;T)</translation>
+        </message>
+        <message>
+            <source>&amp;Side</source>
+            <translation>侧视(&amp;S)</translation>
+        </message>
+        <message>
+            <source>&amp;Front</source>
+            <translation>前视(&amp;F)</translation>
+        </message>
+        <message>
+            <source>&amp;Isometric</source>
+            <translation>等轴测(&amp;I)</translation>
+        </message>
+        <message>
+            <source>&amp;Reset camera</source>
+            <translation>重置相机(&amp;R)</translation>
+        </message>
+        <message>
+            <source>&amp;Larger points</source>
+            <translation>放大点(&amp;L)</translation>
+        </message>
+        <message>
+            <source>S&amp;maller points</source>
+            <translation>缩小点(&amp;M)</translation>
+        </message>
+        <message>
+            <source>Save the loaded cloud as PCD</source>
+            <translation>将已加载的点云保存为 PCD</translation>
+        </message>
+        <message>
+            <source>Open or scan a cloud first</source>
+            <translation>请先打开或扫描点云</translation>
+        </message>
+        <message>
+            <source>Save cloud</source>
+            <translation>保存点云</translation>
+        </message>
+        <message>
+            <source>PCD (*.pcd)</source>
+            <translation>PCD (*.pcd)</translation>
+        </message>
+        <message>
+            <source>Cannot save cloud</source>
+            <translation>无法保存点云</translation>
+        </message>
+        <message>
+            <source>Saved %1</source>
+            <translation>已保存 %1</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" />
+            <source>PLC lost: %1</source>
+            <translation>PLC 连接丢失：%1</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" />
+            <source>Connected to %1</source>
+            <translation>已连接到 %1</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/main_window.cpp" />
+            <source>Cannot start the simulated PLC: %1</source>
+            <translation>无法启动模拟 PLC：%1</translation>
+        </message>
+        <message>
+            <source>Sweep: %1</source>
+            <translation>扫描：%1</translation>
+        </message>
+        <message>
+            <source>Sweep: %1 (%2)</source>
+            <translation>扫描：%1（%2）</translation>
+        </message>
+        <message>
+            <source>S&amp;can</source>
+            <translation>扫描(&amp;C)</translation>
+        </message>
+        <message>
+            <source>A job is running</source>
+            <translation>有任务正在运行</translation>
+        </message>
+        <message>
+            <source>Sweep the platform and show the scene (F6)</source>
+            <translation>转动平台扫描并显示场景（F6）</translation>
+        </message>
+        <message>
+            <source>Scan, find the compartment's 8 corners and send them to the robot (F5)</source>
+            <translation>扫描、找出车厢的 8 个角点并发送给机器人（F5）</translation>
+        </message>
+        <message>
+            <source>Open a vehicle cloud, or connect devices with a site: %1</source>
+            <translation>请打开车辆点云，或连接设备并设置场地：%1</translation>
+        </message>
+        <message>
+            <source>Locate truck: scanning with %1</source>
+            <translation>定位货车：正在用 %1 扫描</translation>
+        </message>
+        <message>
+            <source>Simulated loading bay %1 started; its site was commissioned from a sweep of the cleared bay</source>
+            <translation>模拟装车位 %1 已启动；其场地由清空后的装车位扫描标定</translation>
+        </message>
+        <message>
+            <source>Cannot load site</source>
+            <translation>无法加载场地</translation>
+        </message>
+        <message>
+            <source>Site %1 loaded</source>
+            <translation>已加载场地 %1</translation>
+        </message>
+        <message>
+            <source>Scanning with %1</source>
+            <translation>正在用 %1 扫描</translation>
+        </message>
+        <message>
+            <source>Devices not ready after 15 s: %1</source>
+            <translation>15 秒后设备仍未就绪：%1</translation>
+        </message>
+        <message>
+            <source>Cannot keep the scan: %1</source>
+            <translation>无法保存扫描：%1</translation>
+        </message>
+        <message>
+            <source>Scan cancelled</source>
+            <translation>扫描已取消</translation>
+        </message>
+        <message>
+            <source>Scan failed: %1</source>
+            <translation>扫描失败：%1</translation>
+        </message>
+        <message>
+            <source>The robot was sent "no result"</source>
+            <translation>已向机器人发送“无结果”</translation>
+        </message>
+        <message>
+            <source>Scan failed</source>
+            <translation>扫描失败</translation>
+        </message>
+        <message numerus="yes">
+            <source>Scan %1: %n points, cloud ready %2 ms after the last line</source>
+            <translation>
+                <numerusform>扫描 %1：%n 个点，最后一行后 %2 毫秒点云就绪</numerusform>
+            </translation>
+        </message>
+        <message numerus="yes">
+            <source>Scan done: %n points</source>
+            <translation>
+                <numerusform>扫描完成：%n 个点</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>The result could not be written to the PLC</source>
+            <translation>结果无法写入 PLC</translation>
+        </message>
+        <message>
+            <source>Corners sent to the robot (scan %1)</source>
+            <translation>角点已发送给机器人（扫描 %1）</translation>
+        </message>
+    </context>
+    <context>
+        <name>wltcl::ui::ResultDock</name>
+        <message>
+            <location filename="../ui/src/window/result_dock.cpp" line="17" />
+            <source>Result</source>
+            <translation>结果</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/result_dock.cpp" line="21" />
+            <location filename="../ui/src/window/result_dock.cpp" line="49" />
+            <source>No result yet. Press Locate truck.</source>
+            <translation>尚无结果。请按“定位货车”。</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/result_dock.cpp" line="25" />
+            <source>Corner</source>
+            <translation>角点</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/result_dock.cpp" line="25" />
+            <source>x (mm)</source>
+            <translation>x (毫米)</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/result_dock.cpp" line="25" />
+            <source>y (mm)</source>
+            <translation>y (毫米)</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/result_dock.cpp" line="25" />
+            <source>z (mm)</source>
+            <translation>z (毫米)</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/result_dock.cpp" line="29" />
+            <source>Copy corners</source>
+            <translation>复制角点</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/result_dock.cpp" line="30" />
+            <source>Export JSON...</source>
+            <translation>导出 JSON...</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/result_dock.cpp" line="35" />
+            <source>Export result</source>
+            <translation>导出结果</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/result_dock.cpp" line="35" />
+            <source>JSON (*.json)</source>
+            <translation>JSON (*.json)</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/result_dock.cpp" line="61" />
+            <source>No compartment found: %1</source>
+            <translation>未找到车厢：%1</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/result_dock.cpp" line="66" />
+            <source>Located a %1 truck in %2 ms (quality %3).</source>
+            <translation>已定位 %1 货车，用时 %2 毫秒（质量 %3）。</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/result_dock.cpp" line="77" />
+            <source>Loadable region %1 x %2 x %3 m, %4 m³, yaw %5°</source>
+            <translation>可装载区域 %1 × %2 × %3 米，%4 立方米，偏航 %5°</translation>
+        </message>
+        <message>
+            <source>Export CSV...</source>
+            <translation>导出 CSV...</translation>
+        </message>
+        <message>
+            <source>Export corners</source>
+            <translation>导出角点</translation>
+        </message>
+        <message>
+            <source>CSV (*.csv)</source>
+            <translation>CSV (*.csv)</translation>
+        </message>
+    </context>
+    <context>
+        <name>wltcl::ui::HistoryDock</name>
+        <message>
+            <source>History</source>
+            <translation>历史记录</translation>
+        </message>
+        <message>
+            <source>Filter by reason, site or file</source>
+            <translation>按原因、站点或文件筛选</translation>
+        </message>
+        <message>
+            <source>Time</source>
+            <translation>时间</translation>
+        </message>
+        <message>
+            <source>Result</source>
+            <translation>结果</translation>
+        </message>
+        <message>
+            <source>Duration (ms)</source>
+            <translation>耗时 (毫秒)</translation>
+        </message>
+        <message>
+            <source>Cloud</source>
+            <translation>点云</translation>
+        </message>
+        <message>
+            <source>History unavailable: %1</source>
+            <translation>历史记录不可用：%1</translation>
+        </message>
+        <message>
+            <source>located</source>
+            <translation>已定位</translation>
+        </message>
+    </context>
+    <context>
+        <name>wltcl::ui::DeviceStatusDock</name>
+        <message>
+            <location filename="../ui/src/window/device_status_dock.cpp" />
+            <source>Devices</source>
+            <translation>设备</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/device_status_dock.cpp" />
+            <source>No PLC configured</source>
+            <translation>未配置 PLC</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/device_status_dock.cpp" />
+            <source>PLC</source>
+            <translation>PLC</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/device_status_dock.cpp" />
+            <source>Platform angle</source>
+            <translation>平台角度</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/device_status_dock.cpp" />
+            <source>State</source>
+            <translation>状态</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/device_status_dock.cpp" />
+            <source>Connecting to %1...</source>
+            <translation>正在连接 %1...</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/device_status_dock.cpp" />
+            <source>Connected to %1</source>
+            <translation>已连接到 %1</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/device_status_dock.cpp" />
+            <source>%1°</source>
+            <translation>%1°</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/device_status_dock.cpp" />
+            <source>Emergency stop pressed</source>
+            <translation>急停已按下</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/device_status_dock.cpp" />
+            <source>Fault, code %1: reset it at the PLC</source>
+            <translation>故障，代码 %1：请在 PLC 处复位</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/device_status_dock.cpp" />
+            <source>The PLC lost this PC's heartbeat; reset the fault</source>
+            <translation>PLC 丢失了本机心跳；请复位故障</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/device_status_dock.cpp" />
+            <source>Sweeping</source>
+            <translation>正在扫描</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/device_status_dock.cpp" />
+            <source>Moving</source>
+            <translation>正在运动</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/device_status_dock.cpp" />
+            <source>Drive disabled</source>
+            <translation>驱动未使能</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/device_status_dock.cpp" />
+            <source>Not homed</source>
+            <translation>未回零</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/device_status_dock.cpp" />
+            <source>Ready for a scan</source>
+            <translation>可以扫描</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/device_status_dock.cpp" />
+            <source>PLC lost: %1</source>
+            <translation>PLC 连接丢失：%1</translation>
+        </message>
+        <message>
+            <location filename="../ui/src/window/device_status_dock.cpp" />
+            <source>Unknown: the platform state cannot be read</source>
+            <translation>未知：无法读取平台状态</translation>
+        </message>
+    </context>
+    <context>
+        <name>wltcl::ui::DeviceSession</name>
+        <message>
+            <source>LiDAR receiver: %1</source>
+            <translation>激光雷达接收器：%1</translation>
+        </message>
+        <message>
+            <source>Simulated site: %1</source>
+            <translation>模拟场地：%1</translation>
+        </message>
+        <message>
+            <source>simulated bay %1 (PLC %2)</source>
+            <translation>模拟装车位 %1（PLC %2）</translation>
+        </message>
+        <message>
+            <source>No devices connected: start with a PLC address or the simulated bay</source>
+            <translation>未连接设备：请以 PLC 地址或模拟装车位启动</translation>
+        </message>
+        <message>
+            <source>A scan is running</source>
+            <translation>正在扫描</translation>
+        </message>
+        <message>
+            <source>No LiDAR receiver</source>
+            <translation>没有激光雷达接收器</translation>
+        </message>
+        <message>
+            <source>The PLC at %1 is not connected</source>
+            <translation>%1 的 PLC 未连接</translation>
+        </message>
+        <message>
+            <source>No site set up: load a site file first</source>
+            <translation>尚未设置场地：请先加载场地文件</translation>
+        </message>
+    </context>
 </TS>

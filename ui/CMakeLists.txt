@@ -21,6 +21,9 @@ add_library(wltcl_ui
   include/wltcl/ui/history/history_dock.h
   include/wltcl/ui/window/device_status_dock.h
   src/window/device_status_dock.cpp
+  include/wltcl/ui/window/device_session.h
+  src/window/device_session.cpp
+  src/window/main_window_devices.cpp
 )
 add_library(wltcl::ui ALIAS wltcl_ui)
 target_include_directories(wltcl_ui PUBLIC

@@ -55,12 +55,19 @@ int main(int argc, char** argv) {
                       QStringLiteral("Run the commands of <file> (open, locate, save-result, save-csv, "
                                      "save-cloud, quit), then exit."),
                       QStringLiteral("file")});
-    parser.addOption({QStringLiteral("locate"), QStringLiteral("Locate the truck in the opened cloud at once.")});
+    parser.addOption({QStringLiteral("locate"),
+                      QStringLiteral("Locate the truck at once: scan with the devices, or in the opened cloud.")});
     parser.addOption({QStringLiteral("plc"),
-                      QStringLiteral("Watch the platform PLC at <address>[:port] (Modbus TCP, port 502)."),
+                      QStringLiteral("Use the platform PLC at <address>[:port] (Modbus TCP, port 502)."),
                       QStringLiteral("address")});
-    parser.addOption({QStringLiteral("simulated-plc"),
-                      QStringLiteral("Start the built-in simulated PLC on loopback and watch it.")});
+    parser.addOption({QStringLiteral("lidar-port"), QStringLiteral("UDP port the LiDAR sends to (default 2368)."),
+                      QStringLiteral("port"), QStringLiteral("2368")});
+    parser.addOption({QStringLiteral("site"), QStringLiteral("Site file of the loading bay (from the site set-up)."),
+                      QStringLiteral("file")});
+    parser.addOption({QStringLiteral("simulated"),
+                      QStringLiteral("Use the built-in simulated loading bay (PLC and LiDAR on loopback).")});
+    parser.addOption({QStringLiteral("seed"), QStringLiteral("Simulated bay: which truck is parked (default 1)."),
+                      QStringLiteral("n"), QStringLiteral("1")});
     parser.addOption({QStringLiteral("quit-after"),
                       QStringLiteral("Quit after <ms> milliseconds (smoke tests)."),
                       QStringLiteral("ms")});
@@ -87,10 +94,18 @@ int main(int argc, char** argv) {
                          qPrintable(parser.value(QStringLiteral("plc"))));
             return 2;
         }
-        window.connectPlc(*settings);
-    } else if (parser.isSet(QStringLiteral("simulated-plc")) && !window.connectSimulatedPlc()) {
+        bool portOk = false;
+        const uint lidarPort = parser.value(QStringLiteral("lidar-port")).toUInt(&portOk);
+        if (!portOk || lidarPort > 65535) {
+            std::fprintf(stderr, "wltcl: --lidar-port expects 0..65535\n");
+            return 2;
+        }
+        window.connectPlc(*settings, static_cast<quint16>(lidarPort));
+    } else if (parser.isSet(QStringLiteral("simulated")) &&
+               !window.connectSimulatedDevices(parser.value(QStringLiteral("seed")).toULongLong())) {
         status = 2;
     }
+    if (parser.isSet(QStringLiteral("site")) && !window.loadSiteFile(parser.value(QStringLiteral("site")))) status = 2;
     if (!parser.positionalArguments().isEmpty() &&
         !window.openCloudFile(parser.positionalArguments().constFirst()))
         status = 2;
@@ -117,7 +132,7 @@ int main(int argc, char** argv) {
     }
 
     const bool locate = parser.isSet(QStringLiteral("locate")) && status == 0;
-    if (locate) QTimer::singleShot(0, &window, &wltcl::ui::MainWindow::locateTruck);
+    if (locate) QTimer::singleShot(0, &window, &wltcl::ui::MainWindow::locateWhenReady);
 
     if (parser.isSet(QStringLiteral("screenshot"))) {
         const QString target = parser.value(QStringLiteral("screenshot"));

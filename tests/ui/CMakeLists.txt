@@ -33,3 +33,5 @@ set_tests_properties(wltcl_ui_locate_render_test PROPERTIES LABELS render ENVIRO
                      TIMEOUT 300)
 wltcl_add_qttest(wltcl_ui_device_status_test LABELS gui integration PLATFORM offscreen
   SOURCES window/device_status_test.cpp)
+wltcl_add_qttest(wltcl_ui_device_scan_test LABELS gui integration slow PLATFORM offscreen
+  SOURCES window/device_scan_test.cpp)

@@ -46,8 +46,8 @@ private slots:
 
     void theBuiltInSimulatedPlcConnects() {
         wltcl::ui::MainWindow window;
-        QVERIFY(window.connectSimulatedPlc());
-        QTRY_VERIFY_WITH_TIMEOUT(window.deviceDock()->linkText().startsWith(QStringLiteral("Connected to 127.0.0.1")), 10000);
+        QVERIFY(window.connectSimulatedDevices());
+        QTRY_VERIFY_WITH_TIMEOUT(window.deviceDock()->linkText().startsWith(QStringLiteral("Connected to simulated bay")), 10000);
     }
 };
 

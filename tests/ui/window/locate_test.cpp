@@ -49,7 +49,7 @@ private slots:
     void locateIsDisabledUntilACloudIsOpen() {
         MainWindow window;
         QVERIFY(!window.locateAction()->isEnabled());
-        QVERIFY(window.locateAction()->toolTip().contains(QStringLiteral("Open a vehicle cloud first")));
+        QVERIFY(window.locateAction()->toolTip().contains(QStringLiteral("Open a vehicle cloud")));
     }
 
     void locateTruckFillsTheResultDockWithEightCorners() {

@@ -19,19 +19,19 @@
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/io/cloud_io.h"
 #include "wltcl/core/keypoints/compartment_locator.h"
-#include "wltcl/hardware/plc/plc_emulator.h"
-#include "wltcl/hardware/plc/plc_link.h"
 #include "wltcl/ui/history/history_dock.h"
 #include "wltcl/ui/history/run_history.h"
 #include "wltcl/ui/jobs/qt_progress.h"
 #include "wltcl/ui/view/cloud_view.h"
+#include "wltcl/ui/window/device_session.h"
 #include "wltcl/ui/window/device_status_dock.h"
 #include "wltcl/ui/window/result_dock.h"
 
 namespace wltcl::ui {
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), view_(new CloudView(this)), cloud_(new core::Cloud), progress_(new QtProgress(this)) {
+    : QMainWindow(parent), view_(new CloudView(this)), devices_(new DeviceSession(this)), cloud_(new core::Cloud),
+      progress_(new QtProgress(this)) {
     setWindowTitle(tr("WLTCL truck compartment localisation"));
     setCentralWidget(view_);
     createActions();
@@ -50,42 +50,26 @@ MainWindow::MainWindow(QWidget* parent)
         progressBar_->setFormat(stage + QStringLiteral(" %p%"));
     });
     connect(&watcher_, &QFutureWatcher<LocateOutcome>::finished, this, &MainWindow::onLocateDone);
+    connect(devices_, &DeviceSession::readinessChanged, this, &MainWindow::updateActionStates);
+    connect(devices_, &DeviceSession::jobFinished, this,
+            [this](const std::shared_ptr<const DeviceJobResult>& result) { onDeviceJobDone(*result); });
+    connect(devices_, &DeviceSession::sweepStateChanged, this, [this](const QString& state, const QString& detail) {
+        log(detail.isEmpty() ? tr("Sweep: %1").arg(state) : tr("Sweep: %1 (%2)").arg(state, detail));
+    });
     statusBar()->showMessage(tr("Ready. Open a cloud to view it."));
     updateActionStates();
     resize(1280, 800);
 }
 
 MainWindow::~MainWindow() {
-    // The worker reads the cloud and reports to progress_: let it stop before they go.
+    // The workers read the cloud and report to progress_: let them stop before they go.
     progress_->cancel();
     watcher_.waitForFinished();
+    delete devices_;  // joins the PLC worker and any scan on it
+    devices_ = nullptr;
 }
 
-void MainWindow::connectPlc(const hardware::PlcClient::Settings& settings) {
-    plcLink_.reset();
-    plcLink_ = std::make_unique<hardware::PlcLink>(settings);
-    const QString where = QStringLiteral("%1:%2").arg(QString::fromStdString(settings.address)).arg(settings.port);
-    deviceDock_->attach(plcLink_.get(), where);
-    connect(plcLink_.get(), &hardware::PlcLink::linkLost, this, [this](const QString& reason) { log(tr("PLC lost: %1").arg(reason)); },
-            Qt::QueuedConnection);
-    connect(plcLink_.get(), &hardware::PlcLink::linkRestored, this, [this, where] { log(tr("Connected to %1").arg(where)); },
-            Qt::QueuedConnection);
-    plcLink_->start();
-}
-
-bool MainWindow::connectSimulatedPlc() {
-    plcLink_.reset();
-    simulatedPlc_ = std::make_unique<hardware::PlcEmulator>();
-    if (!simulatedPlc_->start()) {
-        log(tr("Cannot start the simulated PLC: %1").arg(QString::fromStdString(simulatedPlc_->error())));
-        simulatedPlc_.reset();
-        return false;
-    }
-    hardware::PlcClient::Settings settings;
-    settings.port = simulatedPlc_->port();
-    connectPlc(settings);
-    return true;
-}
+bool MainWindow::isBusy() const { return watcher_.isRunning() || devices_->busy(); }
 
 void MainWindow::createActions() {
     openAction_ = new QAction(tr("&Open cloud..."), this);
@@ -96,6 +80,10 @@ void MainWindow::createActions() {
     saveAction_ = new QAction(tr("&Save cloud..."), this);
     saveAction_->setShortcut(QKeySequence::Save);
     connect(saveAction_, &QAction::triggered, this, &MainWindow::chooseSaveFile);
+
+    scanAction_ = new QAction(tr("S&can"), this);
+    scanAction_->setShortcut(QKeySequence(Qt::Key_F6));
+    connect(scanAction_, &QAction::triggered, this, &MainWindow::scan);
 
     locateAction_ = new QAction(tr("&Locate truck"), this);
     locateAction_->setShortcut(QKeySequence(Qt::Key_F5));
@@ -115,6 +103,7 @@ void MainWindow::createActions() {
     fileMenu->addAction(quitAction_);
     createViewMenu();
     QMenu* truckMenu = menuBar()->addMenu(tr("&Truck"));
+    truckMenu->addAction(scanAction_);
     truckMenu->addAction(locateAction_);
     QMenu* helpMenu = menuBar()->addMenu(tr("&Help"));
     helpMenu->addAction(aboutAction_);
@@ -122,6 +111,7 @@ void MainWindow::createActions() {
     QToolBar* toolBar = addToolBar(tr("Main"));
     toolBar->setObjectName(QStringLiteral("mainToolBar"));
     toolBar->addAction(openAction_);
+    toolBar->addAction(scanAction_);
     toolBar->addAction(locateAction_);
 }
 
@@ -177,12 +167,17 @@ void MainWindow::createDocks() {
 }
 
 void MainWindow::updateActionStates() {
-    const bool running = watcher_.isRunning();
+    const bool running = isBusy();
     const bool hasCloud = !cloud_->empty();
-    locateAction_->setEnabled(hasCloud && !running);
-    locateAction_->setToolTip(running     ? tr("A locate job is running")
-                              : hasCloud ? tr("Find the compartment's 8 corners in the loaded cloud (F5)")
-                                         : tr("Open a vehicle cloud first"));
+    const QString scanProblem = devices_->notReadyReason(false), deviceLocateProblem = devices_->notReadyReason(true);
+    scanAction_->setEnabled(!running && scanProblem.isEmpty());
+    scanAction_->setToolTip(running ? tr("A job is running") : scanProblem.isEmpty() ? tr("Sweep the platform and show the scene (F6)") : scanProblem);
+    const bool withDevices = deviceLocateProblem.isEmpty();
+    locateAction_->setEnabled(!running && (withDevices || hasCloud));
+    locateAction_->setToolTip(running       ? tr("A job is running")
+                              : withDevices ? tr("Scan, find the compartment's 8 corners and send them to the robot (F5)")
+                              : hasCloud    ? tr("Find the compartment's 8 corners in the loaded cloud (F5)")
+                                            : tr("Open a vehicle cloud, or connect devices with a site: %1").arg(deviceLocateProblem));
     openAction_->setEnabled(!running);
     saveAction_->setEnabled(hasCloud);
     saveAction_->setToolTip(hasCloud ? tr("Save the loaded cloud as PCD") : tr("Open or scan a cloud first"));
@@ -234,12 +229,24 @@ bool MainWindow::openCloudFile(const QString& path) {
     return true;
 }
 
-void MainWindow::locateTruck() {
-    if (watcher_.isRunning() || cloud_->empty()) return;
+void MainWindow::startProgress() {
     progress_->reset();
     progressBar_->setValue(0);
     progressBar_->show();
     cancelButton_->show();
+}
+
+void MainWindow::locateTruck() {
+    if (isBusy()) return;
+    if (devices_->notReadyReason(true).isEmpty()) {
+        startProgress();
+        log(tr("Locate truck: scanning with %1").arg(devices_->description()));
+        devices_->start(true, progress_);
+        updateActionStates();
+        return;
+    }
+    if (cloud_->empty()) return;
+    startProgress();
     log(tr("Locating the compartment in %n points", nullptr, static_cast<int>(cloud_->size())));
     const core::Cloud::ConstPtr cloud = cloud_;
     QtProgress* progress = progress_;
@@ -258,7 +265,7 @@ void MainWindow::locateTruck() {
 }
 
 void MainWindow::cancelLocate() {
-    if (!watcher_.isRunning()) return;
+    if (!isBusy()) return;
     progress_->cancel();
     log(tr("Cancel requested"));
 }
@@ -276,8 +283,12 @@ void MainWindow::onLocateDone() {
         emit locateFinished(false);
         return;
     }
-    const core::LocatorResult& result = *outcome.result;
-    if (!history_->record(result, cloudPath_)) log(tr("History: %1").arg(history_->errorString()));
+    showLocatorResult(*outcome.result, cloudPath_);
+    emit locateFinished(outcome.result->located());
+}
+
+void MainWindow::showLocatorResult(const core::LocatorResult& result, const QString& cloudPath) {
+    if (!history_->record(result, cloudPath)) log(tr("History: %1").arg(history_->errorString()));
     historyDock_->refresh();
     resultDock_->showResult(result);
     view_->showResult(result);
@@ -286,7 +297,6 @@ void MainWindow::onLocateDone() {
                                 : tr("No compartment found: %1").arg(QString::fromStdString(result.reason));
     statusBar()->showMessage(message);
     log(message);
-    emit locateFinished(result.located());
 }
 
 void MainWindow::reportError(const QString& title, const QString& message) {

@@ -3,6 +3,7 @@
 #include <QTimer>
 
 #include "wltcl/ui/window/main_window.h"
+#include "wltcl/ui/window/device_session.h"
 #include "wltcl/ui/window/result_dock.h"
 
 namespace wltcl::ui {
@@ -10,6 +11,10 @@ namespace wltcl::ui {
 ScriptRunner::ScriptRunner(MainWindow& window, QStringList lines, QObject* parent)
     : QObject(parent), window_(window), lines_(std::move(lines)) {
     connect(&window_, &MainWindow::locateFinished, this, [this] { QTimer::singleShot(0, this, &ScriptRunner::runNext); });
+    connect(&window_, &MainWindow::scanFinished, this, [this](bool scanned) {
+        if (!scanned) return fail(QStringLiteral("scan failed"));
+        QTimer::singleShot(0, this, &ScriptRunner::runNext);
+    });
 }
 
 void ScriptRunner::start() { QTimer::singleShot(0, this, &ScriptRunner::runNext); }
@@ -27,9 +32,15 @@ void ScriptRunner::runNext() {
         const QString argument = line.section(QLatin1Char(' '), 1).trimmed();
         if (command == QLatin1String("quit")) break;
         if (command == QLatin1String("locate")) {
-            if (window_.cloud().empty()) return fail(QStringLiteral("locate needs an open cloud"));
-            window_.locateTruck();
+            if (window_.cloud().empty() && !window_.devices()->link())
+                return fail(QStringLiteral("locate needs an open cloud or devices (--simulated, --plc)"));
+            window_.locateWhenReady();
             return;  // resumes on locateFinished
+        }
+        if (command == QLatin1String("scan")) {
+            if (!window_.devices()->link()) return fail(QStringLiteral("scan needs devices (--simulated, --plc)"));
+            window_.scanWhenReady();
+            return;  // resumes on scanFinished
         }
         if (argument.isEmpty()) return fail(QStringLiteral("'%1' needs a file name").arg(command));
         bool ok = false;

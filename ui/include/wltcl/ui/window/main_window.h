@@ -4,6 +4,7 @@
 #include <QMainWindow>
 #include <QString>
 
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -17,22 +18,20 @@ class QPlainTextEdit;
 class QProgressBar;
 class QPushButton;
 
-namespace wltcl::hardware {
-class PlcEmulator;
-class PlcLink;
-}  // namespace wltcl::hardware
-
 namespace wltcl::ui {
 
 class CloudView;
+class DeviceSession;
 class DeviceStatusDock;
+struct DeviceJobResult;
 class HistoryDock;
 class QtProgress;
 class ResultDock;
 class RunHistory;
 
-// The operator's window: open a cloud, locate the truck in it off the GUI thread (progress and
-// Cancel in the status bar), read the corners in the result dock, see them in the 3-D view.
+// The operator's window: scan with the devices (or open a cloud), locate the truck off the GUI
+// thread (progress and Cancel in the status bar), read the corners in the result dock, see them
+// in the 3-D view. With devices and a site, Locate truck scans, locates and publishes in one press.
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
@@ -45,24 +44,36 @@ public:
     DeviceStatusDock* deviceDock() const { return deviceDock_; }
     const core::Cloud& cloud() const { return *cloud_; }
     QAction* locateAction() const { return locateAction_; }
+    QAction* scanAction() const { return scanAction_; }
+    DeviceSession* devices() const { return devices_; }
     bool isLocating() const { return watcher_.isRunning(); }
+    bool isBusy() const;
 
 public slots:
     // Loads a PCD/PLY file into the view; returns false and tells the user why on failure.
     bool openCloudFile(const QString& path);
     // Writes the loaded cloud as binary PCD (x y z intensity).
     bool saveCloudFile(const QString& path);
-    // Locates the compartment in the loaded cloud on a worker thread.
+    // With devices and a site: scan, locate and publish. Otherwise: locate in the loaded cloud.
     void locateTruck();
+    // One sweep with the devices; the scene appears in the view.
+    void scan();
+    // The same once the devices are up (the PLC link takes a moment after start-up), for
+    // --locate and scripts; gives up with a message after 15 s.
+    void locateWhenReady();
+    void scanWhenReady();
     void cancelLocate();
-    // Watches the PLC at `settings` in the device dock; the link runs on its own thread.
-    void connectPlc(const hardware::PlcClient::Settings& settings);
-    // Starts the built-in simulated PLC on loopback and watches it; false if it cannot listen.
-    bool connectSimulatedPlc();
+    // Real devices: the PLC at `settings` (watched in the device dock) and the LiDAR on UDP
+    // `lidarPort`.
+    void connectPlc(const hardware::PlcClient::Settings& settings, quint16 lidarPort = 2368);
+    // The simulated loading bay on loopback (PLC, LiDAR and a commissioned site).
+    bool connectSimulatedDevices(std::uint64_t seed = 1);
+    bool loadSiteFile(const QString& path);
 
 signals:
     void cloudLoaded(int pointCount);
     void locateFinished(bool located);
+    void scanFinished(bool scanned);
 
 private:
     struct LocateOutcome {
@@ -79,14 +90,18 @@ private:
     void reportError(const QString& title, const QString& message);
     void log(const QString& message);
     void onLocateDone();
+    void onDeviceJobDone(const DeviceJobResult& result);
+    void whenDevicesReady(bool locate, const std::function<void()>& action);
+    void showLocatorResult(const core::LocatorResult& result, const QString& cloudPath);
+    QString keepScanCloud(const core::Cloud& cloud);
+    void startProgress();
     void updateActionStates();
 
     CloudView* view_ = nullptr;
     ResultDock* resultDock_ = nullptr;
     HistoryDock* historyDock_ = nullptr;
     DeviceStatusDock* deviceDock_ = nullptr;
-    std::unique_ptr<hardware::PlcEmulator> simulatedPlc_;  // declared before the link: it outlives it
-    std::unique_ptr<hardware::PlcLink> plcLink_;
+    DeviceSession* devices_ = nullptr;
     std::shared_ptr<RunHistory> history_;
     QString cloudPath_;
     QPlainTextEdit* logView_ = nullptr;
@@ -95,6 +110,7 @@ private:
     core::Cloud::Ptr cloud_;
     QAction* openAction_ = nullptr;
     QAction* locateAction_ = nullptr;
+    QAction* scanAction_ = nullptr;
     QAction* saveAction_ = nullptr;
     QAction* quitAction_ = nullptr;
     QAction* aboutAction_ = nullptr;

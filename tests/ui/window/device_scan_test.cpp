@@ -1,0 +1,88 @@
+// The shift operator's path with devices: on the simulated loading bay (PLC over Modbus TCP, LiDAR
+// over UDP, on loopback), Locate truck scans, locates and fills the result dock; Scan shows the
+// scene; Cancel stops a running sweep; without devices or a site the actions say why not.
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QtTest>
+
+#include "wltcl/hardware/simulation/simulated_devices.h"
+#include "wltcl/ui/history/history_dock.h"
+#include "wltcl/ui/jobs/qt_progress.h"
+#include "wltcl/ui/window/device_session.h"
+#include "wltcl/ui/window/main_window.h"
+#include "wltcl/ui/window/result_dock.h"
+
+using wltcl::ui::MainWindow;
+
+class DeviceScanTest : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void withoutDevicesScanIsDisabledAndSaysWhy() {
+        MainWindow window;
+        QVERIFY(!window.scanAction()->isEnabled());
+        QVERIFY(window.scanAction()->toolTip().contains(QStringLiteral("No devices connected")));
+        QVERIFY(!window.locateAction()->isEnabled());
+    }
+
+    void locateTruckOnTheSimulatedBayFillsTheResultDock() {
+        MainWindow window;
+        QVERIFY(window.connectSimulatedDevices(3));
+        QTRY_VERIFY_WITH_TIMEOUT(window.locateAction()->isEnabled(), 15000);
+        QVERIFY(window.locateAction()->toolTip().contains(QStringLiteral("send them to the robot")));
+        QSignalSpy finished(&window, &MainWindow::locateFinished);
+        const int historyBefore = window.historyDock()->table()->rowCount();
+        window.locateAction()->trigger();
+        QVERIFY(!window.locateAction()->isEnabled());  // one job at a time
+        QVERIFY(!window.scanAction()->isEnabled());
+        QVERIFY(finished.wait(60000));
+        QCOMPARE(finished.at(0).at(0).toBool(), true);
+        QCOMPARE(window.resultDock()->cornerTable()->rowCount(), 8);
+        QVERIFY(window.resultDock()->statusText().contains(QStringLiteral("ocated")));
+        QVERIFY(window.cloud().size() > 5000);  // the vehicle cloud is shown
+        QCOMPARE(window.historyDock()->table()->rowCount(), historyBefore + 1);
+        QVERIFY(window.locateAction()->isEnabled());
+    }
+
+    void scanShowsTheWholeBayInTheWorldFrame() {
+        MainWindow window;
+        QVERIFY(window.connectSimulatedDevices(4));
+        QTRY_VERIFY_WITH_TIMEOUT(window.scanAction()->isEnabled(), 15000);
+        QSignalSpy finished(&window, &MainWindow::scanFinished);
+        window.scanAction()->trigger();
+        QVERIFY(finished.wait(60000));
+        QCOMPARE(finished.at(0).at(0).toBool(), true);
+        // Ground points lie at z = 0 in the world frame the site defines.
+        int ground = 0;
+        for (const auto& point : window.cloud()) ground += std::abs(point.z) < 0.05f;
+        QVERIFY2(ground > 10000, qPrintable(QString::number(ground)));
+    }
+
+    void cancelStopsARunningScan() {
+        MainWindow window;
+        QVERIFY(window.connectSimulatedDevices(5));
+        QTRY_VERIFY_WITH_TIMEOUT(window.scanAction()->isEnabled(), 15000);
+        QSignalSpy finished(&window, &MainWindow::scanFinished);
+        window.scanAction()->trigger();
+        QTest::qWait(1500);
+        QVERIFY(window.isBusy());
+        window.cancelLocate();
+        QVERIFY(finished.wait(10000));
+        QCOMPARE(finished.at(0).at(0).toBool(), false);
+        QVERIFY(!window.isBusy());
+        QVERIFY(window.scanAction()->isEnabled());
+    }
+
+    void theSimulatedBayComesCommissionedAndABadSiteFileIsRefused() {
+        MainWindow window;
+        QVERIFY(window.connectSimulatedDevices(6));
+        QTRY_VERIFY_WITH_TIMEOUT(window.scanAction()->isEnabled(), 15000);
+        QVERIFY(window.devices()->notReadyReason(true).isEmpty());  // the simulated bay comes commissioned
+        QVERIFY(!window.loadSiteFile(QStringLiteral("/nonexistent/site.json")));
+    }
+};
+
+QTEST_MAIN(DeviceScanTest)
+#include "device_scan_test.moc"

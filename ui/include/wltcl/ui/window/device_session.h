@@ -1,0 +1,78 @@
+#pragma once
+
+#include <QObject>
+#include <QString>
+
+#include <atomic>
+#include <memory>
+#include <optional>
+
+#include "wltcl/core/world_frame/site_file.h"
+#include "wltcl/hardware/plc/plc_client.h"
+#include "wltcl/hardware/sweep/truck_locating.h"
+
+namespace wltcl::hardware {
+class LakibeamReceiver;
+class PlcLink;
+class SimulatedDevices;
+}  // namespace wltcl::hardware
+
+namespace wltcl::ui {
+
+class QtProgress;
+
+// What one press of Scan or Locate truck produced.
+struct DeviceJobResult {
+    bool locate = false;                  // scan and locate, or scan only
+    hardware::LocateTruckOutcome outcome; // outcome.scan always; the rest when locating
+};
+
+// The devices behind the window: the PLC link (its own worker thread), the LiDAR receiver, the
+// site, and, without hardware, the simulated loading bay on loopback. Scans run as jobs on the
+// PLC worker, so one Modbus connection serves polling and sweeping, and never on the GUI thread.
+class DeviceSession : public QObject {
+    Q_OBJECT
+public:
+    explicit DeviceSession(QObject* parent = nullptr);
+    ~DeviceSession() override;
+
+    // Real devices: the PLC at `plc`, the LiDAR sending to UDP `lidarPort` on this PC.
+    bool connectDevices(const hardware::PlcClient::Settings& plc, quint16 lidarPort, QString* problem);
+    // The simulated bay (truck `seed`) on loopback, commissioned as an engineer would, with a
+    // quick 30 deg/s sweep so a first look takes seconds.
+    bool connectSimulated(std::uint64_t seed, QString* problem);
+    bool loadSite(const QString& path, QString* problem);
+
+    hardware::PlcLink* link() const { return link_.get(); }
+    QString description() const { return description_; }
+    bool simulated() const { return simulated_ != nullptr; }
+    const std::optional<core::Site>& site() const { return site_; }
+    hardware::ScanSettings& scanSettings() { return scanSettings_; }
+    bool busy() const { return busy_; }
+    bool linkUp() const { return linkUp_; }
+
+    // Why Scan (locate = false) or Locate truck cannot run now; empty when it can.
+    QString notReadyReason(bool locate) const;
+    // Starts a job; its end arrives as jobFinished. False when not ready.
+    bool start(bool locate, QtProgress* progress);
+
+signals:
+    void jobFinished(std::shared_ptr<const wltcl::ui::DeviceJobResult> result);
+    void sweepStateChanged(const QString& state, const QString& detail);
+    void readinessChanged();
+
+private:
+    void attachLink(const hardware::PlcClient::Settings& plc);
+    void stop();
+
+    std::unique_ptr<hardware::SimulatedDevices> simulated_;  // outlives the link and receiver
+    std::unique_ptr<hardware::LakibeamReceiver> lidar_;
+    std::unique_ptr<hardware::PlcLink> link_;
+    std::optional<core::Site> site_;
+    hardware::ScanSettings scanSettings_;
+    QString description_, lidarProblem_;
+    std::atomic<bool> busy_{false};
+    bool linkUp_ = false;
+};
+
+}  // namespace wltcl::ui

@@ -1,0 +1,138 @@
+#include "wltcl/ui/window/device_session.h"
+
+#include "wltcl/core/common/input_error.h"
+#include "wltcl/hardware/lidar/lakibeam_receiver.h"
+#include "wltcl/hardware/plc/plc_link.h"
+#include "wltcl/hardware/publishing/plc_result_publisher.h"
+#include "wltcl/hardware/simulation/simulated_devices.h"
+#include "wltcl/ui/jobs/qt_progress.h"
+
+namespace wltcl::ui {
+
+DeviceSession::DeviceSession(QObject* parent) : QObject(parent) {}
+
+DeviceSession::~DeviceSession() { stop(); }
+
+void DeviceSession::stop() {
+    link_.reset();  // joins the worker, and with it any job
+    lidar_.reset();
+    simulated_.reset();
+    linkUp_ = false;
+}
+
+void DeviceSession::attachLink(const hardware::PlcClient::Settings& plc) {
+    link_ = std::make_unique<hardware::PlcLink>(plc);
+    description_ = QStringLiteral("%1:%2").arg(QString::fromStdString(plc.address)).arg(plc.port);
+    connect(link_.get(), &hardware::PlcLink::linkRestored, this, [this] {
+        linkUp_ = true;
+        emit readinessChanged();
+    }, Qt::QueuedConnection);
+    connect(link_.get(), &hardware::PlcLink::linkLost, this, [this] {
+        linkUp_ = false;
+        emit readinessChanged();
+    }, Qt::QueuedConnection);
+    link_->start();
+}
+
+bool DeviceSession::connectDevices(const hardware::PlcClient::Settings& plc, quint16 lidarPort, QString* problem) {
+    stop();
+    lidar_ = std::make_unique<hardware::LakibeamReceiver>();
+    lidarProblem_.clear();
+    if (!lidar_->start(QHostAddress::Any, lidarPort)) {
+        lidarProblem_ = tr("LiDAR receiver: %1").arg(lidar_->errorString());
+        if (problem) *problem = lidarProblem_;
+    }
+    attachLink(plc);
+    scanSettings_ = {};
+    emit readinessChanged();
+    return lidarProblem_.isEmpty();
+}
+
+bool DeviceSession::connectSimulated(std::uint64_t seed, QString* problem) {
+    stop();
+    lidar_ = std::make_unique<hardware::LakibeamReceiver>();
+    lidarProblem_.clear();
+    if (!lidar_->start(QHostAddress::LocalHost, 0)) {
+        if (problem) *problem = tr("LiDAR receiver: %1").arg(lidar_->errorString());
+        lidar_.reset();
+        return false;
+    }
+    simulated_ = std::make_unique<hardware::SimulatedDevices>();
+    hardware::SimulatedDevices::Settings settings;
+    settings.seed = seed;
+    settings.lidarPort = lidar_->boundPort();
+    if (!simulated_->start(settings)) {
+        if (problem) *problem = QString::fromStdString(simulated_->error());
+        stop();
+        return false;
+    }
+    try {
+        site_ = core::commissionSite(simulated_->bay(), seed);
+    } catch (const core::InputError& error) {
+        if (problem) *problem = tr("Simulated site: %1").arg(QString::fromUtf8(error.what()));
+        site_.reset();
+    }
+    hardware::PlcClient::Settings plc;
+    plc.port = simulated_->plcPort();
+    attachLink(plc);
+    scanSettings_ = {};
+    scanSettings_.plan.speedMdps = 30'000;
+    scanSettings_.plan.accelerationMdps2 = 120'000;
+    description_ = tr("simulated bay %1 (PLC %2)").arg(seed).arg(description_);
+    emit readinessChanged();
+    return true;
+}
+
+bool DeviceSession::loadSite(const QString& path, QString* problem) {
+    try {
+        site_ = core::loadSite(path.toStdString());
+    } catch (const core::InputError& error) {
+        if (problem) *problem = QString::fromUtf8(error.what());
+        return false;
+    }
+    emit readinessChanged();
+    return true;
+}
+
+QString DeviceSession::notReadyReason(bool locate) const {
+    if (!link_) return tr("No devices connected: start with a PLC address or the simulated bay");
+    if (busy_) return tr("A scan is running");
+    if (!lidar_ || !lidarProblem_.isEmpty()) return lidarProblem_.isEmpty() ? tr("No LiDAR receiver") : lidarProblem_;
+    if (!linkUp_) return tr("The PLC at %1 is not connected").arg(description_);
+    if (locate && !site_) return tr("No site set up: load a site file first");
+    return {};
+}
+
+bool DeviceSession::start(bool locate, QtProgress* progress) {
+    if (!notReadyReason(locate).isEmpty()) return false;
+    busy_ = true;
+    emit readinessChanged();
+    const auto settings = scanSettings_;
+    const auto site = site_;
+    hardware::LakibeamReceiver* lidar = lidar_.get();
+    link_->post([this, locate, settings, site, lidar, progress](hardware::PlcClient& plc) {
+        auto result = std::make_shared<DeviceJobResult>();
+        result->locate = locate;
+        hardware::SweepOrchestrator orchestrator(*lidar, settings, [this](hardware::SweepState state, const std::string& detail) {
+            const QString name = QString::fromUtf8(hardware::toString(state)), text = QString::fromStdString(detail);
+            QMetaObject::invokeMethod(this, [this, name, text] { emit sweepStateChanged(name, text); }, Qt::QueuedConnection);
+        });
+        if (locate) {
+            hardware::PlcResultPublisher publisher(plc);
+            const bool publish = publisher.begin();
+            result->outcome = hardware::locateTruck(plc, orchestrator, *site, core::CompartmentLocator(), publish ? &publisher : nullptr,
+                                                    *progress);
+            if (!publish) result->outcome.publishFailed = true;
+        } else {
+            result->outcome.scan = orchestrator.run(plc, *progress);
+        }
+        QMetaObject::invokeMethod(this, [this, result] {
+            busy_ = false;
+            emit jobFinished(result);
+            emit readinessChanged();
+        }, Qt::QueuedConnection);
+    });
+    return true;
+}
+
+}  // namespace wltcl::ui

@@ -1,0 +1,170 @@
+// The device half of the main window: connecting the devices, Scan, and Locate truck on them.
+#include <QDateTime>
+#include <QDir>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTimer>
+
+#include "wltcl/core/common/input_error.h"
+#include "wltcl/core/io/cloud_io.h"
+#include "wltcl/hardware/plc/plc_link.h"
+#include "wltcl/ui/jobs/qt_progress.h"
+#include "wltcl/ui/view/cloud_view.h"
+#include "wltcl/ui/window/device_session.h"
+#include "wltcl/ui/window/device_status_dock.h"
+#include "wltcl/ui/window/main_window.h"
+#include "wltcl/ui/window/result_dock.h"
+
+namespace wltcl::ui {
+namespace {
+
+// The whole scene in the world frame, so the view's "top" looks down on the bay.
+core::Cloud toWorld(const core::Cloud& platformCloud, const core::Site& site) {
+    core::Cloud world = platformCloud;
+    const Eigen::Matrix4f transform = site.worldFromPlatform.matrix().cast<float>();
+    for (auto& point : world) point.getVector3fMap() = (transform * point.getVector4fMap()).head<3>();
+    return world;
+}
+
+}  // namespace
+
+void MainWindow::connectPlc(const hardware::PlcClient::Settings& settings, quint16 lidarPort) {
+    QString problem;
+    if (!devices_->connectDevices(settings, lidarPort, &problem)) log(problem);
+    deviceDock_->attach(devices_->link(), devices_->description());
+    const QString where = devices_->description();
+    connect(devices_->link(), &hardware::PlcLink::linkLost, this, [this](const QString& reason) { log(tr("PLC lost: %1").arg(reason)); },
+            Qt::QueuedConnection);
+    connect(devices_->link(), &hardware::PlcLink::linkRestored, this, [this, where] { log(tr("Connected to %1").arg(where)); },
+            Qt::QueuedConnection);
+    updateActionStates();
+}
+
+bool MainWindow::connectSimulatedDevices(std::uint64_t seed) {
+    QString problem;
+    const bool started = devices_->connectSimulated(seed, &problem);
+    if (!problem.isEmpty()) log(problem);
+    if (!started) return false;
+    deviceDock_->attach(devices_->link(), devices_->description());
+    connect(devices_->link(), &hardware::PlcLink::linkLost, this, [this](const QString& reason) { log(tr("PLC lost: %1").arg(reason)); },
+            Qt::QueuedConnection);
+    log(tr("Simulated loading bay %1 started; its site was commissioned from a sweep of the cleared bay").arg(seed));
+    updateActionStates();
+    return true;
+}
+
+bool MainWindow::loadSiteFile(const QString& path) {
+    QString problem;
+    if (!devices_->loadSite(path, &problem)) {
+        reportError(tr("Cannot load site"), problem);
+        return false;
+    }
+    log(tr("Site %1 loaded").arg(path));
+    updateActionStates();
+    return true;
+}
+
+void MainWindow::scan() {
+    if (isBusy() || !devices_->notReadyReason(false).isEmpty()) return;
+    startProgress();
+    log(tr("Scanning with %1").arg(devices_->description()));
+    devices_->start(false, progress_);
+    updateActionStates();
+}
+
+void MainWindow::whenDevicesReady(bool locate, const std::function<void()>& action) {
+    if (devices_->notReadyReason(locate).isEmpty() || !devices_->link()) return action();
+    auto waiting = std::make_shared<QMetaObject::Connection>();
+    auto timer = new QTimer(this);
+    timer->setSingleShot(true);
+    *waiting = connect(devices_, &DeviceSession::readinessChanged, this, [this, locate, action, waiting, timer] {
+        if (!devices_->notReadyReason(locate).isEmpty()) return;
+        disconnect(*waiting);
+        timer->deleteLater();
+        action();
+    });
+    connect(timer, &QTimer::timeout, this, [this, locate, action, waiting, timer] {
+        disconnect(*waiting);
+        timer->deleteLater();
+        log(tr("Devices not ready after 15 s: %1").arg(devices_->notReadyReason(locate)));
+        action();  // runs what it can, and says why not
+    });
+    timer->start(15'000);
+}
+
+void MainWindow::locateWhenReady() {
+    whenDevicesReady(true, [this] {
+        if (!devices_->notReadyReason(true).isEmpty() && cloud_->empty()) return emit locateFinished(false);
+        locateTruck();
+    });
+}
+
+void MainWindow::scanWhenReady() {
+    whenDevicesReady(false, [this] {
+        if (!devices_->notReadyReason(false).isEmpty()) return emit scanFinished(false);
+        scan();
+    });
+}
+
+// Keeps a scanned cloud in the data directory, so the history can open it again.
+QString MainWindow::keepScanCloud(const core::Cloud& cloud) {
+    const QString folder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/scans");
+    QDir().mkpath(folder);
+    const QString path = folder + QStringLiteral("/scan-%1.pcd").arg(QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")));
+    try {
+        core::saveCloud(cloud, path.toStdString());
+    } catch (const core::InputError& error) {
+        log(tr("Cannot keep the scan: %1").arg(QString::fromUtf8(error.what())));
+        return {};
+    }
+    return path;
+}
+
+void MainWindow::onDeviceJobDone(const DeviceJobResult& job) {
+    progressBar_->hide();
+    cancelButton_->hide();
+    updateActionStates();
+    const hardware::LocateTruckOutcome& outcome = job.outcome;
+    const hardware::ScanOutcome& scan = outcome.scan;
+    if (scan.state != hardware::SweepState::Done) {
+        const QString reason = QString::fromStdString(scan.reason);
+        const bool cancelled = scan.state == hardware::SweepState::Cancelled;
+        const QString message = cancelled ? tr("Scan cancelled") : tr("Scan failed: %1").arg(reason);
+        if (job.locate) log(tr("The robot was sent \"no result\""));
+        cancelled ? (statusBar()->showMessage(message), log(message)) : reportError(tr("Scan failed"), reason);
+        job.locate ? emit locateFinished(false) : emit scanFinished(false);
+        return;
+    }
+    log(tr("Scan %1: %n points, cloud ready %2 ms after the last line", nullptr, static_cast<int>(scan.cloud.size()))
+            .arg(scan.sweepId)
+            .arg(scan.lastLineToCloudMs, 0, 'f', 0));
+    const auto& site = devices_->site();
+    const core::Cloud shown = !job.locate && site ? toWorld(scan.cloud, *site) : job.locate ? outcome.vehicle : scan.cloud;
+    *cloud_ = shown;
+    cloudPath_ = keepScanCloud(shown);
+    view_->showCloud(*cloud_);
+    resultDock_->clear();
+    emit cloudLoaded(static_cast<int>(cloud_->size()));
+    if (!job.locate) {
+        statusBar()->showMessage(tr("Scan done: %n points", nullptr, static_cast<int>(scan.cloud.size())));
+        updateActionStates();
+        emit scanFinished(true);
+        return;
+    }
+    if (outcome.publishFailed) log(tr("The result could not be written to the PLC"));
+    if (!outcome.result) {
+        core::LocatorResult empty;
+        empty.reason = outcome.summary;
+        empty.pointsIn = outcome.vehicle.size();
+        showLocatorResult(empty, cloudPath_);
+        emit locateFinished(false);
+        return;
+    }
+    showLocatorResult(*outcome.result, cloudPath_);
+    if (outcome.result->located() && !outcome.publishFailed) log(tr("Corners sent to the robot (scan %1)").arg(scan.sweepId));
+    emit locateFinished(outcome.result->located());
+}
+
+}  // namespace wltcl::ui
