@@ -9,8 +9,9 @@ add_executable(wltcl-cli
   cli/calibrate_command.cpp
   cli/plc_command.cpp
   cli/scan_command.cpp
+  cli/lidar_command.cpp
 )
-target_link_libraries(wltcl-cli PRIVATE wltcl::core wltcl::hardware Qt6::Core
+target_link_libraries(wltcl-cli PRIVATE wltcl::core wltcl::hardware Qt6::Core Qt6::Network
                       nlohmann_json::nlohmann_json wltcl::warnings)
 target_compile_definitions(wltcl-cli PRIVATE WLTCL_VERSION="${PROJECT_VERSION}")
 install(TARGETS wltcl-cli RUNTIME DESTINATION bin)

@@ -12,6 +12,9 @@ add_library(wltcl_hardware
   src/lidar/lakibeam_receiver.cpp
   src/lidar/simulated_lakibeam.cpp
   src/lidar/lidar_emulator.cpp
+  src/lidar/lakibeam_config.cpp
+  src/lidar/lakibeam_http_stub.cpp
+  include/wltcl/hardware/lidar/lakibeam_http_stub.h
   src/plc/plc_emulator.cpp
   src/plc/plc_client.cpp
   src/plc/platform_sweep.cpp

@@ -40,5 +40,6 @@ int runAssemble(const QStringList& arguments);
 int runSimulateCalibration(const QStringList& arguments);
 int runPlc(const QStringList& arguments);
 int runScan(const QStringList& arguments);
+int runLidar(const QStringList& arguments);
 
 }  // namespace wltcl::cli

@@ -22,6 +22,7 @@ const std::vector<wltcl::cli::CliCommand>& commands() {
         {"assemble", "assemble a raw sweep into a PCD cloud with a calibration", wltcl::cli::runAssemble},
         {"simulate-calibration", "write a simulated calibration sweep", wltcl::cli::runSimulateCalibration},
         {"plc", "read the platform PLC's status, optionally send it one command", wltcl::cli::runPlc},
+        {"lidar", "read or change the LiDAR's configuration over its HTTP API", wltcl::cli::runLidar},
         {"scan", "sweep the platform, assemble the cloud; with a site, locate and publish", wltcl::cli::runScan},
     };
     return all;

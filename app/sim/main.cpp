@@ -42,7 +42,7 @@ QHostAddress parseDestination(const QString& text, quint16& port) {
 Options parseOptions(const QCoreApplication& application) {
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
-        "Simulated loading bay: a PLC (Modbus TCP) and a Lakibeam 1 LiDAR (MSOP over UDP) on the real protocols."));
+        "Simulated loading bay: a PLC (Modbus TCP) and a Lakibeam 1 LiDAR (MSOP over UDP, configuration over HTTP) on the real protocols."));
     parser.addHelpOption();
     parser.addVersionOption();
     parser.addOption({QStringLiteral("plc-address"), QStringLiteral("Address the PLC listens on (default 127.0.0.1)."),
@@ -51,6 +51,10 @@ Options parseOptions(const QCoreApplication& application) {
                       QStringLiteral("port"), QStringLiteral("5020")});
     parser.addOption({QStringLiteral("lidar-destination"), QStringLiteral("Where the LiDAR sends (default 127.0.0.1:2368)."),
                       QStringLiteral("ip:port"), QStringLiteral("127.0.0.1:2368")});
+    parser.addOption({QStringLiteral("lidar-http-port"),
+                      QStringLiteral("Port of the LiDAR's configuration web server (default 8080; 0 picks a free one)."),
+                      QStringLiteral("port"), QStringLiteral("8080")});
+    parser.addOption({QStringLiteral("laser-off"), QStringLiteral("The LiDAR arrives with its laser off (enable it over HTTP).")});
     parser.addOption({QStringLiteral("seed"), QStringLiteral("Which truck is parked (default 1)."), QStringLiteral("n"),
                       QStringLiteral("1")});
     parser.addOption({QStringLiteral("truck"), QStringLiteral("small, medium, large or none (default medium)."),
@@ -68,6 +72,10 @@ Options parseOptions(const QCoreApplication& application) {
     if (!ok || options.devices.plcPort < 0 || options.devices.plcPort > 65535)
         throw wltcl::core::InputError("--plc-port expects 0..65535");
     options.devices.lidarDestination = parseDestination(parser.value(QStringLiteral("lidar-destination")), options.devices.lidarPort);
+    const uint httpPort = parser.value(QStringLiteral("lidar-http-port")).toUInt(&ok);
+    if (!ok || httpPort > 65535) throw wltcl::core::InputError("--lidar-http-port expects 0..65535");
+    options.devices.lidarHttpPort = static_cast<quint16>(httpPort);
+    options.devices.laserEnabled = !parser.isSet(QStringLiteral("laser-off"));
     options.devices.seed = parser.value(QStringLiteral("seed")).toULongLong(&ok);
     if (!ok) throw wltcl::core::InputError("--seed expects a whole number");
     const QString truck = parser.value(QStringLiteral("truck"));
@@ -105,6 +113,7 @@ int main(int argc, char** argv) {
     nlohmann::json ready{{"plc", options.devices.plcAddress + ":" + std::to_string(devices.plcPort())},
                          {"lidar_destination", options.devices.lidarDestination.toString().toStdString() + ":" +
                                                    std::to_string(options.devices.lidarPort)},
+                         {"lidar_http", "127.0.0.1:" + std::to_string(devices.lidarHttpPort())},
                          {"seed", options.devices.seed},
                          {"truck", devices.bay().hasTruck}};
     if (!options.siteOut.isEmpty()) {

@@ -30,10 +30,14 @@ TEST(CliScanTest, ScansTheSimulatedBayInProcessAndLocatesTheTruck) {
 TEST(CliScanTest, ScansTheDevicesOfASeparateSimulatorProcess) {
     const auto site = std::filesystem::temp_directory_path() / "wltcl_sim_site.json";
     BackgroundProgram simulator("wltcl-sim", {"--plc-port", "0", "--lidar-destination", "127.0.0.1:23871", "--seed", "5",
-                                              "--site-out", site.string()});
+                                              "--lidar-http-port", "0", "--laser-off", "--site-out", site.string()});
     const std::string ready = simulator.firstLine(30'000);
     ASSERT_FALSE(ready.empty()) << "wltcl-sim did not report its ports";
     const Json devices = Json::parse(ready);
+    // The unit arrived with its laser off: the commissioning engineer switches it on first.
+    const CliRun laser = runCli({"lidar", "--address", devices["lidar_http"].get<std::string>(), "--laser", "on", "--scan-frequency", "25"});
+    ASSERT_EQ(laser.exitCode, 0) << laser.standardError;
+    EXPECT_EQ(Json::parse(laser.standardOutput)["laser_enabled"], true);
     const CliRun run = runCli({"scan", "--plc", devices["plc"].get<std::string>(), "--lidar-port", "23871", "--site", site.string(),
                                "--speed", "30"});
     ASSERT_EQ(run.exitCode, 0) << run.standardError;
@@ -62,6 +66,15 @@ TEST(CliScanTest, AnUnreachablePlcIsADeviceFailure) {
     const CliRun run = runCli({"scan", "--plc", "127.0.0.1:1", "--lidar-port", "0"});
     EXPECT_EQ(run.exitCode, 1);
     EXPECT_NE(run.standardError.find("127.0.0.1:1"), std::string::npos) << run.standardError;
+}
+
+TEST(CliScanTest, TheLidarCommandRefusesValuesAndReportsAnAbsentSensor) {
+    const CliRun frequency = runCli({"lidar", "--address", "127.0.0.1:1", "--scan-frequency", "15"});
+    EXPECT_EQ(frequency.exitCode, 2);
+    EXPECT_NE(frequency.standardError.find("10, 20, 25 or 30"), std::string::npos) << frequency.standardError;
+    const CliRun absent = runCli({"lidar", "--address", "127.0.0.1:1"});
+    EXPECT_EQ(absent.exitCode, 1);
+    EXPECT_NE(absent.standardError.find("/api/v1/sensor/overview"), std::string::npos) << absent.standardError;
 }
 
 TEST(CliScanTest, TheSimulatorRejectsABadDestination) {

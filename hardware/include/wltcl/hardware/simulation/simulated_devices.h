@@ -8,13 +8,15 @@
 #include <string>
 
 #include "wltcl/core/simulation/loading_bay.h"
+#include "wltcl/hardware/lidar/lakibeam_http_stub.h"
 #include "wltcl/hardware/lidar/lidar_emulator.h"
 #include "wltcl/hardware/plc/plc_emulator.h"
 
 namespace wltcl::hardware {
 
 // The embedded default and the test bed: a simulated loading bay with its PLC (Modbus TCP) and
-// its LiDAR (MSOP over UDP), the LiDAR reading the platform angle from the PLC emulator. The
+// its LiDAR (MSOP over UDP, configured over HTTP), the LiDAR reading the platform angle from the
+// PLC emulator. The
 // same code runs in `wltcl-sim`, in the GUI without hardware, and in-process in tests; ports
 // are configurable and port 0 picks free ones, so tests run in parallel.
 class SimulatedDevices {
@@ -27,6 +29,8 @@ public:
         QHostAddress lidarDestination = QHostAddress::LocalHost;
         quint16 lidarPort = 2368;
         LidarEmulator::Settings lidar;
+        quint16 lidarHttpPort = 0;   // the LiDAR's configuration web server (0: a free port)
+        bool laserEnabled = true;    // a unit can arrive with its laser off
     };
 
     SimulatedDevices();
@@ -38,6 +42,7 @@ public:
 
     const std::string& error() const { return error_; }
     int plcPort() const { return plc_ ? plc_->port() : 0; }
+    quint16 lidarHttpPort() const { return http_ ? http_->port() : 0; }
     PlcEmulator& plc() { return *plc_; }
     LidarEmulator& lidar() { return *lidar_; }
     const core::LoadingBay& bay() const { return bay_; }
@@ -46,6 +51,7 @@ private:
     core::LoadingBay bay_;
     std::unique_ptr<PlcEmulator> plc_;
     std::unique_ptr<LidarEmulator> lidar_;
+    std::unique_ptr<LakibeamHttpStub> http_;  // the laser follows its laser_enable
     std::string error_;
 };
 
