@@ -6,3 +6,6 @@ target_link_libraries(wltcl_bench_locator PRIVATE wltcl::core benchmark::benchma
 
 add_executable(wltcl_bench_calibration calibration_bench.cpp)
 target_link_libraries(wltcl_bench_calibration PRIVATE wltcl::core benchmark::benchmark wltcl::warnings)
+
+add_executable(wltcl_bench_lidar lidar_bench.cpp)
+target_link_libraries(wltcl_bench_lidar PRIVATE wltcl::core wltcl::hardware benchmark::benchmark wltcl::warnings)

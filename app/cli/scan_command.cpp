@@ -8,6 +8,7 @@
 #include "cli_command.h"
 #include "wltcl/core/calibration/platform_calibration.h"
 #include "wltcl/core/common/input_error.h"
+#include "wltcl/core/evaluation/add_metric.h"
 #include "wltcl/core/io/cloud_io.h"
 #include "wltcl/core/keypoints/locator_result_json.h"
 #include "wltcl/hardware/publishing/plc_result_publisher.h"
@@ -52,6 +53,21 @@ Json scanJson(const hardware::ScanOutcome& scan) {
               {"malformed", scan.lidar.malformed},
               {"lost_packets", scan.lidar.lostPackets},
               {"out_of_order", scan.lidar.outOfOrder}}}};
+}
+
+// What the simulation knows and a real site does not: the true corners, and how far off we were.
+Json simulationJson(const core::LoadingBay& bay, const hardware::LocateTruckOutcome& outcome) {
+    const core::TruckTruth& truth = bay.scene.truth;
+    Json corners = Json::array();
+    for (const auto& corner : truth.keyPoints) corners.push_back({corner.x(), corner.y(), corner.z()});
+    Json document{{"truth_keypoints", corners}, {"length", truth.length}, {"width", truth.width}, {"height", truth.height}};
+    if (outcome.located()) {
+        const core::AddScore score =
+            core::scoreKeyPoints(outcome.result->keyPoints, truth.keyPoints, truth.forward, truth.length, truth.width, truth.height);
+        document["add_m"] = score.add;
+        document["relative_error_percent"] = score.relativeError;
+    }
+    return document;
 }
 
 void addOptions(QCommandLineParser& parser) {
@@ -168,6 +184,7 @@ int runScan(const QStringList& arguments) {
             document["summary"] = outcome.summary;
             document["published"] = publish && !outcome.publishFailed ? statusName(outcome.published) : "not_published";
             if (outcome.result) document["result"] = Json::parse(core::locatorResultToJson(*outcome.result, false));
+            if (devices && devices->bay().hasTruck) document["simulation"] = simulationJson(devices->bay(), outcome);
             exitCode = scan.state != hardware::SweepState::Done ? kFailure : outcome.located() ? kSuccess : kNotFound;
         } else {
             scan = orchestrator.run(plc, progress);

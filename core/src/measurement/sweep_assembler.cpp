@@ -65,7 +65,9 @@ Cloud SweepAssembler::finish() {
     closeLine();
     cloud_.width = static_cast<std::uint32_t>(cloud_.size());
     cloud_.height = 1;
-    return cloud_;
+    Cloud finished;
+    finished.swap(cloud_);
+    return finished;
 }
 
 }  // namespace wltcl::core

@@ -189,8 +189,8 @@ ScanOutcome SweepOrchestrator::run(PlcClient& plc, core::Progress& progress, con
     std::this_thread::sleep_for(kLastPacketsWait);
     feed.drain();
     outcome.cloud = assembler.finish();
-    outcome.raw = assembler.raw();
     outcome.lastLineToCloudMs = stopwatch.totalMs();
+    outcome.raw = assembler.takeRaw();
     outcome.lidar = diagnosticsSince(lidar_, statisticsBefore, droppedBefore);
     if (outcome.cloud.empty())
         return finishWith(SweepState::Fault, outcome.lidar.packets == 0 ? "the LiDAR sent nothing during the sweep"

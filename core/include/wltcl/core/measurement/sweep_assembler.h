@@ -21,8 +21,11 @@ public:
     const Cloud& cloud() const { return cloud_; }
     std::size_t pendingSamples() const { return raw_.samples.size() - next_; }
     const RawSweep& raw() const { return raw_; }
-    // No more data: samples after the last reading cannot be placed and are left out.
+    // No more data: samples after the last reading cannot be placed and are left out. The cloud
+    // is moved out (cloud() is empty afterwards), so a 400 000-point sweep is not copied.
     Cloud finish();
+    // Moves the raw sweep out, for saving or re-assembly.
+    RawSweep takeRaw() { return std::move(raw_); }
 
 private:
     void assembleReady();

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Accuracy and timing of whole scans on the simulated devices (real Modbus TCP and UDP on
+# loopback, real time): `bench/device_scan_eval.sh BUILD_DIR SPEED_DEG_PER_S FIRST_SEED COUNT`.
+set -euo pipefail
+build=${1:-build}; speed=${2:-30}; first=${3:-7101}; count=${4:-10}
+out=$(mktemp -d)
+for ((seed = first; seed < first + count; ++seed)); do
+  "$build/bin/wltcl-cli" scan --simulated --seed "$seed" --speed "$speed" --output "$out/$seed.json" 2>/dev/null || true
+done
+python3 - "$out" "$speed" <<'PY'
+import json, pathlib, statistics, sys
+rows = [json.load(open(p)) for p in sorted(pathlib.Path(sys.argv[1]).glob("*.json"))]
+errors = [r["simulation"]["relative_error_percent"] for r in rows if "relative_error_percent" in r.get("simulation", {})]
+located = sum(1 for r in rows if r.get("result", {}).get("status") == "ok")
+print(f"speed {sys.argv[2]} deg/s, {len(rows)} scans, {located} located")
+print(f"within 5 %: {sum(e < 5 for e in errors)}/{len(rows)}, within 10 %: {sum(e < 10 for e in errors)}/{len(rows)}")
+if errors:
+    print(f"relative error %: mean {statistics.mean(errors):.2f}, median {statistics.median(errors):.2f}, max {max(errors):.2f}")
+print("points per scan: median", statistics.median(r["scan"]["points"] for r in rows))
+print("last line to cloud ms: median", round(statistics.median(r["scan"]["last_line_to_cloud_ms"] for r in rows), 1))
+print("locate ms: median", round(statistics.median(r["result"]["timing_ms"]["total"] for r in rows if "result" in r), 1))
+print("lost LiDAR packets:", sum(r["scan"]["lidar"]["lost_packets"] for r in rows))
+PY
+rm -rf "$out"
