@@ -320,6 +320,30 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
             <source>Corners sent to the robot (scan %1)</source>
             <translation>角点已发送给机器人（扫描 %1）</translation>
         </message>
+        <message>
+            <source>Locate in &amp;opened cloud</source>
+            <translation>在已打开的点云中定位(&amp;O)</translation>
+        </message>
+        <message>
+            <source>S&amp;ettings...</source>
+            <translation>设置(&amp;E)...</translation>
+        </message>
+        <message>
+            <source>Devices, site file, sweep, result destination, language</source>
+            <translation>设备、场地文件、扫描、结果目的地、语言</translation>
+        </message>
+        <message>
+            <source>Find the corners in the cloud on screen, without a new scan (Ctrl+L)</source>
+            <translation>在屏幕上的点云中查找角点，不重新扫描（Ctrl+L）</translation>
+        </message>
+        <message>
+            <source>Results are served on %1:%2 (Modbus TCP)</source>
+            <translation>结果由 %1:%2 提供（Modbus TCP）</translation>
+        </message>
+        <message>
+            <source>The language changes at the next start</source>
+            <translation>语言将在下次启动时更改</translation>
+        </message>
     </context>
     <context>
         <name>wltcl::ui::ResultDock</name>
@@ -563,6 +587,116 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
         <message>
             <source>No site set up: load a site file first</source>
             <translation>尚未设置场地：请先加载场地文件</translation>
+        </message>
+        <message>
+            <source>Result server %1:%2: %3</source>
+            <translation>结果服务器 %1:%2：%3</translation>
+        </message>
+    </context>
+    <context>
+        <name>wltcl::ui::AppSettings</name>
+        <message>
+            <source>The PLC address must be an IPv4 address with an optional port, e.g. 192.168.0.10:502</source>
+            <translation>PLC 地址必须是 IPv4 地址，可带端口，例如 192.168.0.10:502</translation>
+        </message>
+        <message>
+            <source>The sweep must end above its start angle</source>
+            <translation>扫描终止角必须大于起始角</translation>
+        </message>
+        <message>
+            <source>The sweep speed must be above 0</source>
+            <translation>扫描速度必须大于 0</translation>
+        </message>
+    </context>
+    <context>
+        <name>wltcl::ui::SettingsDialog</name>
+        <message>
+            <source>Settings</source>
+            <translation>设置</translation>
+        </message>
+        <message>
+            <source>Language (at the next start)</source>
+            <translation>语言（下次启动生效）</translation>
+        </message>
+        <message>
+            <source>Devices</source>
+            <translation>设备</translation>
+        </message>
+        <message>
+            <source>Simulated loading bay (no hardware)</source>
+            <translation>模拟装车位（无需硬件）</translation>
+        </message>
+        <message>
+            <source>LiDAR and platform PLC on the network</source>
+            <translation>网络上的激光雷达和平台 PLC</translation>
+        </message>
+        <message>
+            <source>None (open clouds only)</source>
+            <translation>无（仅打开点云）</translation>
+        </message>
+        <message>
+            <source>PLC address</source>
+            <translation>PLC 地址</translation>
+        </message>
+        <message>
+            <source>LiDAR UDP port</source>
+            <translation>激光雷达 UDP 端口</translation>
+        </message>
+        <message>
+            <source>Simulated truck</source>
+            <translation>模拟货车</translation>
+        </message>
+        <message>
+            <source>Browse...</source>
+            <translation>浏览...</translation>
+        </message>
+        <message>
+            <source>Site file</source>
+            <translation>场地文件</translation>
+        </message>
+        <message>
+            <source>Sweep (real devices)</source>
+            <translation>扫描（真实设备）</translation>
+        </message>
+        <message>
+            <source>Start angle</source>
+            <translation>起始角</translation>
+        </message>
+        <message>
+            <source>End angle</source>
+            <translation>终止角</translation>
+        </message>
+        <message>
+            <source>Speed</source>
+            <translation>速度</translation>
+        </message>
+        <message>
+            <source>Results for the robot</source>
+            <translation>发给机器人的结果</translation>
+        </message>
+        <message>
+            <source>Write into the PLC's result block</source>
+            <translation>写入 PLC 的结果块</translation>
+        </message>
+        <message>
+            <source>Serve on our own Modbus TCP server</source>
+            <translation>由本机 Modbus TCP 服务器提供</translation>
+        </message>
+        <message>
+            <source>Destination</source>
+            <translation>目的地</translation>
+        </message>
+        <message>
+            <source>Server address</source>
+            <translation>服务器地址</translation>
+        </message>
+        <message>
+            <source>Server port</source>
+            <translation>服务器端口</translation>
+        </message>
+        <message>
+            <source>Site files (*.json)</source>
+            <translation>场地文件 (*.json)</translation>
         </message>
     </context>
 </TS>

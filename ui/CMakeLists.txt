@@ -24,6 +24,10 @@ add_library(wltcl_ui
   include/wltcl/ui/window/device_session.h
   src/window/device_session.cpp
   src/window/main_window_devices.cpp
+  include/wltcl/ui/window/app_settings.h
+  src/window/app_settings.cpp
+  include/wltcl/ui/window/settings_dialog.h
+  src/window/settings_dialog.cpp
 )
 add_library(wltcl::ui ALIAS wltcl_ui)
 target_include_directories(wltcl_ui PUBLIC

@@ -12,6 +12,7 @@
 
 #include "wltcl/ui/view/cloud_view.h"
 #include "wltcl/ui/view/vtk_bridge_widget.h"
+#include "wltcl/ui/window/app_settings.h"
 #include "wltcl/ui/window/language.h"
 #include "wltcl/ui/window/main_window.h"
 #include "wltcl/ui/window/script_runner.h"
@@ -61,13 +62,15 @@ int main(int argc, char** argv) {
                       QStringLiteral("Use the platform PLC at <address>[:port] (Modbus TCP, port 502)."),
                       QStringLiteral("address")});
     parser.addOption({QStringLiteral("lidar-port"), QStringLiteral("UDP port the LiDAR sends to (default 2368)."),
-                      QStringLiteral("port"), QStringLiteral("2368")});
+                      QStringLiteral("port")});
+    parser.addOption({QStringLiteral("no-devices"), QStringLiteral("Run without devices (open clouds only).")});
     parser.addOption({QStringLiteral("site"), QStringLiteral("Site file of the loading bay (from the site set-up)."),
                       QStringLiteral("file")});
     parser.addOption({QStringLiteral("simulated"),
-                      QStringLiteral("Use the built-in simulated loading bay (PLC and LiDAR on loopback).")});
+                      QStringLiteral("Use the built-in simulated loading bay (PLC and LiDAR on loopback); the default "
+                                     "until Settings name real devices.")});
     parser.addOption({QStringLiteral("seed"), QStringLiteral("Simulated bay: which truck is parked (default 1)."),
-                      QStringLiteral("n"), QStringLiteral("1")});
+                      QStringLiteral("n")});
     parser.addOption({QStringLiteral("quit-after"),
                       QStringLiteral("Quit after <ms> milliseconds (smoke tests)."),
                       QStringLiteral("ms")});
@@ -87,25 +90,41 @@ int main(int argc, char** argv) {
     wltcl::ui::MainWindow window;
     window.show();
     int status = 0;
+    // The saved settings, overridden by the command line for this run only.
+    wltcl::ui::AppSettings settings = wltcl::ui::AppSettings::load(QSettings());
     if (parser.isSet(QStringLiteral("plc"))) {
-        const auto settings = wltcl::hardware::parsePlcAddress(parser.value(QStringLiteral("plc")).toStdString());
-        if (!settings) {
+        settings.devices = wltcl::ui::AppSettings::Devices::Real;
+        settings.plcAddress = parser.value(QStringLiteral("plc"));
+        if (!settings.plc()) {
             std::fprintf(stderr, "wltcl: --plc expects <IPv4 address>[:port], e.g. 192.168.0.10:502, not '%s'\n",
-                         qPrintable(parser.value(QStringLiteral("plc"))));
+                         qPrintable(settings.plcAddress));
             return 2;
         }
+    } else if (parser.isSet(QStringLiteral("simulated"))) {
+        settings.devices = wltcl::ui::AppSettings::Devices::Simulated;
+    } else if (parser.isSet(QStringLiteral("no-devices"))) {
+        settings.devices = wltcl::ui::AppSettings::Devices::None;
+    } else if (!parser.positionalArguments().isEmpty()) {
+        settings.devices = wltcl::ui::AppSettings::Devices::None;  // a file to look at, not a bay to scan
+    }
+    if (parser.isSet(QStringLiteral("lidar-port"))) {
         bool portOk = false;
         const uint lidarPort = parser.value(QStringLiteral("lidar-port")).toUInt(&portOk);
         if (!portOk || lidarPort > 65535) {
             std::fprintf(stderr, "wltcl: --lidar-port expects 0..65535\n");
             return 2;
         }
-        window.connectPlc(*settings, static_cast<quint16>(lidarPort));
-    } else if (parser.isSet(QStringLiteral("simulated")) &&
-               !window.connectSimulatedDevices(parser.value(QStringLiteral("seed")).toULongLong())) {
-        status = 2;
+        settings.lidarPort = static_cast<quint16>(lidarPort);
     }
-    if (parser.isSet(QStringLiteral("site")) && !window.loadSiteFile(parser.value(QStringLiteral("site")))) status = 2;
+    if (parser.isSet(QStringLiteral("seed"))) settings.simulatedSeed = parser.value(QStringLiteral("seed")).toULongLong();
+    if (parser.isSet(QStringLiteral("site"))) settings.siteFile = parser.value(QStringLiteral("site"));
+    if (settings.devices == wltcl::ui::AppSettings::Devices::Simulated && !parser.isSet(QStringLiteral("site")))
+        settings.siteFile.clear();  // the simulated bay brings its own commissioned site
+    if (!settings.problem().isEmpty()) {
+        std::fprintf(stderr, "wltcl: settings: %s\n", qPrintable(settings.problem()));
+        return 2;
+    }
+    if (!window.applySettings(settings)) status = 2;
     if (!parser.positionalArguments().isEmpty() &&
         !window.openCloudFile(parser.positionalArguments().constFirst()))
         status = 2;

@@ -35,3 +35,6 @@ wltcl_add_qttest(wltcl_ui_device_status_test LABELS gui integration PLATFORM off
   SOURCES window/device_status_test.cpp)
 wltcl_add_qttest(wltcl_ui_device_scan_test LABELS gui integration slow PLATFORM offscreen
   SOURCES window/device_scan_test.cpp)
+wltcl_add_qttest(wltcl_ui_settings_test LABELS gui integration PLATFORM offscreen
+  SOURCES window/settings_test.cpp)
+target_link_libraries(wltcl_ui_settings_test PRIVATE PkgConfig::MODBUS)

@@ -40,6 +40,27 @@ private slots:
                  wltcl::core::loadCloud(cloud.toStdString()).cloud->size());
     }
 
+    void aScriptScansTheSimulatedBayAndLocatesTheTruck() {
+        QTemporaryDir folder;
+        const QString script = folder.filePath(QStringLiteral("scan.txt"));
+        QFile file(script);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(QStringLiteral("scan\nsave-cloud %1\nlocate\nsave-result %2\nquit\n")
+                       .arg(folder.filePath(QStringLiteral("bay.pcd")), folder.filePath(QStringLiteral("r.json")))
+                       .toUtf8());
+        file.close();
+        QProcess wltcl;
+        wltcl.start(QStringLiteral(WLTCL_BINARY_DIR "/wltcl"),
+                    {QStringLiteral("--offscreen"), QStringLiteral("--simulated"), QStringLiteral("--seed"), QStringLiteral("9"),
+                     QStringLiteral("--script"), script});
+        QVERIFY(wltcl.waitForFinished(120000));
+        QCOMPARE(wltcl.exitCode(), 0);
+        QVERIFY(wltcl::core::loadCloud(folder.filePath(QStringLiteral("bay.pcd")).toStdString()).cloud->size() > 50000);
+        QFile result(folder.filePath(QStringLiteral("r.json")));
+        QVERIFY(result.open(QIODevice::ReadOnly));
+        QVERIFY(result.readAll().contains("\"status\": \"ok\""));
+    }
+
     void aBadScriptStopsWithTheLineNumber() {
         QTemporaryDir folder;
         const QString script = folder.filePath(QStringLiteral("bad.txt"));
@@ -48,10 +69,11 @@ private slots:
         file.write("# nothing open yet\nlocate\n");
         file.close();
         QProcess wltcl;
-        wltcl.start(QStringLiteral(WLTCL_BINARY_DIR "/wltcl"), {QStringLiteral("--offscreen"), QStringLiteral("--script"), script});
+        wltcl.start(QStringLiteral(WLTCL_BINARY_DIR "/wltcl"),
+                    {QStringLiteral("--offscreen"), QStringLiteral("--no-devices"), QStringLiteral("--script"), script});
         QVERIFY(wltcl.waitForFinished(60000));
         QCOMPARE(wltcl.exitCode(), 2);
-        QVERIFY(wltcl.readAllStandardError().contains("script line 2: locate needs an open cloud"));
+        QVERIFY(wltcl.readAllStandardError().contains("script line 2: locate needs an open cloud or devices"));
     }
 };
 

@@ -1,9 +1,12 @@
 #include "wltcl/ui/window/device_session.h"
 
+#include <cmath>
+
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/hardware/lidar/lakibeam_receiver.h"
 #include "wltcl/hardware/plc/plc_link.h"
 #include "wltcl/hardware/publishing/plc_result_publisher.h"
+#include "wltcl/hardware/publishing/result_server.h"
 #include "wltcl/hardware/simulation/simulated_devices.h"
 #include "wltcl/ui/jobs/qt_progress.h"
 
@@ -11,7 +14,42 @@ namespace wltcl::ui {
 
 DeviceSession::DeviceSession(QObject* parent) : QObject(parent) {}
 
-DeviceSession::~DeviceSession() { stop(); }
+DeviceSession::~DeviceSession() {
+    stop();
+    resultServer_.reset();
+}
+
+void DeviceSession::disconnectDevices() {
+    stop();
+    site_.reset();
+    description_.clear();
+    emit readinessChanged();
+}
+
+bool DeviceSession::serveResults(const QString& address, quint16 port, QString* problem) {
+    if (busy_) return false;
+    auto server = std::make_unique<hardware::ResultServer>();
+    if (!server->start(address.toStdString(), port)) {
+        if (problem) *problem = tr("Result server %1:%2: %3").arg(address).arg(port).arg(QString::fromStdString(server->error()));
+        return false;
+    }
+    resultServer_ = std::move(server);
+    return true;
+}
+
+void DeviceSession::publishToPlc() {
+    if (!busy_) resultServer_.reset();
+}
+
+int DeviceSession::resultServerPort() const { return resultServer_ ? resultServer_->port() : 0; }
+
+void DeviceSession::setSweep(double startDegrees, double endDegrees, double speedDegreesPerSecond) {
+    if (simulated_) return;
+    scanSettings_.plan.startMdeg = static_cast<std::int32_t>(std::lround(startDegrees * 1000));
+    scanSettings_.plan.endMdeg = static_cast<std::int32_t>(std::lround(endDegrees * 1000));
+    scanSettings_.plan.speedMdps = static_cast<std::int32_t>(std::lround(speedDegreesPerSecond * 1000));
+    scanSettings_.plan.accelerationMdps2 = std::max(30'000, scanSettings_.plan.speedMdps * 4);
+}
 
 void DeviceSession::stop() {
     link_.reset();  // joins the worker, and with it any job
@@ -110,7 +148,8 @@ bool DeviceSession::start(bool locate, QtProgress* progress) {
     const auto settings = scanSettings_;
     const auto site = site_;
     hardware::LakibeamReceiver* lidar = lidar_.get();
-    link_->post([this, locate, settings, site, lidar, progress](hardware::PlcClient& plc) {
+    hardware::ResultServer* server = resultServer_.get();
+    link_->post([this, locate, settings, site, lidar, server, progress](hardware::PlcClient& plc) {
         auto result = std::make_shared<DeviceJobResult>();
         result->locate = locate;
         hardware::SweepOrchestrator orchestrator(*lidar, settings, [this](hardware::SweepState state, const std::string& detail) {
@@ -118,9 +157,10 @@ bool DeviceSession::start(bool locate, QtProgress* progress) {
             QMetaObject::invokeMethod(this, [this, name, text] { emit sweepStateChanged(name, text); }, Qt::QueuedConnection);
         });
         if (locate) {
-            hardware::PlcResultPublisher publisher(plc);
-            const bool publish = publisher.begin();
-            result->outcome = hardware::locateTruck(plc, orchestrator, *site, core::CompartmentLocator(), publish ? &publisher : nullptr,
+            hardware::PlcResultPublisher plcPublisher(plc);
+            const bool publish = server || plcPublisher.begin();
+            hardware::ResultPublisher* publisher = server ? static_cast<hardware::ResultPublisher*>(server) : &plcPublisher;
+            result->outcome = hardware::locateTruck(plc, orchestrator, *site, core::CompartmentLocator(), publish ? publisher : nullptr,
                                                     *progress);
             if (!publish) result->outcome.publishFailed = true;
         } else {

@@ -25,6 +25,12 @@ DeviceStatusDock::DeviceStatusDock(QWidget* parent) : QDockWidget(tr("Devices"),
 
 void DeviceStatusDock::attach(hardware::PlcLink* link, const QString& description) {
     description_ = description;
+    if (!link) {
+        showLink(tr("No PLC configured"), "#555555");
+        angle_->setText(QStringLiteral("—"));
+        state_->setText(QStringLiteral("—"));
+        return;
+    }
     showLink(tr("Connecting to %1...").arg(description_), "#8a6d00");
     connect(link, &hardware::PlcLink::statusChanged, this, &DeviceStatusDock::showStatus, Qt::QueuedConnection);
     connect(link, &hardware::PlcLink::linkLost, this, &DeviceStatusDock::showLost, Qt::QueuedConnection);

@@ -89,6 +89,15 @@ void MainWindow::createActions() {
     locateAction_->setShortcut(QKeySequence(Qt::Key_F5));
     connect(locateAction_, &QAction::triggered, this, &MainWindow::locateTruck);
 
+    locateCloudAction_ = new QAction(tr("Locate in &opened cloud"), this);
+    locateCloudAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
+    connect(locateCloudAction_, &QAction::triggered, this, &MainWindow::locateInCloud);
+
+    settingsAction_ = new QAction(tr("S&ettings..."), this);
+    settingsAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Comma));
+    settingsAction_->setToolTip(tr("Devices, site file, sweep, result destination, language"));
+    connect(settingsAction_, &QAction::triggered, this, &MainWindow::showSettings);
+
     quitAction_ = new QAction(tr("&Quit"), this);
     quitAction_->setShortcut(QKeySequence::Quit);
     connect(quitAction_, &QAction::triggered, this, &QWidget::close);
@@ -100,11 +109,14 @@ void MainWindow::createActions() {
     fileMenu->addAction(openAction_);
     fileMenu->addAction(saveAction_);
     fileMenu->addSeparator();
+    fileMenu->addAction(settingsAction_);
+    fileMenu->addSeparator();
     fileMenu->addAction(quitAction_);
     createViewMenu();
     QMenu* truckMenu = menuBar()->addMenu(tr("&Truck"));
     truckMenu->addAction(scanAction_);
     truckMenu->addAction(locateAction_);
+    truckMenu->addAction(locateCloudAction_);
     QMenu* helpMenu = menuBar()->addMenu(tr("&Help"));
     helpMenu->addAction(aboutAction_);
 
@@ -178,6 +190,10 @@ void MainWindow::updateActionStates() {
                               : withDevices ? tr("Scan, find the compartment's 8 corners and send them to the robot (F5)")
                               : hasCloud    ? tr("Find the compartment's 8 corners in the loaded cloud (F5)")
                                             : tr("Open a vehicle cloud, or connect devices with a site: %1").arg(deviceLocateProblem));
+    locateCloudAction_->setEnabled(!running && hasCloud);
+    locateCloudAction_->setToolTip(hasCloud ? tr("Find the corners in the cloud on screen, without a new scan (Ctrl+L)")
+                                            : tr("Open or scan a cloud first"));
+    settingsAction_->setEnabled(!running);
     openAction_->setEnabled(!running);
     saveAction_->setEnabled(hasCloud);
     saveAction_->setToolTip(hasCloud ? tr("Save the loaded cloud as PCD") : tr("Open or scan a cloud first"));
@@ -245,7 +261,11 @@ void MainWindow::locateTruck() {
         updateActionStates();
         return;
     }
-    if (cloud_->empty()) return;
+    locateInCloud();
+}
+
+void MainWindow::locateInCloud() {
+    if (isBusy() || cloud_->empty()) return;
     startProgress();
     log(tr("Locating the compartment in %n points", nullptr, static_cast<int>(cloud_->size())));
     const core::Cloud::ConstPtr cloud = cloud_;

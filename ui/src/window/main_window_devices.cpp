@@ -1,6 +1,7 @@
 // The device half of the main window: connecting the devices, Scan, and Locate truck on them.
 #include <QDateTime>
 #include <QDir>
+#include <QSettings>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QStandardPaths>
@@ -16,6 +17,7 @@
 #include "wltcl/ui/window/device_status_dock.h"
 #include "wltcl/ui/window/main_window.h"
 #include "wltcl/ui/window/result_dock.h"
+#include "wltcl/ui/window/settings_dialog.h"
 
 namespace wltcl::ui {
 namespace {
@@ -64,6 +66,44 @@ bool MainWindow::loadSiteFile(const QString& path) {
     log(tr("Site %1 loaded").arg(path));
     updateActionStates();
     return true;
+}
+
+bool MainWindow::applySettings(const AppSettings& settings) {
+    if (isBusy()) return false;
+    settings_ = settings;
+    bool ok = true;
+    switch (settings.devices) {
+        case AppSettings::Devices::Real: connectPlc(*settings.plc(), settings.lidarPort); break;
+        case AppSettings::Devices::Simulated: ok = connectSimulatedDevices(settings.simulatedSeed); break;
+        case AppSettings::Devices::None:
+            devices_->disconnectDevices();
+            deviceDock_->attach(nullptr, {});
+            break;
+    }
+    devices_->setSweep(settings.sweepStartDegrees, settings.sweepEndDegrees, settings.sweepSpeedDegreesPerSecond);
+    if (!settings.siteFile.isEmpty() && settings.devices != AppSettings::Devices::None) ok = loadSiteFile(settings.siteFile) && ok;
+    if (settings.resultTarget == AppSettings::ResultTarget::OwnServer) {
+        QString problem;
+        if (devices_->serveResults(settings.resultServerAddress, settings.resultServerPort, &problem))
+            log(tr("Results are served on %1:%2 (Modbus TCP)").arg(settings.resultServerAddress).arg(devices_->resultServerPort()));
+        else
+            ok = (log(problem), false);
+    } else {
+        devices_->publishToPlc();
+    }
+    updateActionStates();
+    return ok;
+}
+
+void MainWindow::showSettings() {
+    if (isBusy()) return;
+    SettingsDialog dialog(settings_, this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    const AppSettings chosen = dialog.settings();
+    QSettings store;
+    chosen.save(store);
+    if (chosen.language != settings_.language) log(tr("The language changes at the next start"));
+    applySettings(chosen);
 }
 
 void MainWindow::scan() {

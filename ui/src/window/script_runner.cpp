@@ -32,19 +32,24 @@ void ScriptRunner::runNext() {
         const QString argument = line.section(QLatin1Char(' '), 1).trimmed();
         if (command == QLatin1String("quit")) break;
         if (command == QLatin1String("locate")) {
-            if (window_.cloud().empty() && !window_.devices()->link())
-                return fail(QStringLiteral("locate needs an open cloud or devices (--simulated, --plc)"));
+            // After "open", the opened file is what the script wants located; otherwise a scan.
+            if (opened_) {
+                window_.locateInCloud();
+                return;  // resumes on locateFinished
+            }
+            if (!window_.devices()->link()) return fail(QStringLiteral("locate needs an open cloud or devices (--simulated, --plc)"));
             window_.locateWhenReady();
-            return;  // resumes on locateFinished
+            return;
         }
         if (command == QLatin1String("scan")) {
             if (!window_.devices()->link()) return fail(QStringLiteral("scan needs devices (--simulated, --plc)"));
+            opened_ = false;
             window_.scanWhenReady();
             return;  // resumes on scanFinished
         }
         if (argument.isEmpty()) return fail(QStringLiteral("'%1' needs a file name").arg(command));
         bool ok = false;
-        if (command == QLatin1String("open")) ok = window_.openCloudFile(argument);
+        if (command == QLatin1String("open")) ok = opened_ = window_.openCloudFile(argument);
         else if (command == QLatin1String("save-result")) ok = window_.resultDock()->exportJson(argument);
         else if (command == QLatin1String("save-csv")) ok = window_.resultDock()->exportCsv(argument);
         else if (command == QLatin1String("save-cloud")) ok = window_.saveCloudFile(argument);

@@ -14,6 +14,7 @@
 namespace wltcl::hardware {
 class LakibeamReceiver;
 class PlcLink;
+class ResultServer;
 class SimulatedDevices;
 }  // namespace wltcl::hardware
 
@@ -42,6 +43,14 @@ public:
     // quick 30 deg/s sweep so a first look takes seconds.
     bool connectSimulated(std::uint64_t seed, QString* problem);
     bool loadSite(const QString& path, QString* problem);
+    // No devices (open clouds only).
+    void disconnectDevices();
+    // Results go to our own Modbus TCP server at address:port instead of the PLC's block R.
+    bool serveResults(const QString& address, quint16 port, QString* problem);
+    void publishToPlc();
+    int resultServerPort() const;
+    // The sweep for real devices (the simulated bay keeps its quick 30 deg/s).
+    void setSweep(double startDegrees, double endDegrees, double speedDegreesPerSecond);
 
     hardware::PlcLink* link() const { return link_.get(); }
     QString description() const { return description_; }
@@ -68,6 +77,7 @@ private:
     std::unique_ptr<hardware::SimulatedDevices> simulated_;  // outlives the link and receiver
     std::unique_ptr<hardware::LakibeamReceiver> lidar_;
     std::unique_ptr<hardware::PlcLink> link_;
+    std::unique_ptr<hardware::ResultServer> resultServer_;  // used from the PLC worker during jobs
     std::optional<core::Site> site_;
     hardware::ScanSettings scanSettings_;
     QString description_, lidarProblem_;

@@ -19,6 +19,7 @@ class DeviceStatusDock : public QDockWidget {
 public:
     explicit DeviceStatusDock(QWidget* parent = nullptr);
 
+    // Follows `link`; null shows that no PLC is configured.
     void attach(hardware::PlcLink* link, const QString& description);
 
     QString linkText() const;

@@ -11,6 +11,7 @@
 #include "wltcl/core/common/point_types.h"
 #include "wltcl/core/keypoints/locator_result.h"
 #include "wltcl/hardware/plc/plc_client.h"
+#include "wltcl/ui/window/app_settings.h"
 
 class QAction;
 class QLabel;
@@ -45,6 +46,9 @@ public:
     const core::Cloud& cloud() const { return *cloud_; }
     QAction* locateAction() const { return locateAction_; }
     QAction* scanAction() const { return scanAction_; }
+    QAction* locateCloudAction() const { return locateCloudAction_; }
+    QAction* settingsAction() const { return settingsAction_; }
+    const AppSettings& settings() const { return settings_; }
     DeviceSession* devices() const { return devices_; }
     bool isLocating() const { return watcher_.isRunning(); }
     bool isBusy() const;
@@ -56,6 +60,12 @@ public slots:
     bool saveCloudFile(const QString& path);
     // With devices and a site: scan, locate and publish. Otherwise: locate in the loaded cloud.
     void locateTruck();
+    // Always the loaded cloud (a file, or the last scan), never a new scan.
+    void locateInCloud();
+    // Devices, site, sweep and result destination as the settings say; false (and logged) when
+    // a part could not be applied.
+    bool applySettings(const AppSettings& settings);
+    void showSettings();
     // One sweep with the devices; the scene appears in the view.
     void scan();
     // The same once the devices are up (the PLC link takes a moment after start-up), for
@@ -111,6 +121,9 @@ private:
     QAction* openAction_ = nullptr;
     QAction* locateAction_ = nullptr;
     QAction* scanAction_ = nullptr;
+    QAction* locateCloudAction_ = nullptr;
+    QAction* settingsAction_ = nullptr;
+    AppSettings settings_;
     QAction* saveAction_ = nullptr;
     QAction* quitAction_ = nullptr;
     QAction* aboutAction_ = nullptr;

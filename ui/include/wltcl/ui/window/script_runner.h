@@ -33,6 +33,7 @@ private:
     MainWindow& window_;
     QStringList lines_;
     int next_ = 0;
+    bool opened_ = false;  // a file was opened since the last scan
     QString error_;
 };
 

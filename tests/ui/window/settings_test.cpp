@@ -1,0 +1,105 @@
+// Settings: the dialog refuses values that cannot work and says why; settings persist; the
+// window follows them (devices, result destination).
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QRadioButton>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <modbus.h>
+
+#include "wltcl/ui/window/app_settings.h"
+#include "wltcl/ui/window/device_session.h"
+#include "wltcl/ui/window/main_window.h"
+#include "wltcl/ui/window/settings_dialog.h"
+
+using wltcl::ui::AppSettings;
+
+class SettingsTest : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void aBadPlcAddressKeepsOkDisabledAndSaysWhy() {
+        wltcl::ui::SettingsDialog dialog(AppSettings{});
+        QVERIFY(dialog.acceptable());
+        dialog.realDevicesButton()->setChecked(true);
+        dialog.plcAddressEdit()->setText(QStringLiteral("plc.local"));
+        QVERIFY(!dialog.acceptable());
+        QVERIFY(dialog.problemText().contains(QStringLiteral("IPv4")));
+        dialog.plcAddressEdit()->setText(QStringLiteral("10.0.0.7:1502"));
+        QVERIFY(dialog.acceptable());
+        QCOMPARE(dialog.settings().devices, AppSettings::Devices::Real);
+        QCOMPARE(dialog.settings().plc()->port, 1502);
+    }
+
+    void aSweepThatEndsBeforeItStartsIsRefused() {
+        wltcl::ui::SettingsDialog dialog(AppSettings{});
+        dialog.sweepEndEdit()->setValue(-1.0);
+        QVERIFY(!dialog.acceptable());
+        QVERIFY(dialog.problemText().contains(QStringLiteral("sweep")));
+    }
+
+    void settingsSurviveARestart() {
+        QTemporaryDir folder;
+        const QString file = folder.filePath(QStringLiteral("wltcl.ini"));
+        AppSettings chosen;
+        chosen.devices = AppSettings::Devices::Real;
+        chosen.plcAddress = QStringLiteral("192.168.5.20:502");
+        chosen.siteFile = QStringLiteral("/srv/bay3/site.json");
+        chosen.sweepSpeedDegreesPerSecond = 10.0;
+        chosen.resultTarget = AppSettings::ResultTarget::OwnServer;
+        chosen.language = QStringLiteral("zh_CN");
+        {
+            QSettings store(file, QSettings::IniFormat);
+            chosen.save(store);
+        }
+        const AppSettings loaded = AppSettings::load(QSettings(file, QSettings::IniFormat));
+        QCOMPARE(loaded.devices, AppSettings::Devices::Real);
+        QCOMPARE(loaded.plcAddress, chosen.plcAddress);
+        QCOMPARE(loaded.siteFile, chosen.siteFile);
+        QCOMPARE(loaded.sweepSpeedDegreesPerSecond, 10.0);
+        QCOMPARE(loaded.resultTarget, AppSettings::ResultTarget::OwnServer);
+        QCOMPARE(loaded.language, QStringLiteral("zh_CN"));
+    }
+
+    void withoutDevicesOnlyOpenedCloudsCanBeLocated() {
+        wltcl::ui::MainWindow window;
+        AppSettings none;
+        none.devices = AppSettings::Devices::None;
+        QVERIFY(window.applySettings(none));
+        QVERIFY(!window.scanAction()->isEnabled());
+        QVERIFY(!window.devices()->link());
+    }
+
+    void resultsCanBeServedOnOurOwnModbusServer() {
+        wltcl::ui::MainWindow window;
+        AppSettings settings;
+        settings.simulatedSeed = 8;
+        settings.resultTarget = AppSettings::ResultTarget::OwnServer;
+        settings.resultServerPort = 0;  // a free port
+        QVERIFY(window.applySettings(settings));
+        const int port = window.devices()->resultServerPort();
+        QVERIFY(port > 0);
+        QTRY_VERIFY_WITH_TIMEOUT(window.locateAction()->isEnabled(), 15000);
+        QSignalSpy finished(&window, &wltcl::ui::MainWindow::locateFinished);
+        window.locateAction()->trigger();
+        QVERIFY(finished.wait(60000));
+        QVERIFY(finished.at(0).at(0).toBool());
+        // The robot polls our server: RESULT_STATUS (register 101) is 1, located.
+        modbus_t* robot = modbus_new_tcp("127.0.0.1", port);
+        QVERIFY(robot);
+        QCOMPARE(modbus_connect(robot), 0);
+        uint16_t registers[2] = {0, 0};
+        QCOMPARE(modbus_read_registers(robot, 100, 2, registers), 2);
+        modbus_close(robot);
+        modbus_free(robot);
+        QVERIFY(registers[0] > 0);
+        QCOMPARE(registers[1], uint16_t{1});
+    }
+};
+
+QTEST_MAIN(SettingsTest)
+#include "settings_test.moc"

@@ -1,0 +1,74 @@
+#include "wltcl/ui/window/app_settings.h"
+
+#include <QCoreApplication>
+#include <QSettings>
+
+namespace wltcl::ui {
+namespace {
+
+QString devicesName(AppSettings::Devices devices) {
+    switch (devices) {
+        case AppSettings::Devices::Real: return QStringLiteral("real");
+        case AppSettings::Devices::None: return QStringLiteral("none");
+        case AppSettings::Devices::Simulated: break;
+    }
+    return QStringLiteral("simulated");
+}
+
+AppSettings::Devices devicesFromName(const QString& name) {
+    if (name == QLatin1String("real")) return AppSettings::Devices::Real;
+    if (name == QLatin1String("none")) return AppSettings::Devices::None;
+    return AppSettings::Devices::Simulated;
+}
+
+}  // namespace
+
+AppSettings AppSettings::load(const QSettings& store) {
+    AppSettings s;
+    s.devices = devicesFromName(store.value(QStringLiteral("devices/mode"), devicesName(s.devices)).toString());
+    s.plcAddress = store.value(QStringLiteral("devices/plc"), s.plcAddress).toString();
+    s.lidarPort = static_cast<quint16>(store.value(QStringLiteral("devices/lidar_port"), s.lidarPort).toUInt());
+    s.siteFile = store.value(QStringLiteral("devices/site_file"), s.siteFile).toString();
+    s.simulatedSeed = store.value(QStringLiteral("devices/simulated_seed"), QVariant::fromValue(s.simulatedSeed)).toULongLong();
+    s.sweepStartDegrees = store.value(QStringLiteral("sweep/start_deg"), s.sweepStartDegrees).toDouble();
+    s.sweepEndDegrees = store.value(QStringLiteral("sweep/end_deg"), s.sweepEndDegrees).toDouble();
+    s.sweepSpeedDegreesPerSecond = store.value(QStringLiteral("sweep/speed_deg_s"), s.sweepSpeedDegreesPerSecond).toDouble();
+    s.resultTarget = store.value(QStringLiteral("results/target")).toString() == QLatin1String("server") ? ResultTarget::OwnServer
+                                                                                                      : ResultTarget::Plc;
+    s.resultServerAddress = store.value(QStringLiteral("results/server_address"), s.resultServerAddress).toString();
+    s.resultServerPort = static_cast<quint16>(store.value(QStringLiteral("results/server_port"), s.resultServerPort).toUInt());
+    s.language = store.value(QStringLiteral("language"), s.language).toString();
+    return s;
+}
+
+void AppSettings::save(QSettings& store) const {
+    store.setValue(QStringLiteral("devices/mode"), devicesName(devices));
+    store.setValue(QStringLiteral("devices/plc"), plcAddress);
+    store.setValue(QStringLiteral("devices/lidar_port"), lidarPort);
+    store.setValue(QStringLiteral("devices/site_file"), siteFile);
+    store.setValue(QStringLiteral("devices/simulated_seed"), QVariant::fromValue(simulatedSeed));
+    store.setValue(QStringLiteral("sweep/start_deg"), sweepStartDegrees);
+    store.setValue(QStringLiteral("sweep/end_deg"), sweepEndDegrees);
+    store.setValue(QStringLiteral("sweep/speed_deg_s"), sweepSpeedDegreesPerSecond);
+    store.setValue(QStringLiteral("results/target"), resultTarget == ResultTarget::OwnServer ? QStringLiteral("server") : QStringLiteral("plc"));
+    store.setValue(QStringLiteral("results/server_address"), resultServerAddress);
+    store.setValue(QStringLiteral("results/server_port"), resultServerPort);
+    store.setValue(QStringLiteral("language"), language);
+    store.sync();
+}
+
+std::optional<hardware::PlcClient::Settings> AppSettings::plc() const {
+    return hardware::parsePlcAddress(plcAddress.toStdString());
+}
+
+QString AppSettings::problem() const {
+    if (devices == Devices::Real && !plc())
+        return QCoreApplication::translate("wltcl::ui::AppSettings", "The PLC address must be an IPv4 address with an optional port, e.g. 192.168.0.10:502");
+    if (!(sweepEndDegrees > sweepStartDegrees))
+        return QCoreApplication::translate("wltcl::ui::AppSettings", "The sweep must end above its start angle");
+    if (!(sweepSpeedDegreesPerSecond > 0.0))
+        return QCoreApplication::translate("wltcl::ui::AppSettings", "The sweep speed must be above 0");
+    return {};
+}
+
+}  // namespace wltcl::ui
