@@ -45,6 +45,9 @@ bool PlcEmulator::start(const std::string& address, int port) {
         if (const int delay = replyDelayMs_; delay > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay));
     };
     hooks.dropConnection = [this] { return dropRequested_.exchange(false); };
+    hooks.refuseWrite = [this](int address, int count) {
+        return refuseCommands_ && address < kCommandAddress + kCommandRegisters && address + count > kCommandAddress;
+    };
     modbus_.start(std::move(hooks));
     running_ = true;
     ticker_ = std::thread([this] { physics(); });

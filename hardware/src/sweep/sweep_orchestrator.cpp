@@ -86,6 +86,31 @@ LidarDiagnostics diagnosticsSince(const LakibeamReceiver& lidar, const MsopDecod
             now.outOfOrder - before.outOfOrder, lidar.droppedPoints() - droppedBefore};
 }
 
+// The operator's words for a client error: a lost link is not a misconfigured PLC.
+std::string plcFailure(const PlcError& error, const std::string& during = {}) {
+    const std::string when = during.empty() ? "" : " " + during;
+    switch (error.kind) {
+        case PlcErrorKind::Link: return "PLC lost" + when + ": " + error.message;
+        case PlcErrorKind::Protocol:
+        case PlcErrorKind::Configuration: return "PLC configuration fault" + when + ": " + error.message;
+        default: return error.message;
+    }
+}
+
+// A platform still moving from an aborted sweep (the PC lost the link before it could stop it)
+// must stand still before a new sweep: STOP, then wait.
+bool standStill(PlcClient& plc, const SweepPlan& plan, std::string& problem) {
+    auto status = plc.poll();
+    for (int polls = 0; status && (status->has(plc::kMoving) || status->has(plc::kSweepActive)); ++polls) {
+        if (polls == 0 && !plc.send(plc::Command::Stop)) break;
+        if (polls > 200) return problem = "the platform does not stop", false;
+        std::this_thread::sleep_for(plan.pollInterval);
+        status = plc.poll();
+    }
+    if (!status) return problem = plcFailure(plc.lastError()), false;
+    return true;
+}
+
 }  // namespace
 
 const char* toString(SweepState state) {
@@ -114,21 +139,23 @@ bool SweepOrchestrator::home(PlcClient& plc, core::Progress& progress, ScanOutco
         outcome.reason = reason;
         return false;
     };
+    std::string problem;
+    if (!standStill(plc, settings_.plan, problem)) return fail(SweepState::Fault, problem);
     auto status = plc.poll();
-    if (!status) return fail(SweepState::Fault, "PLC lost: " + plc.lastError().message);
+    if (!status) return fail(SweepState::Fault, plcFailure(plc.lastError()));
     if (status->has(plc::kHomed) && status->has(plc::kEnabled)) return true;
     if (!settings_.homeWhenNeeded) return fail(SweepState::Fault, "the platform is not homed and enabled");
     enter(SweepState::Homing);
     if (!status->has(plc::kEnabled) && !plc.send(plc::Command::Enable))
-        return fail(SweepState::Fault, "drive enable refused: " + plc.lastError().message);
+        return fail(SweepState::Fault, plcFailure(plc.lastError(), "enabling the drive"));
     if (status->has(plc::kHomed)) return true;
     progress.report(0.0, "Homing the platform");
-    if (!plc.send(plc::Command::Home)) return fail(SweepState::Fault, "homing refused: " + plc.lastError().message);
+    if (!plc.send(plc::Command::Home)) return fail(SweepState::Fault, plcFailure(plc.lastError(), "homing"));
     const auto deadline = Clock::now() + settings_.homingTimeout;
     while (true) {
         std::this_thread::sleep_for(settings_.plan.pollInterval);
         status = plc.poll();
-        if (!status) return fail(SweepState::Fault, "PLC lost while homing: " + plc.lastError().message);
+        if (!status) return fail(SweepState::Fault, plcFailure(plc.lastError(), "while homing"));
         if (status->has(plc::kHomed) && !status->has(plc::kMoving)) return true;
         if (status->has(plc::kEstopActive)) return fail(SweepState::Fault, "emergency stop pressed while homing");
         if (status->has(plc::kFault)) return fail(SweepState::Fault, "drive fault while homing, code " + std::to_string(status->faultCode));
@@ -179,8 +206,7 @@ ScanOutcome SweepOrchestrator::run(PlcClient& plc, core::Progress& progress, con
             return finishWith(SweepState::Fault, "no LiDAR data for " + std::to_string(settings_.lidarSilenceLimit.count()) +
                                                      " ms during the sweep; stopped");
         if (sweep.cancelled) return finishWith(SweepState::Cancelled, sweep.error.message);
-        const bool lost = sweep.error.kind == PlcErrorKind::Link;
-        return finishWith(SweepState::Fault, (lost ? "PLC lost: " : "") + sweep.error.message);
+        return finishWith(SweepState::Fault, plcFailure(sweep.error));
     }
 
     enter(SweepState::Assembling);

@@ -152,6 +152,30 @@ TEST_F(SweepOrchestratorTest, APlcThatGoesAwayMidSweepIsReportedLost) {
     EXPECT_TRUE(outcome.cloud.empty());
 }
 
+TEST_F(SweepOrchestratorTest, APlcThatComesBackServesTheNextScan) {
+    ActAt progress(0.4, [this] { devices_.plc().dropConnection(); });
+    const ScanOutcome lost = scan(progress);
+    EXPECT_EQ(lost.state, SweepState::Fault);
+    EXPECT_EQ(lost.reason.rfind("PLC lost", 0), 0u) << lost.reason;
+    // The link comes back; the PLC stopped on its heartbeat watchdog and latched the loss.
+    ASSERT_TRUE(plc_->connect()) << plc_->lastError().message;
+    ASSERT_TRUE(plc_->send(plc::Command::ResetFault)) << plc_->lastError().message;
+    core::NullProgress calm;
+    const ScanOutcome next = scan(calm);
+    EXPECT_EQ(next.state, SweepState::Done) << next.reason;
+    EXPECT_GT(next.cloud.size(), 50'000u);
+}
+
+TEST_F(SweepOrchestratorTest, ModbusExceptionRepliesEndTheScanAsAFaultThatSaysSo) {
+    devices_.plc().refuseCommandWrites(true);
+    core::NullProgress progress;
+    const ScanOutcome outcome = scan(progress);
+    EXPECT_EQ(outcome.state, SweepState::Fault);
+    EXPECT_EQ(outcome.reason.rfind("PLC configuration fault", 0), 0u) << outcome.reason;
+    EXPECT_NE(outcome.reason.find("Illegal data address"), std::string::npos) << outcome.reason;
+    EXPECT_TRUE(outcome.cloud.empty());
+}
+
 TEST_F(SweepOrchestratorTest, MalformedPacketsAtAHighRateAreCountedAndTheScanStillSucceeds) {
     std::atomic<bool> flooding{true};
     std::thread flood([&] {

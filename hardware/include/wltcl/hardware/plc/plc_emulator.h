@@ -46,6 +46,8 @@ public:
     void dropConnection() { dropRequested_ = true; }
     // A hung PLC task: Modbus still answers, but nothing in block S changes any more.
     void freezeProgram(bool frozen) { frozen_ = frozen; }
+    // A misconfigured MB_SERVER: writes of the command block are answered with a Modbus exception.
+    void refuseCommandWrites(bool refuse) { refuseCommands_ = refuse; }
     // Every reply waits this long: past the client's response timeout it looks like a dead link.
     void setReplyDelay(std::chrono::milliseconds delay) { replyDelayMs_ = static_cast<int>(delay.count()); }
 
@@ -79,7 +81,7 @@ private:
     RegisterServer modbus_;
     mutable std::mutex mutex_;  // the platform state; taken before the register lock
     std::thread ticker_;
-    std::atomic<bool> running_{false}, dropRequested_{false}, frozen_{false};
+    std::atomic<bool> running_{false}, dropRequested_{false}, frozen_{false}, refuseCommands_{false};
     std::atomic<int> replyDelayMs_{0};
     Motion motion_;
     std::uint16_t faultCode_ = 0, lastSeq_ = 0, lastHeartbeat_ = 0;
