@@ -344,6 +344,22 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
             <source>The language changes at the next start</source>
             <translation>语言将在下次启动时更改</translation>
         </message>
+        <message>
+            <source>Site set-&amp;up...</source>
+            <translation>场地设置(&amp;U)...</translation>
+        </message>
+        <message>
+            <source>Pick the four reflective boards in a sweep of the empty bay and save the site file</source>
+            <translation>在空装车位的扫描中选取四块反光板并保存场地文件</translation>
+        </message>
+        <message>
+            <source>S&amp;ite</source>
+            <translation>场地(&amp;I)</translation>
+        </message>
+        <message>
+            <source>Site saved to %1</source>
+            <translation>场地已保存到 %1</translation>
+        </message>
     </context>
     <context>
         <name>wltcl::ui::ResultDock</name>
@@ -693,6 +709,117 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
         <message>
             <source>Server port</source>
             <translation>服务器端口</translation>
+        </message>
+        <message>
+            <source>Site files (*.json)</source>
+            <translation>场地文件 (*.json)</translation>
+        </message>
+    </context>
+    <context>
+        <name>wltcl::ui::SiteSetupDialog</name>
+        <message>
+            <source>Site set-up</source>
+            <translation>场地设置</translation>
+        </message>
+        <message>
+            <source>Choose a board, then drag a rectangle around it in the view. P1 is the origin, P2 lies along the parking area's length, P3 at the far corner, P4 along its width.</source>
+            <translation>选择一块反光板，然后在视图中围绕它拖出矩形。P1 为原点，P2 位于停车区长度方向，P3 位于对角，P4 位于宽度方向。</translation>
+        </message>
+        <message>
+            <source>P1 (origin)</source>
+            <translation>P1（原点）</translation>
+        </message>
+        <message>
+            <source>P2 (along the length)</source>
+            <translation>P2（长度方向）</translation>
+        </message>
+        <message>
+            <source>P3 (far corner)</source>
+            <translation>P3（对角）</translation>
+        </message>
+        <message>
+            <source>P4 (along the width)</source>
+            <translation>P4（宽度方向）</translation>
+        </message>
+        <message>
+            <source>Points</source>
+            <translation>点数</translation>
+        </message>
+        <message>
+            <source>Centre (m)</source>
+            <translation>中心（米）</translation>
+        </message>
+        <message>
+            <source>Residual (mm)</source>
+            <translation>残差（毫米）</translation>
+        </message>
+        <message>
+            <source>Status</source>
+            <translation>状态</translation>
+        </message>
+        <message>
+            <source>automatic</source>
+            <translation>自动</translation>
+        </message>
+        <message>
+            <source>Board intensity threshold</source>
+            <translation>反光板强度阈值</translation>
+        </message>
+        <message>
+            <source>Crop floor above the ground</source>
+            <translation>裁剪下限（离地）</translation>
+        </message>
+        <message>
+            <source>Crop ceiling</source>
+            <translation>裁剪上限</translation>
+        </message>
+        <message>
+            <source>Open scene...</source>
+            <translation>打开场景...</translation>
+        </message>
+        <message>
+            <source>Save site...</source>
+            <translation>保存场地...</translation>
+        </message>
+        <message>
+            <source>Close</source>
+            <translation>关闭</translation>
+        </message>
+        <message>
+            <source>Scene sweep of the bay</source>
+            <translation>装车位场景扫描</translation>
+        </message>
+        <message>
+            <source>Point clouds (*.pcd *.ply)</source>
+            <translation>点云 (*.pcd *.ply)</translation>
+        </message>
+        <message>
+            <source>not selected</source>
+            <translation>未选择</translation>
+        </message>
+        <message>
+            <source>fitted</source>
+            <translation>已拟合</translation>
+        </message>
+        <message>
+            <source>Write the site file</source>
+            <translation>写入场地文件</translation>
+        </message>
+        <message>
+            <source>All four boards must fit first</source>
+            <translation>四块反光板都须先拟合成功</translation>
+        </message>
+        <message>
+            <source>Select all four boards to build the world frame.</source>
+            <translation>选择全部四块反光板以建立世界坐标系。</translation>
+        </message>
+        <message>
+            <source>Parking area %1 x %2 m; diagonals %3 / %4 m; corner angles %5°, %6°, %7°, %8°; boards off their plane by %9 mm (RMS).</source>
+            <translation>停车区 %1 x %2 米；对角线 %3 / %4 米；角度 %5°、%6°、%7°、%8°；反光板偏离平面 %9 毫米（均方根）。</translation>
+        </message>
+        <message>
+            <source>Save site</source>
+            <translation>保存场地</translation>
         </message>
         <message>
             <source>Site files (*.json)</source>

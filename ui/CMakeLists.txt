@@ -28,6 +28,10 @@ add_library(wltcl_ui
   src/window/app_settings.cpp
   include/wltcl/ui/window/settings_dialog.h
   src/window/settings_dialog.cpp
+  include/wltcl/ui/window/intensity_histogram.h
+  src/window/intensity_histogram.cpp
+  include/wltcl/ui/window/site_setup_dialog.h
+  src/window/site_setup_dialog.cpp
 )
 add_library(wltcl::ui ALIAS wltcl_ui)
 target_include_directories(wltcl_ui PUBLIC

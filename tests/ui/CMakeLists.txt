@@ -38,3 +38,5 @@ wltcl_add_qttest(wltcl_ui_device_scan_test LABELS gui integration slow PLATFORM 
 wltcl_add_qttest(wltcl_ui_settings_test LABELS gui integration PLATFORM offscreen
   SOURCES window/settings_test.cpp)
 target_link_libraries(wltcl_ui_settings_test PRIVATE PkgConfig::MODBUS)
+wltcl_add_qttest(wltcl_ui_site_setup_test LABELS render PLATFORM xcb
+  SOURCES view/site_setup_test.cpp)

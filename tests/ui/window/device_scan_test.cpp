@@ -58,6 +58,7 @@ private slots:
         int ground = 0;
         for (const auto& point : window.cloud()) ground += std::abs(point.z) < 0.05f;
         QVERIFY2(ground > 10000, qPrintable(QString::number(ground)));
+        QCOMPARE(window.lastScene().size(), window.cloud().size());  // kept for the site set-up, platform frame
     }
 
     void cancelStopsARunningScan() {

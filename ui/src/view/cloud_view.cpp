@@ -18,6 +18,9 @@
 #include "wltcl/ui/view/result_actors.h"
 #include "wltcl/ui/view/vtk_bridge_widget.h"
 
+#include <QMouseEvent>
+#include <QRubberBand>
+
 namespace wltcl::ui {
 
 bool CloudView::platformSupportsOpenGl() {
@@ -33,6 +36,7 @@ CloudView::CloudView(QWidget* parent) : QWidget(parent) {
         renderer_ = vtkSmartPointer<vtkRenderer>::New();
         renderer_->SetBackground(0.11, 0.12, 0.14);
         bridge_->renderWindow()->AddRenderer(renderer_);
+        bridge_->installEventFilter(this);
         layout->addWidget(bridge_);
     } else {
         placeholder_ = new QLabel(
@@ -59,6 +63,8 @@ void CloudView::showCloud(const core::Cloud& cloud) {
     if (!bridge_) return;
     for (const auto& actor : resultActors_) renderer_->RemoveViewProp(actor);
     resultActors_.clear();
+    for (auto* overlay : {&highlightActor_, &markerActor_, &outlineActor_})
+        if (*overlay) renderer_->RemoveViewProp(*overlay), *overlay = nullptr;
     if (cloudActor_) renderer_->RemoveActor(cloudActor_);
     cloudActor_ = makeHeightColouredCloudActor(cloud, pointSize_);
     renderer_->AddActor(cloudActor_);
@@ -119,6 +125,59 @@ core::SelectionRegion CloudView::selectionFrustum(const QRect& rectangle) const 
     screen.top = 1.0 - 2.0 * rectangle.top() / h;  // widget rows grow downwards
     screen.bottom = 1.0 - 2.0 * (rectangle.bottom() + 1) / h;
     return core::frustumFromScreen(viewProjection(), screen);
+}
+
+QWidget* CloudView::interactionSurface() const { return bridge_ ? static_cast<QWidget*>(bridge_) : placeholder_; }
+
+bool CloudView::eventFilter(QObject* watched, QEvent* event) {
+    if (watched != bridge_ || !rubberBandSelection_) return QWidget::eventFilter(watched, event);
+    const auto* mouse = dynamic_cast<QMouseEvent*>(event);
+    if (!mouse) return QWidget::eventFilter(watched, event);
+    const QPoint at = mouse->position().toPoint();
+    if (event->type() == QEvent::MouseButtonPress && mouse->button() == Qt::LeftButton) {
+        if (!rubberBand_) rubberBand_ = new QRubberBand(QRubberBand::Rectangle, bridge_);
+        bandOrigin_ = at;
+        dragging_ = true;
+        rubberBand_->setGeometry(QRect(at, QSize()));
+        rubberBand_->show();
+        return true;
+    }
+    if (event->type() == QEvent::MouseMove && dragging_) {
+        rubberBand_->setGeometry(QRect(bandOrigin_, at).normalized());
+        return true;
+    }
+    if (event->type() == QEvent::MouseButtonRelease && dragging_ && mouse->button() == Qt::LeftButton) {
+        dragging_ = false;
+        rubberBand_->hide();
+        const QRect band = QRect(bandOrigin_, at).normalized();
+        if (band.width() > 3 && band.height() > 3) emit rubberBandDrawn(band);
+        return true;
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+void CloudView::showHighlight(const std::vector<Eigen::Vector3d>& points) {
+    if (!bridge_) return;
+    if (highlightActor_) renderer_->RemoveViewProp(highlightActor_);
+    highlightActor_ = points.empty() ? nullptr : makeSolidPointsActor(points, 1.0, 0.2, 0.9, pointSize_ + 3.0f, false);
+    if (highlightActor_) renderer_->AddViewProp(highlightActor_);
+    bridge_->update();
+}
+
+void CloudView::showMarkers(const std::vector<Eigen::Vector3d>& points) {
+    if (!bridge_) return;
+    if (markerActor_) renderer_->RemoveViewProp(markerActor_);
+    markerActor_ = points.empty() ? nullptr : makeSolidPointsActor(points, 1.0, 0.85, 0.1, 14.0f, true);
+    if (markerActor_) renderer_->AddViewProp(markerActor_);
+    bridge_->update();
+}
+
+void CloudView::showOutline(const std::vector<Eigen::Vector3d>& corners) {
+    if (!bridge_) return;
+    if (outlineActor_) renderer_->RemoveViewProp(outlineActor_);
+    outlineActor_ = corners.size() < 2 ? nullptr : makeOutlineActor(corners, 0.2, 0.9, 0.3);
+    if (outlineActor_) renderer_->AddViewProp(outlineActor_);
+    bridge_->update();
 }
 
 QImage CloudView::grabFrame() {

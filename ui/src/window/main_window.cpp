@@ -93,6 +93,10 @@ void MainWindow::createActions() {
     locateCloudAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
     connect(locateCloudAction_, &QAction::triggered, this, &MainWindow::locateInCloud);
 
+    siteSetupAction_ = new QAction(tr("Site set-&up..."), this);
+    siteSetupAction_->setToolTip(tr("Pick the four reflective boards in a sweep of the empty bay and save the site file"));
+    connect(siteSetupAction_, &QAction::triggered, this, &MainWindow::showSiteSetup);
+
     settingsAction_ = new QAction(tr("S&ettings..."), this);
     settingsAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Comma));
     settingsAction_->setToolTip(tr("Devices, site file, sweep, result destination, language"));
@@ -117,6 +121,8 @@ void MainWindow::createActions() {
     truckMenu->addAction(scanAction_);
     truckMenu->addAction(locateAction_);
     truckMenu->addAction(locateCloudAction_);
+    QMenu* siteMenu = menuBar()->addMenu(tr("S&ite"));
+    siteMenu->addAction(siteSetupAction_);
     QMenu* helpMenu = menuBar()->addMenu(tr("&Help"));
     helpMenu->addAction(aboutAction_);
 
@@ -194,6 +200,7 @@ void MainWindow::updateActionStates() {
     locateCloudAction_->setToolTip(hasCloud ? tr("Find the corners in the cloud on screen, without a new scan (Ctrl+L)")
                                             : tr("Open or scan a cloud first"));
     settingsAction_->setEnabled(!running);
+    siteSetupAction_->setEnabled(!running);
     openAction_->setEnabled(!running);
     saveAction_->setEnabled(hasCloud);
     saveAction_->setToolTip(hasCloud ? tr("Save the loaded cloud as PCD") : tr("Open or scan a cloud first"));

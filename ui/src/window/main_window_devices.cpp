@@ -18,6 +18,7 @@
 #include "wltcl/ui/window/main_window.h"
 #include "wltcl/ui/window/result_dock.h"
 #include "wltcl/ui/window/settings_dialog.h"
+#include "wltcl/ui/window/site_setup_dialog.h"
 
 namespace wltcl::ui {
 namespace {
@@ -106,6 +107,17 @@ void MainWindow::showSettings() {
     applySettings(chosen);
 }
 
+void MainWindow::showSiteSetup() {
+    if (isBusy()) return;
+    SiteSetupDialog dialog(*lastScene_, this);
+    if (dialog.exec() != QDialog::Accepted || dialog.savedPath().isEmpty()) return;
+    log(tr("Site saved to %1").arg(dialog.savedPath()));
+    settings_.siteFile = dialog.savedPath();
+    QSettings store;
+    settings_.save(store);
+    if (devices_->link()) loadSiteFile(dialog.savedPath());
+}
+
 void MainWindow::scan() {
     if (isBusy() || !devices_->notReadyReason(false).isEmpty()) return;
     startProgress();
@@ -180,6 +192,7 @@ void MainWindow::onDeviceJobDone(const DeviceJobResult& job) {
     log(tr("Scan %1: %n points, cloud ready %2 ms after the last line", nullptr, static_cast<int>(scan.cloud.size()))
             .arg(scan.sweepId)
             .arg(scan.lastLineToCloudMs, 0, 'f', 0));
+    *lastScene_ = scan.cloud;
     const auto& site = devices_->site();
     const core::Cloud shown = !job.locate && site ? toWorld(scan.cloud, *site) : job.locate ? outcome.vehicle : scan.cloud;
     *cloud_ = shown;

@@ -2,6 +2,9 @@
 
 #include <array>
 #include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
 
 #include "wltcl/core/common/point_types.h"
 #include "wltcl/core/world_frame/reflector_fit.h"
@@ -29,5 +32,17 @@ struct SiteSetupResult {
 // Fits the four boards, builds the world frame and the parking area, and collects every
 // warning. Throws InputError naming the board (or the crop band) when something is wrong.
 SiteSetupResult setUpSite(const Cloud& scene, const SiteSetupRequest& request);
+
+// The same for a scene shown in another frame (the GUI turns the platform frame so its rotation
+// axis points up on screen): boards are selected in `viewFromPlatform * scene`, the site comes
+// back in the platform frame.
+SiteSetupResult setUpSite(const Cloud& viewScene, const SiteSetupRequest& request, const Eigen::Isometry3d& viewFromPlatform);
+
+// The platform frame turned so its y axis (the rotation axis, up) becomes z: the orientation
+// the 3-D view's presets expect.
+Eigen::Isometry3d zUpFromPlatform();
+
+// Indices of the points inside a selection region, in cloud order.
+std::vector<std::size_t> pointsInRegion(const Cloud& cloud, const SelectionRegion& region);
 
 }  // namespace wltcl::core

@@ -2,6 +2,10 @@
 
 #include <vtkSmartPointer.h>
 
+#include <vector>
+
+#include <Eigen/Core>
+
 #include "wltcl/core/common/point_types.h"
 
 class vtkActor;
@@ -12,5 +16,12 @@ namespace wltcl::ui {
 // red high), so the vehicle stands out from the ground.
 vtkSmartPointer<vtkActor> makeHeightColouredCloudActor(const core::Cloud& cloud,
                                                        float pointSize = 2.0f);
+
+// Points in one colour, drawn larger over the cloud (selected board points, fitted centres).
+vtkSmartPointer<vtkActor> makeSolidPointsActor(const std::vector<Eigen::Vector3d>& points, double red, double green,
+                                               double blue, float pointSize, bool asSpheres);
+
+// A closed outline through the points (the parking area between the four boards).
+vtkSmartPointer<vtkActor> makeOutlineActor(const std::vector<Eigen::Vector3d>& corners, double red, double green, double blue);
 
 }  // namespace wltcl::ui

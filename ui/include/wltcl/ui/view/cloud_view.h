@@ -14,6 +14,7 @@
 #include <vector>
 
 class QLabel;
+class QRubberBand;
 class vtkActor;
 class vtkProp;
 class vtkRenderer;
@@ -57,7 +58,25 @@ public:
     // The current frame as the user sees it; a null image when not rendering.
     QImage grabFrame();
 
+    // While on, a left-button drag draws a rubber band instead of turning the camera, and
+    // rubberBandDrawn reports it in widget pixels.
+    void setRubberBandSelection(bool enabled) { rubberBandSelection_ = enabled; }
+    // Highlighted points (magenta) and markers (yellow spheres) over the cloud, for the site
+    // set-up; an empty list removes them.
+    void showHighlight(const std::vector<Eigen::Vector3d>& points);
+    void showMarkers(const std::vector<Eigen::Vector3d>& points);
+    // A closed green outline (the parking area); an empty list removes it.
+    void showOutline(const std::vector<Eigen::Vector3d>& corners);
+    // The widget that receives the mouse (the render surface), for tests that drag on it.
+    QWidget* interactionSurface() const;
+
     static bool platformSupportsOpenGl();
+
+signals:
+    void rubberBandDrawn(const QRect& widgetRectangle);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
     VtkBridgeWidget* bridge_ = nullptr;
@@ -65,6 +84,10 @@ private:
     vtkSmartPointer<vtkRenderer> renderer_;
     vtkSmartPointer<vtkActor> cloudActor_;
     std::vector<vtkSmartPointer<vtkProp>> resultActors_;
+    vtkSmartPointer<vtkActor> highlightActor_, markerActor_, outlineActor_;
+    QRubberBand* rubberBand_ = nullptr;
+    QPoint bandOrigin_;
+    bool rubberBandSelection_ = false, dragging_ = false;
     CameraPreset preset_ = CameraPreset::Iso;
     float pointSize_ = 2.0f;
 };

@@ -48,6 +48,9 @@ public:
     QAction* scanAction() const { return scanAction_; }
     QAction* locateCloudAction() const { return locateCloudAction_; }
     QAction* settingsAction() const { return settingsAction_; }
+    QAction* siteSetupAction() const { return siteSetupAction_; }
+    // The last scan in the platform frame (what the site set-up works on); may be empty.
+    const core::Cloud& lastScene() const { return *lastScene_; }
     const AppSettings& settings() const { return settings_; }
     DeviceSession* devices() const { return devices_; }
     bool isLocating() const { return watcher_.isRunning(); }
@@ -66,6 +69,8 @@ public slots:
     // a part could not be applied.
     bool applySettings(const AppSettings& settings);
     void showSettings();
+    // The site set-up on the last scan (or a scene file opened in it); a saved site is used at once.
+    void showSiteSetup();
     // One sweep with the devices; the scene appears in the view.
     void scan();
     // The same once the devices are up (the PLC link takes a moment after start-up), for
@@ -123,6 +128,8 @@ private:
     QAction* scanAction_ = nullptr;
     QAction* locateCloudAction_ = nullptr;
     QAction* settingsAction_ = nullptr;
+    QAction* siteSetupAction_ = nullptr;
+    core::Cloud::Ptr lastScene_{new core::Cloud};
     AppSettings settings_;
     QAction* saveAction_ = nullptr;
     QAction* quitAction_ = nullptr;
