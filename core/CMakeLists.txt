@@ -18,6 +18,7 @@ add_library(wltcl_core
   src/keypoints/contour_completion.cpp
   src/keypoints/keypoint_labelling.cpp
   src/keypoints/loadable_region.cpp
+  src/keypoints/plane_labels.cpp
   src/keypoints/locator_parameters.cpp
   src/keypoints/cross_section_fit.cpp
   src/keypoints/compartment_locator.cpp

@@ -360,6 +360,38 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
             <source>Site saved to %1</source>
             <translation>场地已保存到 %1</translation>
         </message>
+        <message>
+            <source>Colour by &amp;height</source>
+            <translation>按高度着色(&amp;H)</translation>
+        </message>
+        <message>
+            <source>Colour by &amp;intensity</source>
+            <translation>按强度着色(&amp;I)</translation>
+        </message>
+        <message>
+            <source>Colour by &amp;plane</source>
+            <translation>按平面着色(&amp;P)</translation>
+        </message>
+        <message>
+            <source>&amp;Automatic intensity range</source>
+            <translation>自动强度范围(&amp;A)</translation>
+        </message>
+        <message>
+            <source>&amp;Fixed intensity range...</source>
+            <translation>固定强度范围(&amp;F)...</translation>
+        </message>
+        <message>
+            <source>Fixed intensity range</source>
+            <translation>固定强度范围</translation>
+        </message>
+        <message>
+            <source>Lowest RSSI</source>
+            <translation>最低 RSSI</translation>
+        </message>
+        <message>
+            <source>Highest RSSI</source>
+            <translation>最高 RSSI</translation>
+        </message>
     </context>
     <context>
         <name>wltcl::ui::ResultDock</name>

@@ -9,6 +9,8 @@ add_library(wltcl_ui
   include/wltcl/ui/jobs/qt_progress.h
   src/view/vtk_bridge_widget.cpp
   src/view/cloud_actor.cpp
+  include/wltcl/ui/view/cloud_colouring.h
+  src/view/cloud_colouring.cpp
   src/view/result_actors.cpp
   src/view/cloud_view.cpp
   src/window/result_dock.cpp

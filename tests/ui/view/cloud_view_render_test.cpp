@@ -35,6 +35,31 @@ int countLitPixels(const QImage& image) {
     return lit;
 }
 
+// A flat sheet whose left half returns weakly and right half strongly.
+wltcl::core::Cloud twoToneSheet(std::size_t rows = 100) {
+    wltcl::core::Cloud cloud;
+    for (std::size_t i = 0; i < 200; ++i)
+        for (std::size_t j = 0; j < rows; ++j) {
+            wltcl::core::Point point;
+            point.x = 0.05f * i;
+            point.y = 0.025f * static_cast<float>(j) * (100.0f / rows);
+            point.z = 1.0f;
+            point.intensity = i < 100 ? 10.0f : 250.0f;
+            cloud.push_back(point);
+        }
+    return cloud;
+}
+
+int countReddish(const QImage& image, int fromX = 0) {
+    int count = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = fromX; x < image.width(); ++x) {
+            const QColor c = image.pixelColor(x, y);
+            if (c.red() > 150 && c.red() > c.blue() + 80 && c.green() < 120) ++count;
+        }
+    return count;
+}
+
 }  // namespace
 
 class CloudViewRenderTest : public QObject {
@@ -68,6 +93,59 @@ private slots:
         // 20 000 points spread over the framed view light a good part of it.
         QVERIFY2(countLitPixels(frame) > 2000, qPrintable(QString::number(countLitPixels(frame))));
         QCOMPARE(frame.pixelColor(5, 5).alpha(), 255);
+    }
+
+    // A flat sheet is one colour by height, but shows its two materials by intensity, with the
+    // colour bar beside it.
+    void intensityColouringShowsWhatHeightCannot() {
+        CloudView view;
+        view.resize(500, 300);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        view.setCameraPreset(CloudView::CameraPreset::Top);
+        view.showCloud(twoToneSheet());
+        const int redByHeight = countReddish(view.grabFrame());
+        wltcl::ui::CloudColouring colouring;
+        colouring.mode = wltcl::ui::CloudColouring::Mode::Intensity;
+        colouring.automaticRange = false;
+        colouring.low = 0.0;
+        colouring.high = 255.0;
+        view.setColouring(colouring);
+        const QImage byIntensity = view.grabFrame();
+        if (qEnvironmentVariableIsSet("WLTCL_SAVE_FRAMES")) byIntensity.save(QStringLiteral("/tmp/intensity_frame.png"));
+        QVERIFY2(countReddish(byIntensity) > redByHeight + 2000,
+                 qPrintable(QStringLiteral("%1 vs %2").arg(countReddish(byIntensity)).arg(redByHeight)));
+        QCOMPARE(view.colourRange(), std::make_pair(0.0, 255.0));
+        colouring.automaticRange = true;
+        view.setColouring(colouring);
+        QCOMPARE(view.colourRange(), std::make_pair(10.0, 250.0));  // the 2nd and 98th percentiles
+        // The colour bar stands at the right edge, red at its top.
+        QVERIFY(countReddish(view.grabFrame(), 450) > 20);
+        colouring.mode = wltcl::ui::CloudColouring::Mode::Plane;  // no planes yet: all grey, no bar
+        view.setColouring(colouring);
+        QCOMPARE(countReddish(view.grabFrame()), 0);
+    }
+
+    // Big clouds are drawn thinned while the camera moves and in full when it stops.
+    void largeCloudsAreThinnedOnlyWhileMoving() {
+        CloudView view;
+        view.resize(300, 200);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        const auto cloud = twoToneSheet(3500);  // 700 000 points
+        view.showCloud(cloud);
+        QCOMPARE(view.displayedPointCount(), cloud.size());
+        view.setInteracting(true);
+        QVERIFY(view.displayedPointCount() <= CloudView::kLevelOfDetailPoints / 2);
+        QVERIFY(view.displayedPointCount() > 100'000);
+        view.setInteracting(false);
+        QCOMPARE(view.displayedPointCount(), cloud.size());
+        // A drag on the view is an interaction: afterwards every point is back.
+        QWidget* surface = view.interactionSurface();
+        QTest::mousePress(surface, Qt::LeftButton, Qt::NoModifier, QPoint(100, 100));
+        QTest::mouseMove(surface, QPoint(140, 110));
+        QTest::mouseRelease(surface, Qt::LeftButton, Qt::NoModifier, QPoint(140, 110));
+        QCOMPARE(view.displayedPointCount(), cloud.size());
     }
 
     // Reflector picking: the rubber band's frustum, computed from the camera alone, holds the

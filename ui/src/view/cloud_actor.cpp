@@ -15,50 +15,6 @@
 
 namespace wltcl::ui {
 
-vtkSmartPointer<vtkActor> makeHeightColouredCloudActor(const core::Cloud& cloud,
-                                                       float pointSize) {
-    auto points = vtkSmartPointer<vtkPoints>::New();
-    points->SetDataTypeToFloat();
-    points->SetNumberOfPoints(static_cast<vtkIdType>(cloud.size()));
-    auto heights = vtkSmartPointer<vtkFloatArray>::New();
-    heights->SetName("height");
-    heights->SetNumberOfValues(static_cast<vtkIdType>(cloud.size()));
-
-    float lowest = std::numeric_limits<float>::max();
-    float highest = std::numeric_limits<float>::lowest();
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-        const auto& point = cloud[i];
-        points->SetPoint(static_cast<vtkIdType>(i), point.x, point.y, point.z);
-        heights->SetValue(static_cast<vtkIdType>(i), point.z);
-        lowest = std::min(lowest, point.z);
-        highest = std::max(highest, point.z);
-    }
-    if (cloud.empty()) lowest = highest = 0.0f;
-
-    auto vertices = vtkSmartPointer<vtkCellArray>::New();
-    for (vtkIdType i = 0; i < static_cast<vtkIdType>(cloud.size()); ++i)
-        vertices->InsertNextCell(1, &i);
-
-    auto polyData = vtkSmartPointer<vtkPolyData>::New();
-    polyData->SetPoints(points);
-    polyData->SetVerts(vertices);
-    polyData->GetPointData()->SetScalars(heights);
-
-    auto colours = vtkSmartPointer<vtkLookupTable>::New();
-    colours->SetHueRange(0.667, 0.0);
-    colours->Build();
-
-    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    mapper->SetInputData(polyData);
-    mapper->SetLookupTable(colours);
-    mapper->SetScalarRange(lowest, highest > lowest ? highest : lowest + 1.0f);
-
-    auto actor = vtkSmartPointer<vtkActor>::New();
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetPointSize(pointSize);
-    return actor;
-}
-
 vtkSmartPointer<vtkActor> makeSolidPointsActor(const std::vector<Eigen::Vector3d>& positions, double red, double green,
                                                double blue, float pointSize, bool asSpheres) {
     auto points = vtkSmartPointer<vtkPoints>::New();

@@ -19,6 +19,15 @@
 #include "wltcl/ui/view/vtk_bridge_widget.h"
 
 #include <QMouseEvent>
+
+#include <vtkCallbackCommand.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkMapper.h>
+#include <vtkPolyData.h>
+#include <vtkLookupTable.h>
+#include <vtkScalarBarActor.h>
+
+#include "wltcl/core/keypoints/plane_labels.h"
 #include <QRubberBand>
 
 namespace wltcl::ui {
@@ -37,6 +46,14 @@ CloudView::CloudView(QWidget* parent) : QWidget(parent) {
         renderer_->SetBackground(0.11, 0.12, 0.14);
         bridge_->renderWindow()->AddRenderer(renderer_);
         bridge_->installEventFilter(this);
+        // Level of detail: thinned while the camera moves, every point when it stops.
+        auto moving = vtkSmartPointer<vtkCallbackCommand>::New();
+        moving->SetClientData(this);
+        moving->SetCallback([](vtkObject*, unsigned long event, void* view, void*) {
+            static_cast<CloudView*>(view)->setInteracting(event == vtkCommand::StartInteractionEvent);
+        });
+        bridge_->interactor()->AddObserver(vtkCommand::StartInteractionEvent, moving);
+        bridge_->interactor()->AddObserver(vtkCommand::EndInteractionEvent, moving);
         layout->addWidget(bridge_);
     } else {
         placeholder_ = new QLabel(
@@ -53,6 +70,8 @@ CloudView::~CloudView() = default;
 
 void CloudView::showResult(const core::LocatorResult& result) {
     if (!bridge_) return;
+    planeLabels_ = core::planeLabels(cloud_, result.planes);
+    if (colouring_.mode == CloudColouring::Mode::Plane) rebuildCloudActors();
     for (const auto& actor : resultActors_) renderer_->RemoveViewProp(actor);
     resultActors_ = makeResultActors(result);
     for (const auto& actor : resultActors_) renderer_->AddViewProp(actor);
@@ -65,10 +84,65 @@ void CloudView::showCloud(const core::Cloud& cloud) {
     resultActors_.clear();
     for (auto* overlay : {&highlightActor_, &markerActor_, &outlineActor_})
         if (*overlay) renderer_->RemoveViewProp(*overlay), *overlay = nullptr;
-    if (cloudActor_) renderer_->RemoveActor(cloudActor_);
-    cloudActor_ = makeHeightColouredCloudActor(cloud, pointSize_);
-    renderer_->AddActor(cloudActor_);
+    cloud_ = cloud;
+    planeLabels_.clear();
+    rebuildCloudActors();
     resetCamera();
+}
+
+void CloudView::setColouring(const CloudColouring& colouring) {
+    colouring_ = colouring;
+    if (!bridge_) return;
+    rebuildCloudActors();
+    bridge_->update();
+}
+
+void CloudView::rebuildCloudActors() {
+    for (auto* actor : {&cloudActor_, &thinnedActor_})
+        if (*actor) renderer_->RemoveActor(*actor), *actor = nullptr;
+    CloudColouring colouring = colouring_;
+    colouring.planeLabels = &planeLabels_;
+    const ColouredCloud full = makeColouredCloud(cloud_, colouring, pointSize_);
+    cloudActor_ = full.actor;
+    colourLow_ = full.low;
+    colourHigh_ = full.high;
+    renderer_->AddActor(cloudActor_);
+    if (cloud_.size() > kLevelOfDetailPoints) {
+        thinnedActor_ = makeColouredCloud(cloud_, colouring, pointSize_, (cloud_.size() + kLevelOfDetailPoints / 2 - 1) / (kLevelOfDetailPoints / 2)).actor;
+        renderer_->AddActor(thinnedActor_);
+    }
+    setInteracting(interacting_);
+    if (!colourBar_) {
+        colourBar_ = vtkSmartPointer<vtkScalarBarActor>::New();
+        colourBar_->SetNumberOfLabels(5);
+        colourBar_->SetMaximumWidthInPixels(70);
+        colourBar_->SetPosition(0.9, 0.1);
+        colourBar_->SetPosition2(0.08, 0.8);
+        renderer_->AddViewProp(colourBar_);
+    }
+    const bool bar = full.colours && !cloud_.empty();
+    colourBar_->SetVisibility(bar);
+    if (bar) {
+        colourBar_->SetLookupTable(full.colours);
+        const bool intensity = colouring_.mode == CloudColouring::Mode::Intensity;
+        colourBar_->SetTitle(intensity ? "RSSI" : "z (m)");
+        colourBar_->SetLabelFormat(intensity ? "%.0f" : "%.1f");
+    }
+}
+
+void CloudView::setInteracting(bool interacting) {
+    interacting_ = interacting;
+    if (!cloudActor_) return;
+    const bool thin = interacting && thinnedActor_;
+    cloudActor_->SetVisibility(!thin);
+    if (thinnedActor_) thinnedActor_->SetVisibility(thin);
+}
+
+std::size_t CloudView::displayedPointCount() const {
+    const vtkActor* shown = interacting_ && thinnedActor_ ? thinnedActor_.Get() : cloudActor_.Get();
+    if (!shown) return 0;
+    auto* data = vtkPolyData::SafeDownCast(const_cast<vtkActor*>(shown)->GetMapper()->GetInput());
+    return data ? static_cast<std::size_t>(data->GetNumberOfPoints()) : 0;
 }
 
 void CloudView::resetCamera() { setCameraPreset(preset_); }
@@ -104,6 +178,7 @@ void CloudView::setPointSize(float pixels) {
     pointSize_ = std::clamp(pixels, 1.0f, 10.0f);
     if (!bridge_ || !cloudActor_) return;
     cloudActor_->GetProperty()->SetPointSize(pointSize_);
+    if (thinnedActor_) thinnedActor_->GetProperty()->SetPointSize(pointSize_);
     bridge_->update();
 }
 

@@ -1,6 +1,8 @@
 #include "wltcl/ui/window/main_window.h"
 
 #include <QAction>
+#include <QActionGroup>
+#include <QInputDialog>
 #include <QApplication>
 #include <QDateTime>
 #include <QDir>
@@ -160,6 +162,54 @@ void MainWindow::createViewMenu() {
     QAction* smaller = viewMenu->addAction(tr("S&maller points"));
     smaller->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Minus));
     connect(smaller, &QAction::triggered, this, [this] { view_->setPointSize(view_->pointSize() - 1.0f); });
+    viewMenu->addSeparator();
+    createColouringActions(viewMenu);
+}
+
+void MainWindow::createColouringActions(QMenu* viewMenu) {
+    using Mode = CloudColouring::Mode;
+    auto* group = new QActionGroup(this);
+    const struct {
+        const char* text;
+        Mode mode;
+    } modes[] = {{QT_TR_NOOP("Colour by &height"), Mode::Height},
+                 {QT_TR_NOOP("Colour by &intensity"), Mode::Intensity},
+                 {QT_TR_NOOP("Colour by &plane"), Mode::Plane}};
+    for (const auto& m : modes) {
+        QAction* action = viewMenu->addAction(tr(m.text));
+        action->setCheckable(true);
+        action->setChecked(m.mode == Mode::Height);
+        group->addAction(action);
+        const Mode mode = m.mode;
+        connect(action, &QAction::triggered, this, [this, mode] {
+            CloudColouring colouring = view_->colouring();
+            colouring.mode = mode;
+            view_->setColouring(colouring);
+        });
+    }
+    QAction* automatic = viewMenu->addAction(tr("&Automatic intensity range"));
+    automatic->setCheckable(true);
+    automatic->setChecked(true);
+    connect(automatic, &QAction::toggled, this, [this](bool on) {
+        CloudColouring colouring = view_->colouring();
+        colouring.automaticRange = on;
+        view_->setColouring(colouring);
+    });
+    QAction* fixed = viewMenu->addAction(tr("&Fixed intensity range..."));
+    connect(fixed, &QAction::triggered, this, [this, automatic] {
+        CloudColouring colouring = view_->colouring();
+        bool ok = false;
+        const int low = QInputDialog::getInt(this, tr("Fixed intensity range"), tr("Lowest RSSI"), static_cast<int>(colouring.low), 0, 254, 1, &ok);
+        if (!ok) return;
+        const int high = QInputDialog::getInt(this, tr("Fixed intensity range"), tr("Highest RSSI"), std::max(low + 1, static_cast<int>(colouring.high)),
+                                              low + 1, 255, 1, &ok);
+        if (!ok) return;
+        colouring.low = low;
+        colouring.high = high;
+        colouring.automaticRange = false;
+        automatic->setChecked(false);
+        view_->setColouring(colouring);
+    });
 }
 
 void MainWindow::createDocks() {

@@ -12,11 +12,6 @@ class vtkActor;
 
 namespace wltcl::ui {
 
-// A VTK actor that draws every point of the cloud as a vertex, coloured by height (blue low,
-// red high), so the vehicle stands out from the ground.
-vtkSmartPointer<vtkActor> makeHeightColouredCloudActor(const core::Cloud& cloud,
-                                                       float pointSize = 2.0f);
-
 // Points in one colour, drawn larger over the cloud (selected board points, fitted centres).
 vtkSmartPointer<vtkActor> makeSolidPointsActor(const std::vector<Eigen::Vector3d>& points, double red, double green,
                                                double blue, float pointSize, bool asSpheres);

@@ -7,6 +7,7 @@
 #include "wltcl/core/common/point_types.h"
 #include "wltcl/core/keypoints/locator_result.h"
 #include "wltcl/core/world_frame/selection_region.h"
+#include "wltcl/ui/view/cloud_colouring.h"
 
 #include <Eigen/Core>
 #include <QRect>
@@ -18,6 +19,7 @@ class QRubberBand;
 class vtkActor;
 class vtkProp;
 class vtkRenderer;
+class vtkScalarBarActor;
 
 namespace wltcl::ui {
 
@@ -35,9 +37,20 @@ public:
     // False when the placeholder stands in for the 3-D view.
     bool isRendering() const { return bridge_ != nullptr; }
 
-    // Shows the cloud coloured by height, replacing any previous one and any result, and frames
-    // the camera.
+    // Shows the cloud in the current colouring, replacing any previous one and any result, and
+    // frames the camera.
     void showCloud(const core::Cloud& cloud);
+    // Height, intensity (automatic or fixed range) or plane segment (the planes of the last
+    // result); a colour bar shows the scale of the first two.
+    void setColouring(const CloudColouring& colouring);
+    const CloudColouring& colouring() const { return colouring_; }
+    // The range the colours span now, for the colour bar and tests.
+    std::pair<double, double> colourRange() const { return {colourLow_, colourHigh_}; }
+
+    // Level of detail: clouds above this many points are drawn thinned while the camera moves.
+    static constexpr std::size_t kLevelOfDetailPoints = 500'000;
+    void setInteracting(bool interacting);
+    std::size_t displayedPointCount() const;
     // Draws the located compartment over the cloud, replacing an earlier result.
     void showResult(const core::LocatorResult& result);
     void resetCamera();
@@ -82,7 +95,15 @@ private:
     VtkBridgeWidget* bridge_ = nullptr;
     QLabel* placeholder_ = nullptr;
     vtkSmartPointer<vtkRenderer> renderer_;
-    vtkSmartPointer<vtkActor> cloudActor_;
+    void rebuildCloudActors();
+
+    vtkSmartPointer<vtkActor> cloudActor_, thinnedActor_;
+    vtkSmartPointer<vtkScalarBarActor> colourBar_;
+    core::Cloud cloud_;
+    std::vector<int> planeLabels_;
+    CloudColouring colouring_;
+    double colourLow_ = 0.0, colourHigh_ = 1.0;
+    bool interacting_ = false;
     std::vector<vtkSmartPointer<vtkProp>> resultActors_;
     vtkSmartPointer<vtkActor> highlightActor_, markerActor_, outlineActor_;
     QRubberBand* rubberBand_ = nullptr;

@@ -15,6 +15,7 @@
 
 class QAction;
 class QLabel;
+class QMenu;
 class QPlainTextEdit;
 class QProgressBar;
 class QPushButton;
@@ -101,6 +102,7 @@ private:
     void chooseCloudFile();
     void chooseSaveFile();
     void createViewMenu();
+    void createColouringActions(QMenu* viewMenu);
     void showAbout();
     void reportError(const QString& title, const QString& message);
     void log(const QString& message);
