@@ -392,6 +392,26 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
             <source>Highest RSSI</source>
             <translation>最高 RSSI</translation>
         </message>
+        <message>
+            <source>&amp;Calibration wizard...</source>
+            <translation>标定向导(&amp;C)...</translation>
+        </message>
+        <message>
+            <source>Calibrate the LiDAR's mounting on the platform from sweeps of boards</source>
+            <translation>用标定板扫描标定激光雷达在平台上的安装参数</translation>
+        </message>
+        <message>
+            <source>Calibration %1 in use</source>
+            <translation>正在使用标定 %1</translation>
+        </message>
+        <message>
+            <source>Calibration: %1</source>
+            <translation>标定：%1</translation>
+        </message>
+        <message>
+            <source>Calibration saved to %1</source>
+            <translation>标定已保存到 %1</translation>
+        </message>
     </context>
     <context>
         <name>wltcl::ui::ResultDock</name>
@@ -856,6 +876,133 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
         <message>
             <source>Site files (*.json)</source>
             <translation>场地文件 (*.json)</translation>
+        </message>
+    </context>
+    <context>
+        <name>wltcl::ui::CalibrationWizard</name>
+        <message>
+            <source>LiDAR calibration</source>
+            <translation>激光雷达标定</translation>
+        </message>
+        <message>
+            <source>Warm-up</source>
+            <translation>预热</translation>
+        </message>
+        <message>
+            <source>The LiDAR's ranges drift for about an hour after it is switched on. Calibrate only after it has been running for at least an hour, or the calibration will carry the drift.</source>
+            <translation>激光雷达开机后约一小时内测距会漂移。请在其运行至少一小时后再标定，否则标定结果会带入漂移。</translation>
+        </message>
+        <message>
+            <source>The LiDAR has been running for at least an hour</source>
+            <translation>激光雷达已运行至少一小时</translation>
+        </message>
+        <message>
+            <source>Board sweeps</source>
+            <translation>标定板扫描</translation>
+        </message>
+        <message>
+            <source>Stand flat boards (about 1 x 1 m) around the platform at 1.5-3 m, facing it, tilted differently, then record full 360° sweeps: wltcl-cli scan --start 0 --end 360 --raw-out SWEEP.wraw. Several boards per sweep, one or more sweeps.</source>
+            <translation>在平台周围 1.5-3 米处立起平板（约 1 x 1 米），朝向平台、倾角各异，然后记录完整的 360° 扫描：wltcl-cli scan --start 0 --end 360 --raw-out SWEEP.wraw。每次扫描可含多块板，可记录一次或多次。</translation>
+        </message>
+        <message>
+            <source>Add raw sweeps...</source>
+            <translation>添加原始扫描...</translation>
+        </message>
+        <message>
+            <source>Raw sweeps</source>
+            <translation>原始扫描</translation>
+        </message>
+        <message>
+            <source>Raw sweeps (*.wraw)</source>
+            <translation>原始扫描 (*.wraw)</translation>
+        </message>
+        <message>
+            <source>Boards</source>
+            <translation>标定板</translation>
+        </message>
+        <message>
+            <source>Find the boards automatically, or drag a rectangle around each board in the view.</source>
+            <translation>自动查找标定板，或在视图中围绕每块板拖出矩形。</translation>
+        </message>
+        <message>
+            <source>Find boards automatically</source>
+            <translation>自动查找标定板</translation>
+        </message>
+        <message>
+            <source>Clear boards</source>
+            <translation>清除标定板</translation>
+        </message>
+        <message>
+            <source>Solve</source>
+            <translation>求解</translation>
+        </message>
+        <message>
+            <source>Report</source>
+            <translation>报告</translation>
+        </message>
+        <message>
+            <source>Before: the two half-sweeps (dark, bright) lie apart</source>
+            <translation>标定前：两个半程扫描（暗、亮）互相错开</translation>
+        </message>
+        <message>
+            <source>After: they coincide</source>
+            <translation>标定后：二者重合</translation>
+        </message>
+        <message>
+            <source>Save to (the previous file is kept as .previous)</source>
+            <translation>保存到（原文件保留为 .previous）</translation>
+        </message>
+        <message numerus="yes">
+            <source>%1: %n samples</source>
+            <translation>
+                <numerusform>%1：%n 个采样</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>Refused: %1</source>
+            <translation>已拒绝：%1</translation>
+        </message>
+        <message numerus="yes">
+            <source>%n boards</source>
+            <translation>
+                <numerusform>%n 块标定板</numerusform>
+            </translation>
+        </message>
+        <message numerus="yes">
+            <source>Solving for the mounting with %n boards...</source>
+            <translation>
+                <numerusform>正在用 %n 块标定板求解安装参数...</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>The solve failed: %1</source>
+            <translation>求解失败：%1</translation>
+        </message>
+        <message numerus="yes">
+            <source>Solved in %n iterations. Next shows the report.</source>
+            <translation>
+                <numerusform>经 %n 次迭代求解完成。下一步显示报告。</numerusform>
+            </translation>
+        </message>
+        <message>
+            <source>not claimed</source>
+            <translation>不提供</translation>
+        </message>
+        <message>
+            <source>w_x %1° (± %2), w_z %3° (± %4), t_x %5 mm (± %6), t_z %7 mm (± %8); w_y %9° and t_y %10 mm held.</source>
+            <translation>w_x %1°（± %2），w_z %3°（± %4），t_x %5 毫米（± %6），t_z %7 毫米（± %8）；w_y %9° 与 t_y %10 毫米保持不变。</translation>
+        </message>
+        <message>
+            <source>Board flatness RMS %1 mm before, %2 mm after; half-sweep overlap %3 mm before, %4 mm after.</source>
+            <translation>标定板平面度均方根：标定前 %1 毫米，标定后 %2 毫米；半程扫描重合误差：标定前 %3 毫米，标定后 %4 毫米。</translation>
+        </message>
+        <message>
+            <source>Planarity only: the sweeps do not determine every parameter.</source>
+            <translation>仅平面度模式：这些扫描不足以确定全部参数。</translation>
+        </message>
+        <message>
+            <source>Cannot save: %1</source>
+            <translation>无法保存：%1</translation>
         </message>
     </context>
 </TS>

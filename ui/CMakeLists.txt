@@ -34,6 +34,8 @@ add_library(wltcl_ui
   src/window/intensity_histogram.cpp
   include/wltcl/ui/window/site_setup_dialog.h
   src/window/site_setup_dialog.cpp
+  include/wltcl/ui/window/calibration_wizard.h
+  src/window/calibration_wizard.cpp
 )
 add_library(wltcl::ui ALIAS wltcl_ui)
 target_include_directories(wltcl_ui PUBLIC

@@ -40,3 +40,5 @@ wltcl_add_qttest(wltcl_ui_settings_test LABELS gui integration PLATFORM offscree
 target_link_libraries(wltcl_ui_settings_test PRIVATE PkgConfig::MODBUS)
 wltcl_add_qttest(wltcl_ui_site_setup_test LABELS render PLATFORM xcb
   SOURCES view/site_setup_test.cpp)
+wltcl_add_qttest(wltcl_ui_calibration_wizard_test LABELS gui PLATFORM offscreen
+  SOURCES window/calibration_wizard_test.cpp)

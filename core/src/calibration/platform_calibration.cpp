@@ -376,7 +376,8 @@ CalibrationFile loadCalibration(const std::filesystem::path& path) {
     }
     if (!document.is_object() || document.value("format", "") != "wltcl-calibration")
         throw InputError(file + ": not a WLTCL calibration file (field 'format' must be \"wltcl-calibration\")");
-    auto vector = [&](const char* key, double scale) {
+    // Returns a vector, not an Eigen expression: the expression would refer to a destroyed temporary.
+    auto vector = [&](const char* key, double scale) -> Eigen::Vector3d {
         const Json& v = document.contains(key) ? document[key] : Json();
         if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
             throw InputError(file + ": field '" + key + "' must be three numbers");

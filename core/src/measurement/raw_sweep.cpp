@@ -119,6 +119,19 @@ std::vector<bool> steadyIntervals(const std::vector<AngleSample>& angles, double
 
 }  // namespace
 
+std::array<RawSweep, 2> splitSweepHalves(const RawSweep& sweep, const AssemblySettings& settings) {
+    std::array<RawSweep, 2> halves;
+    if (sweep.angles.empty()) return halves;
+    const auto [lowest, highest] = std::minmax_element(sweep.angles.begin(), sweep.angles.end(),
+                                                       [](const AngleSample& a, const AngleSample& b) { return a.phi < b.phi; });
+    const double middle = 0.5 * (lowest->phi + highest->phi);
+    const std::vector<double> phi = interpolateAngles(sweep, settings);
+    for (auto& half : halves) half.angles = sweep.angles;
+    for (std::size_t i = 0; i < sweep.samples.size(); ++i)
+        if (!std::isnan(phi[i])) halves[phi[i] < middle ? 0 : 1].samples.push_back(sweep.samples[i]);
+    return halves;
+}
+
 std::uint64_t SensorClockUnwrapper::unwrap(std::uint32_t counter) {
     // A step backwards by more than half the range is a roll-over, not a reordered packet.
     if (started_ && counter < last_ && last_ - counter > 0x80000000u) ++wraps_;

@@ -9,6 +9,7 @@
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/measurement/raw_sweep.h"
 #include "wltcl/core/simulation/raw_sweep_simulator.h"
+#include "wltcl/core/io/atomic_file.h"
 
 namespace wltcl::core {
 namespace {
@@ -214,6 +215,27 @@ TEST(BoardFinderTest, FindsEveryBoardAndTheCalibrationStillConverges) {
     EXPECT_NEAR(estimate.rotation.z() / kDeg, expected.rotation.z() / kDeg, 0.05);
     EXPECT_NEAR(estimate.translation.x() * 1e3, expected.translation.x() * 1e3, 1.0);
     EXPECT_NEAR(estimate.translation.z() * 1e3, expected.translation.z() * 1e3, 1.0);
+}
+
+}  // namespace
+}  // namespace wltcl::core
+
+namespace wltcl::core {
+namespace {
+
+// A calibration file gives back the mounting it was written with (the loader once returned an
+// Eigen expression that referred to a destroyed temporary).
+TEST(CalibrationFileTest, RoundTripsTheMounting) {
+    CalibrationResult result;
+    result.mounting.rotation = Eigen::Vector3d(-1.46, 5.36, -0.45) * (M_PI / 180.0);
+    result.mounting.translation = Eigen::Vector3d(14.56, -0.16, 119.67) * 1e-3;
+    const auto path = std::filesystem::temp_directory_path() / "wltcl_calibration_roundtrip.json";
+    writeTextAtomically(path, calibrationToJson(result, "calibration-test", "2026-12-12T00:00:00Z") + "\n");
+    const CalibrationFile loaded = loadCalibration(path);
+    EXPECT_EQ(loaded.id, "calibration-test");
+    EXPECT_LT((loaded.mounting.translation - result.mounting.translation).norm(), 1e-9);
+    EXPECT_LT((loaded.mounting.rotation - result.mounting.rotation).norm(), 1e-9);
+    std::filesystem::remove(path);
 }
 
 }  // namespace

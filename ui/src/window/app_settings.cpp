@@ -29,6 +29,7 @@ AppSettings AppSettings::load(const QSettings& store) {
     s.plcAddress = store.value(QStringLiteral("devices/plc"), s.plcAddress).toString();
     s.lidarPort = static_cast<quint16>(store.value(QStringLiteral("devices/lidar_port"), s.lidarPort).toUInt());
     s.siteFile = store.value(QStringLiteral("devices/site_file"), s.siteFile).toString();
+    s.calibrationFile = store.value(QStringLiteral("devices/calibration_file"), s.calibrationFile).toString();
     s.simulatedSeed = store.value(QStringLiteral("devices/simulated_seed"), QVariant::fromValue(s.simulatedSeed)).toULongLong();
     s.sweepStartDegrees = store.value(QStringLiteral("sweep/start_deg"), s.sweepStartDegrees).toDouble();
     s.sweepEndDegrees = store.value(QStringLiteral("sweep/end_deg"), s.sweepEndDegrees).toDouble();
@@ -46,6 +47,7 @@ void AppSettings::save(QSettings& store) const {
     store.setValue(QStringLiteral("devices/plc"), plcAddress);
     store.setValue(QStringLiteral("devices/lidar_port"), lidarPort);
     store.setValue(QStringLiteral("devices/site_file"), siteFile);
+    store.setValue(QStringLiteral("devices/calibration_file"), calibrationFile);
     store.setValue(QStringLiteral("devices/simulated_seed"), QVariant::fromValue(simulatedSeed));
     store.setValue(QStringLiteral("sweep/start_deg"), sweepStartDegrees);
     store.setValue(QStringLiteral("sweep/end_deg"), sweepEndDegrees);

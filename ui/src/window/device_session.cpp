@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "wltcl/core/calibration/platform_calibration.h"
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/hardware/lidar/lakibeam_receiver.h"
 #include "wltcl/hardware/plc/plc_link.h"
@@ -129,6 +130,16 @@ bool DeviceSession::loadSite(const QString& path, QString* problem) {
         return false;
     }
     emit readinessChanged();
+    return true;
+}
+
+bool DeviceSession::loadCalibration(const QString& path, QString* problem) {
+    try {
+        scanSettings_.mounting = core::loadCalibration(path.toStdString()).mounting;
+    } catch (const core::InputError& error) {
+        if (problem) *problem = QString::fromUtf8(error.what());
+        return false;
+    }
     return true;
 }
 

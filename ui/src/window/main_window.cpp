@@ -99,6 +99,10 @@ void MainWindow::createActions() {
     siteSetupAction_->setToolTip(tr("Pick the four reflective boards in a sweep of the empty bay and save the site file"));
     connect(siteSetupAction_, &QAction::triggered, this, &MainWindow::showSiteSetup);
 
+    calibrationAction_ = new QAction(tr("&Calibration wizard..."), this);
+    calibrationAction_->setToolTip(tr("Calibrate the LiDAR's mounting on the platform from sweeps of boards"));
+    connect(calibrationAction_, &QAction::triggered, this, &MainWindow::showCalibrationWizard);
+
     settingsAction_ = new QAction(tr("S&ettings..."), this);
     settingsAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Comma));
     settingsAction_->setToolTip(tr("Devices, site file, sweep, result destination, language"));
@@ -125,6 +129,7 @@ void MainWindow::createActions() {
     truckMenu->addAction(locateCloudAction_);
     QMenu* siteMenu = menuBar()->addMenu(tr("S&ite"));
     siteMenu->addAction(siteSetupAction_);
+    siteMenu->addAction(calibrationAction_);
     QMenu* helpMenu = menuBar()->addMenu(tr("&Help"));
     helpMenu->addAction(aboutAction_);
 
@@ -251,6 +256,7 @@ void MainWindow::updateActionStates() {
                                             : tr("Open or scan a cloud first"));
     settingsAction_->setEnabled(!running);
     siteSetupAction_->setEnabled(!running);
+    calibrationAction_->setEnabled(!running);
     openAction_->setEnabled(!running);
     saveAction_->setEnabled(hasCloud);
     saveAction_->setToolTip(hasCloud ? tr("Save the loaded cloud as PCD") : tr("Open or scan a cloud first"));

@@ -18,6 +18,7 @@
 #include "wltcl/ui/window/main_window.h"
 #include "wltcl/ui/window/result_dock.h"
 #include "wltcl/ui/window/settings_dialog.h"
+#include "wltcl/ui/window/calibration_wizard.h"
 #include "wltcl/ui/window/site_setup_dialog.h"
 
 namespace wltcl::ui {
@@ -82,6 +83,11 @@ bool MainWindow::applySettings(const AppSettings& settings) {
             break;
     }
     devices_->setSweep(settings.sweepStartDegrees, settings.sweepEndDegrees, settings.sweepSpeedDegreesPerSecond);
+    if (!settings.calibrationFile.isEmpty() && settings.devices == AppSettings::Devices::Real) {
+        QString problem;
+        if (devices_->loadCalibration(settings.calibrationFile, &problem)) log(tr("Calibration %1 in use").arg(settings.calibrationFile));
+        else ok = (log(tr("Calibration: %1").arg(problem)), false);
+    }
     if (!settings.siteFile.isEmpty() && settings.devices != AppSettings::Devices::None) ok = loadSiteFile(settings.siteFile) && ok;
     if (settings.resultTarget == AppSettings::ResultTarget::OwnServer) {
         QString problem;
@@ -116,6 +122,18 @@ void MainWindow::showSiteSetup() {
     QSettings store;
     settings_.save(store);
     if (devices_->link()) loadSiteFile(dialog.savedPath());
+}
+
+void MainWindow::showCalibrationWizard() {
+    if (isBusy()) return;
+    CalibrationWizard wizard(this);
+    if (wizard.exec() != QDialog::Accepted || wizard.savedPath().isEmpty()) return;
+    log(tr("Calibration saved to %1").arg(wizard.savedPath()));
+    settings_.calibrationFile = wizard.savedPath();
+    QSettings store;
+    settings_.save(store);
+    QString problem;
+    if (settings_.devices == AppSettings::Devices::Real && !devices_->loadCalibration(wizard.savedPath(), &problem)) log(problem);
 }
 
 void MainWindow::scan() {

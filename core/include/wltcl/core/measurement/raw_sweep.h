@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <vector>
@@ -44,6 +45,10 @@ Cloud assembleSweep(const RawSweep& sweep, const LidarMounting& mounting, const 
 
 // Per-point platform angles as assembleSweep uses them (NaN where a sample is dropped).
 std::vector<double> interpolateAngles(const RawSweep& sweep, const AssemblySettings& settings = {});
+
+// The sweep's two halves by platform angle (below and from the middle of the swept span), for
+// the calibration report: an uncalibrated board seen in both halves lies in two places.
+std::array<RawSweep, 2> splitSweepHalves(const RawSweep& sweep, const AssemblySettings& settings = {});
 
 // Unwraps a 32-bit microsecond counter (it rolls over every 71.6 minutes) into 64 bits.
 class SensorClockUnwrapper {

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace wltcl::core {
 
@@ -36,5 +37,9 @@ struct SelectionRegion {
         return true;
     }
 };
+
+// The same region seen from another frame: `newFromOld` maps its points. A box becomes the
+// frustum of its six faces, since a turned box is no longer axis-aligned.
+SelectionRegion transformRegion(const SelectionRegion& region, const Eigen::Isometry3d& newFromOld);
 
 }  // namespace wltcl::core

@@ -21,6 +21,7 @@ struct AppSettings {
     QString plcAddress = QStringLiteral("192.168.0.10:502");
     quint16 lidarPort = 2368;
     QString siteFile;                       // empty: none (the simulated bay brings its own)
+    QString calibrationFile;                // empty: the nominal mounting
     std::uint64_t simulatedSeed = 1;
     double sweepStartDegrees = 0.0, sweepEndDegrees = 180.0, sweepSpeedDegreesPerSecond = 7.5;
     ResultTarget resultTarget = ResultTarget::Plc;

@@ -49,6 +49,8 @@ public:
     bool serveResults(const QString& address, quint16 port, QString* problem);
     void publishToPlc();
     int resultServerPort() const;
+    // The LiDAR's mounting from a calibration file (wltcl-cli calibrate or the wizard).
+    bool loadCalibration(const QString& path, QString* problem);
     // The sweep for real devices (the simulated bay keeps its quick 30 deg/s).
     void setSweep(double startDegrees, double endDegrees, double speedDegreesPerSecond);
 

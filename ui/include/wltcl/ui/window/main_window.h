@@ -50,6 +50,7 @@ public:
     QAction* locateCloudAction() const { return locateCloudAction_; }
     QAction* settingsAction() const { return settingsAction_; }
     QAction* siteSetupAction() const { return siteSetupAction_; }
+    QAction* calibrationAction() const { return calibrationAction_; }
     // The last scan in the platform frame (what the site set-up works on); may be empty.
     const core::Cloud& lastScene() const { return *lastScene_; }
     const AppSettings& settings() const { return settings_; }
@@ -72,6 +73,8 @@ public slots:
     void showSettings();
     // The site set-up on the last scan (or a scene file opened in it); a saved site is used at once.
     void showSiteSetup();
+    // The LiDAR calibration wizard; an accepted calibration is used for the next scans.
+    void showCalibrationWizard();
     // One sweep with the devices; the scene appears in the view.
     void scan();
     // The same once the devices are up (the PLC link takes a moment after start-up), for
@@ -131,6 +134,7 @@ private:
     QAction* locateCloudAction_ = nullptr;
     QAction* settingsAction_ = nullptr;
     QAction* siteSetupAction_ = nullptr;
+    QAction* calibrationAction_ = nullptr;
     core::Cloud::Ptr lastScene_{new core::Cloud};
     AppSettings settings_;
     QAction* saveAction_ = nullptr;
