@@ -1004,5 +1004,25 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
             <source>Cannot save: %1</source>
             <translation>无法保存：%1</translation>
         </message>
+        <message>
+            <source>Record a 360° sweep now</source>
+            <translation>立即记录一次 360° 扫描</translation>
+        </message>
+        <message>
+            <source>Turn the platform once with the boards in place (48 s)</source>
+            <translation>在标定板就位后转动平台一周（48 秒）</translation>
+        </message>
+        <message>
+            <source>No devices connected</source>
+            <translation>未连接设备</translation>
+        </message>
+        <message>
+            <source>recorded sweep %1</source>
+            <translation>记录的扫描 %1</translation>
+        </message>
+        <message>
+            <source>Recording failed: %1</source>
+            <translation>记录失败：%1</translation>
+        </message>
     </context>
 </TS>

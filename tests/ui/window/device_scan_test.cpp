@@ -9,6 +9,7 @@
 #include "wltcl/hardware/simulation/simulated_devices.h"
 #include "wltcl/ui/history/history_dock.h"
 #include "wltcl/ui/jobs/qt_progress.h"
+#include "wltcl/ui/window/calibration_wizard.h"
 #include "wltcl/ui/window/device_session.h"
 #include "wltcl/ui/window/main_window.h"
 #include "wltcl/ui/window/result_dock.h"
@@ -59,6 +60,22 @@ private slots:
         for (const auto& point : window.cloud()) ground += std::abs(point.z) < 0.05f;
         QVERIFY2(ground > 10000, qPrintable(QString::number(ground)));
         QCOMPARE(window.lastScene().size(), window.cloud().size());  // kept for the site set-up, platform frame
+    }
+
+    void theCalibrationWizardRecordsAFullTurnWithTheDevices() {
+        MainWindow window;
+        QVERIFY(window.connectSimulatedDevices(10));
+        QTRY_VERIFY_WITH_TIMEOUT(window.scanAction()->isEnabled(), 15000);
+        wltcl::ui::CalibrationWizard wizard(window.devices());
+        QSignalSpy recorded(window.devices(), &wltcl::ui::DeviceSession::sweepRecorded);
+        QVERIFY(wizard.recordSweep());
+        QVERIFY(!wizard.recordSweep());  // one at a time
+        QVERIFY(recorded.wait(60000));
+        QCOMPARE(wizard.sweeps().size(), std::size_t{1});
+        // A full turn: the platform angles run from 0 to 360 degrees.
+        const auto& angles = wizard.sweeps().front().angles;
+        QVERIFY(angles.back().phi - angles.front().phi > 6.2);
+        QVERIFY(wizard.sweeps().front().samples.size() > 100'000);
     }
 
     void cancelStopsARunningScan() {

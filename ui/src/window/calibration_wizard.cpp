@@ -19,7 +19,9 @@
 #include "wltcl/core/io/atomic_file.h"
 #include "wltcl/core/world_frame/site_file.h"
 #include "wltcl/core/world_frame/site_setup.h"
+#include "wltcl/ui/jobs/qt_progress.h"
 #include "wltcl/ui/view/cloud_view.h"
+#include "wltcl/ui/window/device_session.h"
 
 namespace wltcl::ui {
 namespace {
@@ -71,7 +73,9 @@ CloudColouring halvesColouring() {
 
 }  // namespace
 
-CalibrationWizard::CalibrationWizard(QWidget* parent) : QWizard(parent) {
+CalibrationWizard::CalibrationWizard(DeviceSession* devices, QWidget* parent)
+    // The recording's progress lives with the devices: a job may outlive a closed wizard.
+    : QWizard(parent), devices_(devices), recording_(new QtProgress(devices ? static_cast<QObject*>(devices) : this)) {
     setWindowTitle(tr("LiDAR calibration"));
     resize(1000, 700);
     setPage(WarmUp, warmUpPage());
@@ -81,6 +85,8 @@ CalibrationWizard::CalibrationWizard(QWidget* parent) : QWizard(parent) {
     setPage(Report, reportPage());
     connect(&solving_, &QFutureWatcher<SolveOutcome>::finished, this, &CalibrationWizard::onSolved);
 }
+
+CalibrationWizard::~CalibrationWizard() { recording_->cancel(); }
 
 QWizardPage* CalibrationWizard::warmUpPage() {
     auto* page = new CheckedPage([this] { return warm_; }, this);
@@ -110,7 +116,31 @@ QWizardPage* CalibrationWizard::sweepsPage() {
     connect(add, &QPushButton::clicked, this, [this] {
         for (const QString& path : QFileDialog::getOpenFileNames(this, tr("Raw sweeps"), {}, tr("Raw sweeps (*.wraw)"))) addSweepFile(path);
     });
+    auto* record = new QPushButton(tr("Record a 360° sweep now"));
+    record->setEnabled(devices_ && devices_->notReadyReason(false).isEmpty());
+    record->setToolTip(record->isEnabled() ? tr("Turn the platform once with the boards in place (48 s)")
+                                           : devices_ ? devices_->notReadyReason(false) : tr("No devices connected"));
+    auto* recordProgress = new QProgressBar(page);
+    recordProgress->hide();
+    connect(recording_, &QtProgress::progressed, recordProgress, &QProgressBar::setValue);
+    connect(record, &QPushButton::clicked, this, [this, record, recordProgress] {
+        if (recordSweep()) record->setEnabled(false), recordProgress->show();
+    });
+    if (devices_) {
+        connect(devices_, &DeviceSession::sweepRecorded, this, [this, record, recordProgress](const std::shared_ptr<const core::RawSweep>& sweep) {
+            recordProgress->hide();
+            record->setEnabled(true);
+            addSweep(*sweep, tr("recorded sweep %1").arg(sweeps_.size() + 1));
+        });
+        connect(devices_, &DeviceSession::recordingFailed, this, [this, record, recordProgress](const QString& reason) {
+            recordProgress->hide();
+            record->setEnabled(true);
+            sweepList_->addItem(tr("Recording failed: %1").arg(reason));
+        });
+    }
     layout->addWidget(add);
+    layout->addWidget(record);
+    layout->addWidget(recordProgress);
     return page;
 }
 
@@ -177,6 +207,11 @@ QWizardPage* CalibrationWizard::reportPage() {
     saveRow->addWidget(output_, 1);
     layout->addLayout(saveRow);
     return page;
+}
+
+bool CalibrationWizard::recordSweep() {
+    recording_->reset();
+    return devices_ && devices_->recordCalibrationSweep(recording_);
 }
 
 void CalibrationWizard::confirmWarmUp(bool warm) {

@@ -186,4 +186,30 @@ bool DeviceSession::start(bool locate, QtProgress* progress) {
     return true;
 }
 
+bool DeviceSession::recordCalibrationSweep(QtProgress* progress) {
+    if (!notReadyReason(false).isEmpty()) return false;
+    busy_ = true;
+    emit readinessChanged();
+    hardware::ScanSettings settings = scanSettings_;
+    settings.mounting = {};  // the calibration starts from the nominal mounting
+    settings.plan.startMdeg = 0;
+    settings.plan.endMdeg = 360'000;
+    settings.plan.speedMdps = simulated_ ? 30'000 : 7'500;  // the simulated bay: a quick turn
+    settings.plan.accelerationMdps2 = simulated_ ? 120'000 : 30'000;
+    hardware::LakibeamReceiver* lidar = lidar_.get();
+    link_->post([this, settings, lidar, progress](hardware::PlcClient& plc) {
+        hardware::SweepOrchestrator orchestrator(*lidar, settings);
+        hardware::ScanOutcome outcome = orchestrator.run(plc, *progress);
+        auto sweep = std::make_shared<core::RawSweep>(std::move(outcome.raw));
+        const bool done = outcome.state == hardware::SweepState::Done;
+        const QString reason = QString::fromStdString(outcome.reason);
+        QMetaObject::invokeMethod(this, [this, sweep, done, reason] {
+            busy_ = false;
+            done ? emit sweepRecorded(sweep) : emit recordingFailed(reason);
+            emit readinessChanged();
+        }, Qt::QueuedConnection);
+    });
+    return true;
+}
+
 }  // namespace wltcl::ui

@@ -126,7 +126,7 @@ void MainWindow::showSiteSetup() {
 
 void MainWindow::showCalibrationWizard() {
     if (isBusy()) return;
-    CalibrationWizard wizard(this);
+    CalibrationWizard wizard(devices_, this);
     if (wizard.exec() != QDialog::Accepted || wizard.savedPath().isEmpty()) return;
     log(tr("Calibration saved to %1").arg(wizard.savedPath()));
     settings_.calibrationFile = wizard.savedPath();

@@ -19,6 +19,8 @@ class QProgressBar;
 namespace wltcl::ui {
 
 class CloudView;
+class DeviceSession;
+class QtProgress;
 
 // The commissioning engineer's LiDAR calibration (calibration.md): a warm-up reminder, 360 deg
 // sweeps of boards standing around the platform, the boards (found automatically or dragged
@@ -30,7 +32,11 @@ class CalibrationWizard : public QWizard {
 public:
     enum Page { WarmUp, Sweeps, Boards, Solve, Report };
 
-    explicit CalibrationWizard(QWidget* parent = nullptr);
+    // With devices, the sweeps page can record sweeps itself.
+    explicit CalibrationWizard(DeviceSession* devices = nullptr, QWidget* parent = nullptr);
+    ~CalibrationWizard() override;
+    // Records one full-turn sweep with the devices (what the page's button does).
+    bool recordSweep();
 
     // What the pages do, callable by tests as a user's clicks would.
     void confirmWarmUp(bool warm);
@@ -82,6 +88,8 @@ private:
     QString problem_, savedPath_;
     bool warm_ = false;
 
+    DeviceSession* devices_ = nullptr;
+    QtProgress* recording_ = nullptr;
     QCheckBox* warmCheck_ = nullptr;
     QListWidget* sweepList_ = nullptr;
     CloudView* boardView_ = nullptr;

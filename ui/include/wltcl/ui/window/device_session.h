@@ -66,11 +66,16 @@ public:
     QString notReadyReason(bool locate) const;
     // Starts a job; its end arrives as jobFinished. False when not ready.
     bool start(bool locate, QtProgress* progress);
+    // A full-turn board sweep for the calibration (0-360 deg at 7.5 deg/s with the nominal
+    // mounting); the raw sweep arrives as sweepRecorded, or the reason as recordingFailed.
+    bool recordCalibrationSweep(QtProgress* progress);
 
 signals:
     void jobFinished(std::shared_ptr<const wltcl::ui::DeviceJobResult> result);
     void sweepStateChanged(const QString& state, const QString& detail);
     void readinessChanged();
+    void sweepRecorded(std::shared_ptr<const wltcl::core::RawSweep> sweep);
+    void recordingFailed(const QString& reason);
 
 private:
     void attachLink(const hardware::PlcClient::Settings& plc);
