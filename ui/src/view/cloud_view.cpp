@@ -26,6 +26,7 @@
 #include <vtkPolyData.h>
 #include <vtkLookupTable.h>
 #include <vtkScalarBarActor.h>
+#include <vtkTextProperty.h>
 
 #include "wltcl/core/keypoints/plane_labels.h"
 #include <QRubberBand>
@@ -116,6 +117,11 @@ void CloudView::rebuildCloudActors() {
         colourBar_ = vtkSmartPointer<vtkScalarBarActor>::New();
         colourBar_->SetNumberOfLabels(5);
         colourBar_->SetMaximumWidthInPixels(70);
+        colourBar_->UnconstrainedFontSizeOn();  // labels at a readable size, not scaled to the bar
+        colourBar_->GetLabelTextProperty()->SetFontSize(12);
+        colourBar_->GetLabelTextProperty()->ItalicOff();
+        colourBar_->GetTitleTextProperty()->SetFontSize(13);
+        colourBar_->GetTitleTextProperty()->ItalicOff();
         colourBar_->SetPosition(0.9, 0.1);
         colourBar_->SetPosition2(0.08, 0.8);
         renderer_->AddViewProp(colourBar_);

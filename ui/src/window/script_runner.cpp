@@ -1,9 +1,15 @@
 #include "wltcl/ui/window/script_runner.h"
 
+#include <QEventLoop>
 #include <QTimer>
 
+#include <memory>
+
 #include "wltcl/ui/window/main_window.h"
+#include "wltcl/ui/window/calibration_wizard.h"
 #include "wltcl/ui/window/device_session.h"
+#include "wltcl/ui/window/settings_dialog.h"
+#include "wltcl/ui/window/site_setup_dialog.h"
 #include "wltcl/ui/window/result_dock.h"
 
 namespace wltcl::ui {
@@ -22,6 +28,24 @@ void ScriptRunner::start() { QTimer::singleShot(0, this, &ScriptRunner::runNext)
 void ScriptRunner::fail(const QString& message) {
     error_ = QStringLiteral("script line %1: %2").arg(next_).arg(message);
     emit finished(2);
+}
+
+// "settings FILE", "site-setup FILE" or "calibration FILE": the dialog as the user sees it
+// (for the user guide's pictures), closed again at once.
+bool ScriptRunner::screenshotDialog(const QString& argument) {
+    const QString which = argument.section(QLatin1Char(' '), 0, 0), file = argument.section(QLatin1Char(' '), 1).trimmed();
+    std::unique_ptr<QDialog> dialog;
+    if (which == QLatin1String("settings")) dialog = std::make_unique<SettingsDialog>(window_.settings(), &window_);
+    else if (which == QLatin1String("site-setup")) dialog = std::make_unique<SiteSetupDialog>(window_.lastScene(), &window_);
+    else if (which == QLatin1String("calibration")) dialog = std::make_unique<CalibrationWizard>(window_.devices(), &window_);
+    if (!dialog || file.isEmpty()) return false;
+    dialog->show();
+    QEventLoop rendering;  // let the 3-D views render
+    QTimer::singleShot(500, &rendering, &QEventLoop::quit);
+    rendering.exec();
+    const bool saved = dialog->grab().save(file);
+    dialog->close();
+    return saved;
 }
 
 void ScriptRunner::runNext() {
@@ -53,6 +77,8 @@ void ScriptRunner::runNext() {
         else if (command == QLatin1String("save-result")) ok = window_.resultDock()->exportJson(argument);
         else if (command == QLatin1String("save-csv")) ok = window_.resultDock()->exportCsv(argument);
         else if (command == QLatin1String("save-cloud")) ok = window_.saveCloudFile(argument);
+        else if (command == QLatin1String("screenshot")) ok = window_.grab().save(argument);
+        else if (command == QLatin1String("screenshot-dialog")) ok = screenshotDialog(argument);
         else return fail(QStringLiteral("unknown command '%1'").arg(command));
         if (!ok) return fail(QStringLiteral("'%1' failed").arg(line));
     }

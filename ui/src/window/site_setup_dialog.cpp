@@ -39,6 +39,9 @@ SiteSetupDialog::SiteSetupDialog(const core::Cloud& platformScene, QWidget* pare
     auto* layout = new QHBoxLayout(this);
     view_ = new CloudView(this);
     view_->setRubberBandSelection(true);
+    CloudColouring bright;  // the boards are the brightest things in the bay
+    bright.mode = CloudColouring::Mode::Intensity;
+    view_->setColouring(bright);
     connect(view_, &CloudView::rubberBandDrawn, this, &SiteSetupDialog::selectRegion);
     layout->addWidget(view_, 3);
     layout->addWidget(boardPanel(), 1);

@@ -29,6 +29,7 @@ signals:
 private:
     void runNext();
     void fail(const QString& message);
+    bool screenshotDialog(const QString& argument);
 
     MainWindow& window_;
     QStringList lines_;
