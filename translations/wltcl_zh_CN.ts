@@ -412,6 +412,30 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
             <source>Calibration saved to %1</source>
             <translation>标定已保存到 %1</translation>
         </message>
+        <message>
+            <source>homing</source>
+            <translation>回零中</translation>
+        </message>
+        <message>
+            <source>sweeping</source>
+            <translation>扫描中</translation>
+        </message>
+        <message>
+            <source>assembling</source>
+            <translation>拼接点云中</translation>
+        </message>
+        <message>
+            <source>done</source>
+            <translation>完成</translation>
+        </message>
+        <message>
+            <source>fault</source>
+            <translation>故障</translation>
+        </message>
+        <message>
+            <source>cancelled</source>
+            <translation>已取消</translation>
+        </message>
     </context>
     <context>
         <name>wltcl::ui::ResultDock</name>
@@ -620,6 +644,50 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
             <location filename="../ui/src/window/device_status_dock.cpp" />
             <source>Unknown: the platform state cannot be read</source>
             <translation>未知：无法读取平台状态</translation>
+        </message>
+        <message>
+            <source>PLC heartbeat</source>
+            <translation>PLC 心跳</translation>
+        </message>
+        <message>
+            <source>No LiDAR configured</source>
+            <translation>未配置激光雷达</translation>
+        </message>
+        <message>
+            <source>LiDAR</source>
+            <translation>激光雷达</translation>
+        </message>
+        <message>
+            <source>idle</source>
+            <translation>空闲</translation>
+        </message>
+        <message>
+            <source>Sweep</source>
+            <translation>扫描</translation>
+        </message>
+        <message>
+            <source>none</source>
+            <translation>无</translation>
+        </message>
+        <message>
+            <source>Last fault</source>
+            <translation>最近故障</translation>
+        </message>
+        <message>
+            <source>%1 ms ago</source>
+            <translation>%1 毫秒前</translation>
+        </message>
+        <message>
+            <source>Silent (no packets for more than 1 s); %1 lost, %2 malformed</source>
+            <translation>静默（超过 1 秒无数据包）；丢失 %1，格式错误 %2</translation>
+        </message>
+        <message>
+            <source>%1 packets/s; %2 lost, %3 malformed</source>
+            <translation>%1 包/秒；丢失 %2，格式错误 %3</translation>
+        </message>
+        <message>
+            <source>drive fault, code %1</source>
+            <translation>驱动器故障，代码 %1</translation>
         </message>
     </context>
     <context>

@@ -11,6 +11,7 @@
 #include "wltcl/ui/jobs/qt_progress.h"
 #include "wltcl/ui/window/calibration_wizard.h"
 #include "wltcl/ui/window/device_session.h"
+#include "wltcl/ui/window/device_status_dock.h"
 #include "wltcl/ui/window/main_window.h"
 #include "wltcl/ui/window/result_dock.h"
 
@@ -45,6 +46,14 @@ private slots:
         QVERIFY(window.cloud().size() > 5000);  // the vehicle cloud is shown
         QCOMPARE(window.historyDock()->table()->rowCount(), historyBefore + 1);
         QVERIFY(window.locateAction()->isEnabled());
+        // The device dock tells the LiDAR is streaming, the PLC answering, and the sweep finished.
+        auto* dock = window.deviceDock();
+        QTRY_VERIFY_WITH_TIMEOUT(dock->lidarText().contains(QStringLiteral("packets/s")), 5000);
+        const double rate = dock->lidarText().section(QLatin1Char(' '), 0, 0).toDouble();  // 187.5 packets/s, give or take a timer tick
+        QVERIFY2(rate > 100 && rate < 300, qPrintable(dock->lidarText()));
+        QTRY_VERIFY_WITH_TIMEOUT(dock->heartbeatText().endsWith(QStringLiteral("ms ago")), 5000);
+        QCOMPARE(dock->sweepText(), QStringLiteral("done"));
+        QCOMPARE(dock->faultText(), QStringLiteral("none"));
     }
 
     void scanShowsTheWholeBayInTheWorldFrame() {
@@ -91,6 +100,7 @@ private slots:
         QCOMPARE(finished.at(0).at(0).toBool(), false);
         QVERIFY(!window.isBusy());
         QVERIFY(window.scanAction()->isEnabled());
+        QCOMPARE(window.deviceDock()->sweepText(), QStringLiteral("cancelled"));
     }
 
     void theSimulatedBayComesCommissionedAndABadSiteFileIsRefused() {

@@ -55,7 +55,17 @@ MainWindow::MainWindow(QWidget* parent)
     connect(devices_, &DeviceSession::readinessChanged, this, &MainWindow::updateActionStates);
     connect(devices_, &DeviceSession::jobFinished, this,
             [this](const std::shared_ptr<const DeviceJobResult>& result) { onDeviceJobDone(*result); });
+    connect(progress_, &QtProgress::progressed, this, [this](int percent, const QString&) {
+        if (devices_->busy()) deviceDock_->showSweep(deviceDock_->sweepText(), percent);
+    });
     connect(devices_, &DeviceSession::sweepStateChanged, this, [this](const QString& state, const QString& detail) {
+        const QString names[][2] = {{QStringLiteral("homing"), tr("homing")},       {QStringLiteral("sweeping"), tr("sweeping")},
+                                    {QStringLiteral("assembling"), tr("assembling")}, {QStringLiteral("done"), tr("done")},
+                                    {QStringLiteral("fault"), tr("fault")},         {QStringLiteral("cancelled"), tr("cancelled")}};
+        QString shown = state;
+        for (const auto& name : names)
+            if (name[0] == state) shown = name[1];
+        deviceDock_->showSweep(shown, state == QLatin1String("done") ? 100 : state == QLatin1String("homing") ? 0 : -1);
         log(detail.isEmpty() ? tr("Sweep: %1").arg(state) : tr("Sweep: %1 (%2)").arg(state, detail));
     });
     statusBar()->showMessage(tr("Ready. Open a cloud to view it."));

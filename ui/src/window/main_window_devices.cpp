@@ -10,6 +10,8 @@
 
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/io/cloud_io.h"
+#include "wltcl/hardware/common/pc_clock.h"
+#include "wltcl/hardware/lidar/lakibeam_receiver.h"
 #include "wltcl/hardware/plc/plc_link.h"
 #include "wltcl/ui/jobs/qt_progress.h"
 #include "wltcl/ui/view/cloud_view.h"
@@ -32,12 +34,30 @@ core::Cloud toWorld(const core::Cloud& platformCloud, const core::Site& site) {
     return world;
 }
 
+// The device dock's LiDAR line, read from the receiver (which is thread-safe).
+void feedLidarCounters(DeviceStatusDock* dock, DeviceSession* devices) {
+    if (!devices->lidar()) return dock->setLidarSource({});
+    dock->setLidarSource([devices] {
+        DeviceStatusDock::LidarCounters counters;
+        const hardware::LakibeamReceiver* lidar = devices->lidar();
+        if (!lidar) return counters;
+        const auto statistics = lidar->statistics();
+        counters.packets = statistics.packets;
+        counters.lost = statistics.lostPackets;
+        counters.malformed = statistics.malformed;
+        const std::uint64_t last = lidar->lastPacketPcUs(), now = hardware::pcClockMicroseconds();
+        counters.microsecondsSinceLastPacket = last == 0 ? 0 : std::max<std::uint64_t>(1, now - std::min(now, last));
+        return counters;
+    });
+}
+
 }  // namespace
 
 void MainWindow::connectPlc(const hardware::PlcClient::Settings& settings, quint16 lidarPort) {
     QString problem;
     if (!devices_->connectDevices(settings, lidarPort, &problem)) log(problem);
     deviceDock_->attach(devices_->link(), devices_->description());
+    feedLidarCounters(deviceDock_, devices_);
     const QString where = devices_->description();
     connect(devices_->link(), &hardware::PlcLink::linkLost, this, [this](const QString& reason) { log(tr("PLC lost: %1").arg(reason)); },
             Qt::QueuedConnection);
@@ -52,6 +72,7 @@ bool MainWindow::connectSimulatedDevices(std::uint64_t seed) {
     if (!problem.isEmpty()) log(problem);
     if (!started) return false;
     deviceDock_->attach(devices_->link(), devices_->description());
+    feedLidarCounters(deviceDock_, devices_);
     connect(devices_->link(), &hardware::PlcLink::linkLost, this, [this](const QString& reason) { log(tr("PLC lost: %1").arg(reason)); },
             Qt::QueuedConnection);
     log(tr("Simulated loading bay %1 started; its site was commissioned from a sweep of the cleared bay").arg(seed));
@@ -80,6 +101,7 @@ bool MainWindow::applySettings(const AppSettings& settings) {
         case AppSettings::Devices::None:
             devices_->disconnectDevices();
             deviceDock_->attach(nullptr, {});
+            deviceDock_->setLidarSource({});
             break;
     }
     devices_->setSweep(settings.sweepStartDegrees, settings.sweepEndDegrees, settings.sweepSpeedDegreesPerSecond);
@@ -203,6 +225,7 @@ void MainWindow::onDeviceJobDone(const DeviceJobResult& job) {
         const bool cancelled = scan.state == hardware::SweepState::Cancelled;
         const QString message = cancelled ? tr("Scan cancelled") : tr("Scan failed: %1").arg(reason);
         if (job.locate) log(tr("The robot was sent \"no result\""));
+        if (!cancelled) deviceDock_->showFault(reason);
         cancelled ? (statusBar()->showMessage(message), log(message)) : reportError(tr("Scan failed"), reason);
         job.locate ? emit locateFinished(false) : emit scanFinished(false);
         return;

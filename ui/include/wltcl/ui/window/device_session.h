@@ -55,6 +55,7 @@ public:
     void setSweep(double startDegrees, double endDegrees, double speedDegreesPerSecond);
 
     hardware::PlcLink* link() const { return link_.get(); }
+    hardware::LakibeamReceiver* lidar() const { return lidar_.get(); }
     QString description() const { return description_; }
     bool simulated() const { return simulated_ != nullptr; }
     const std::optional<core::Site>& site() const { return site_; }
