@@ -436,6 +436,14 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
             <source>cancelled</source>
             <translation>已取消</translation>
         </message>
+        <message>
+            <source>&amp;History</source>
+            <translation>历史(&amp;H)</translation>
+        </message>
+        <message>
+            <source>Show the runs of this station (Ctrl+H)</source>
+            <translation>显示本工位的运行记录（Ctrl+H）</translation>
+        </message>
     </context>
     <context>
         <name>wltcl::ui::ResultDock</name>
@@ -516,6 +524,18 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
         <message>
             <source>CSV (*.csv)</source>
             <translation>CSV (*.csv)</translation>
+        </message>
+        <message>
+            <source>x (m)</source>
+            <translation>x（米）</translation>
+        </message>
+        <message>
+            <source>y (m)</source>
+            <translation>y（米）</translation>
+        </message>
+        <message>
+            <source>z (m)</source>
+            <translation>z（米）</translation>
         </message>
     </context>
     <context>
@@ -834,6 +854,18 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
             <source>Site files (*.json)</source>
             <translation>场地文件 (*.json)</translation>
         </message>
+        <message>
+            <source>millimetres</source>
+            <translation>毫米</translation>
+        </message>
+        <message>
+            <source>metres</source>
+            <translation>米</translation>
+        </message>
+        <message>
+            <source>Corners shown in</source>
+            <translation>角点显示单位</translation>
+        </message>
     </context>
     <context>
         <name>wltcl::ui::SiteSetupDialog</name>
@@ -1091,6 +1123,53 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
         <message>
             <source>Recording failed: %1</source>
             <translation>记录失败：%1</translation>
+        </message>
+    </context>
+    <context>
+        <name>wltcl::ui::LogDock</name>
+        <message>
+            <source>Log</source>
+            <translation>日志</translation>
+        </message>
+        <message>
+            <source>Everything</source>
+            <translation>全部</translation>
+        </message>
+        <message>
+            <source>Warnings and errors</source>
+            <translation>警告和错误</translation>
+        </message>
+        <message>
+            <source>Errors only</source>
+            <translation>仅错误</translation>
+        </message>
+        <message>
+            <source>Filter the log</source>
+            <translation>筛选日志</translation>
+        </message>
+        <message>
+            <source>Save log...</source>
+            <translation>保存日志...</translation>
+        </message>
+        <message>
+            <source>ERROR</source>
+            <translation>错误</translation>
+        </message>
+        <message>
+            <source>WARNING</source>
+            <translation>警告</translation>
+        </message>
+        <message>
+            <source>Cannot save the log: %1</source>
+            <translation>无法保存日志：%1</translation>
+        </message>
+        <message>
+            <source>Save log</source>
+            <translation>保存日志</translation>
+        </message>
+        <message>
+            <source>Text (*.txt)</source>
+            <translation>文本 (*.txt)</translation>
         </message>
     </context>
 </TS>

@@ -36,6 +36,8 @@ add_library(wltcl_ui
   src/window/site_setup_dialog.cpp
   include/wltcl/ui/window/calibration_wizard.h
   src/window/calibration_wizard.cpp
+  include/wltcl/ui/window/log_dock.h
+  src/window/log_dock.cpp
 )
 add_library(wltcl::ui ALIAS wltcl_ui)
 target_include_directories(wltcl_ui PUBLIC

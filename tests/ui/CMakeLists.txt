@@ -42,3 +42,5 @@ wltcl_add_qttest(wltcl_ui_site_setup_test LABELS render PLATFORM xcb
   SOURCES view/site_setup_test.cpp)
 wltcl_add_qttest(wltcl_ui_calibration_wizard_test LABELS gui PLATFORM offscreen
   SOURCES window/calibration_wizard_test.cpp)
+wltcl_add_qttest(wltcl_ui_log_test LABELS gui PLATFORM offscreen
+  SOURCES window/log_test.cpp)

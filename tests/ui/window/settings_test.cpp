@@ -13,6 +13,9 @@
 #include "wltcl/ui/window/app_settings.h"
 #include "wltcl/ui/window/device_session.h"
 #include "wltcl/ui/window/main_window.h"
+#include "wltcl/ui/window/result_dock.h"
+
+#include <QTableWidget>
 #include "wltcl/ui/window/settings_dialog.h"
 
 using wltcl::ui::AppSettings;
@@ -52,6 +55,7 @@ private slots:
         chosen.sweepSpeedDegreesPerSecond = 10.0;
         chosen.resultTarget = AppSettings::ResultTarget::OwnServer;
         chosen.language = QStringLiteral("zh_CN");
+        chosen.metres = true;
         {
             QSettings store(file, QSettings::IniFormat);
             chosen.save(store);
@@ -63,6 +67,19 @@ private slots:
         QCOMPARE(loaded.sweepSpeedDegreesPerSecond, 10.0);
         QCOMPARE(loaded.resultTarget, AppSettings::ResultTarget::OwnServer);
         QCOMPARE(loaded.language, QStringLiteral("zh_CN"));
+        QVERIFY(loaded.metres);
+    }
+
+    void cornersCanBeShownInMetres() {
+        wltcl::ui::MainWindow window;
+        AppSettings settings;
+        settings.devices = AppSettings::Devices::None;
+        settings.metres = true;
+        QVERIFY(window.applySettings(settings));
+        QCOMPARE(window.resultDock()->cornerTable()->horizontalHeaderItem(1)->text(), QStringLiteral("x (m)"));
+        settings.metres = false;
+        QVERIFY(window.applySettings(settings));
+        QCOMPARE(window.resultDock()->cornerTable()->horizontalHeaderItem(1)->text(), QStringLiteral("x (mm)"));
     }
 
     void withoutDevicesOnlyOpenedCloudsCanBeLocated() {

@@ -50,7 +50,8 @@ private slots:
         static const QRegularExpression english(QStringLiteral("[A-Za-z]{4,}"));
         for (const QString& text : texts) {
             QString stripped = text;
-            stripped.remove(QStringLiteral("WLTCL")).remove(QStringLiteral("JSON")).remove(QStringLiteral("OpenGL"));
+            // Product and key names stay as they are in a Chinese interface.
+            stripped.remove(QStringLiteral("WLTCL")).remove(QStringLiteral("JSON")).remove(QStringLiteral("OpenGL")).remove(QStringLiteral("Ctrl"));
             QVERIFY2(!english.match(stripped).hasMatch(), qPrintable(QStringLiteral("untranslated: ") + text));
         }
     }

@@ -39,6 +39,7 @@ AppSettings AppSettings::load(const QSettings& store) {
     s.resultServerAddress = store.value(QStringLiteral("results/server_address"), s.resultServerAddress).toString();
     s.resultServerPort = static_cast<quint16>(store.value(QStringLiteral("results/server_port"), s.resultServerPort).toUInt());
     s.language = store.value(QStringLiteral("language"), s.language).toString();
+    s.metres = store.value(QStringLiteral("units"), QStringLiteral("mm")).toString() == QLatin1String("m");
     return s;
 }
 
@@ -56,6 +57,7 @@ void AppSettings::save(QSettings& store) const {
     store.setValue(QStringLiteral("results/server_address"), resultServerAddress);
     store.setValue(QStringLiteral("results/server_port"), resultServerPort);
     store.setValue(QStringLiteral("language"), language);
+    store.setValue(QStringLiteral("units"), metres ? QStringLiteral("m") : QStringLiteral("mm"));
     store.sync();
 }
 

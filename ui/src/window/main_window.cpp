@@ -27,6 +27,7 @@
 #include "wltcl/ui/view/cloud_view.h"
 #include "wltcl/ui/window/device_session.h"
 #include "wltcl/ui/window/device_status_dock.h"
+#include "wltcl/ui/window/log_dock.h"
 #include "wltcl/ui/window/result_dock.h"
 
 namespace wltcl::ui {
@@ -113,6 +114,15 @@ void MainWindow::createActions() {
     calibrationAction_->setToolTip(tr("Calibrate the LiDAR's mounting on the platform from sweeps of boards"));
     connect(calibrationAction_, &QAction::triggered, this, &MainWindow::showCalibrationWizard);
 
+    historyAction_ = new QAction(tr("&History"), this);
+    historyAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_H));
+    historyAction_->setToolTip(tr("Show the runs of this station (Ctrl+H)"));
+    connect(historyAction_, &QAction::triggered, this, [this] {
+        historyDock_->show();
+        historyDock_->raise();
+        historyDock_->refresh();
+    });
+
     settingsAction_ = new QAction(tr("S&ettings..."), this);
     settingsAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Comma));
     settingsAction_->setToolTip(tr("Devices, site file, sweep, result destination, language"));
@@ -137,6 +147,8 @@ void MainWindow::createActions() {
     truckMenu->addAction(scanAction_);
     truckMenu->addAction(locateAction_);
     truckMenu->addAction(locateCloudAction_);
+    truckMenu->addSeparator();
+    truckMenu->addAction(historyAction_);
     QMenu* siteMenu = menuBar()->addMenu(tr("S&ite"));
     siteMenu->addAction(siteSetupAction_);
     siteMenu->addAction(calibrationAction_);
@@ -238,13 +250,8 @@ void MainWindow::createDocks() {
     addDockWidget(Qt::RightDockWidgetArea, historyDock_);
     connect(historyDock_, &HistoryDock::openCloudRequested, this, &MainWindow::openCloudFile);
     if (!history_->isOpen()) QMetaObject::invokeMethod(this, [this] { log(history_->errorString()); }, Qt::QueuedConnection);
-    auto* logDock = new QDockWidget(tr("Log"), this);
-    logDock->setObjectName(QStringLiteral("logDock"));
-    logView_ = new QPlainTextEdit(logDock);
-    logView_->setReadOnly(true);
-    logView_->setMaximumBlockCount(5000);
-    logDock->setWidget(logView_);
-    addDockWidget(Qt::BottomDockWidgetArea, logDock);
+    logDock_ = new LogDock(this);
+    addDockWidget(Qt::BottomDockWidgetArea, logDock_);
     deviceDock_ = new DeviceStatusDock(this);
     addDockWidget(Qt::RightDockWidgetArea, deviceDock_);
 }
@@ -272,9 +279,7 @@ void MainWindow::updateActionStates() {
     saveAction_->setToolTip(hasCloud ? tr("Save the loaded cloud as PCD") : tr("Open or scan a cloud first"));
 }
 
-void MainWindow::log(const QString& message) {
-    logView_->appendPlainText(QDateTime::currentDateTime().toString(Qt::ISODate) + QStringLiteral("  ") + message);
-}
+void MainWindow::log(const QString& message, LogDock::Level level) { logDock_->add(message, level); }
 
 void MainWindow::chooseCloudFile() {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open cloud"), QString(),
@@ -395,7 +400,7 @@ void MainWindow::showLocatorResult(const core::LocatorResult& result, const QStr
 void MainWindow::reportError(const QString& title, const QString& message) {
     lastError_ = message;
     statusBar()->showMessage(message);
-    log(title + QStringLiteral(": ") + message);
+    log(title + QStringLiteral(": ") + message, LogDock::Level::Error);
     // Headless runs have nobody to click a dialog away; the status bar carries the message.
     if (QGuiApplication::platformName() != QLatin1String("offscreen"))
         QMessageBox::warning(this, title, message);

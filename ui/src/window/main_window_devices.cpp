@@ -59,7 +59,7 @@ void MainWindow::connectPlc(const hardware::PlcClient::Settings& settings, quint
     deviceDock_->attach(devices_->link(), devices_->description());
     feedLidarCounters(deviceDock_, devices_);
     const QString where = devices_->description();
-    connect(devices_->link(), &hardware::PlcLink::linkLost, this, [this](const QString& reason) { log(tr("PLC lost: %1").arg(reason)); },
+    connect(devices_->link(), &hardware::PlcLink::linkLost, this, [this](const QString& reason) { log(tr("PLC lost: %1").arg(reason), LogDock::Level::Warning); },
             Qt::QueuedConnection);
     connect(devices_->link(), &hardware::PlcLink::linkRestored, this, [this, where] { log(tr("Connected to %1").arg(where)); },
             Qt::QueuedConnection);
@@ -73,7 +73,7 @@ bool MainWindow::connectSimulatedDevices(std::uint64_t seed) {
     if (!started) return false;
     deviceDock_->attach(devices_->link(), devices_->description());
     feedLidarCounters(deviceDock_, devices_);
-    connect(devices_->link(), &hardware::PlcLink::linkLost, this, [this](const QString& reason) { log(tr("PLC lost: %1").arg(reason)); },
+    connect(devices_->link(), &hardware::PlcLink::linkLost, this, [this](const QString& reason) { log(tr("PLC lost: %1").arg(reason), LogDock::Level::Warning); },
             Qt::QueuedConnection);
     log(tr("Simulated loading bay %1 started; its site was commissioned from a sweep of the cleared bay").arg(seed));
     updateActionStates();
@@ -94,6 +94,7 @@ bool MainWindow::loadSiteFile(const QString& path) {
 bool MainWindow::applySettings(const AppSettings& settings) {
     if (isBusy()) return false;
     settings_ = settings;
+    resultDock_->setMetres(settings.metres);
     bool ok = true;
     switch (settings.devices) {
         case AppSettings::Devices::Real: connectPlc(*settings.plc(), settings.lidarPort); break;
@@ -224,7 +225,7 @@ void MainWindow::onDeviceJobDone(const DeviceJobResult& job) {
         const QString reason = QString::fromStdString(scan.reason);
         const bool cancelled = scan.state == hardware::SweepState::Cancelled;
         const QString message = cancelled ? tr("Scan cancelled") : tr("Scan failed: %1").arg(reason);
-        if (job.locate) log(tr("The robot was sent \"no result\""));
+        if (job.locate) log(tr("The robot was sent \"no result\""), LogDock::Level::Warning);
         if (!cancelled) deviceDock_->showFault(reason);
         cancelled ? (statusBar()->showMessage(message), log(message)) : reportError(tr("Scan failed"), reason);
         job.locate ? emit locateFinished(false) : emit scanFinished(false);
@@ -247,7 +248,7 @@ void MainWindow::onDeviceJobDone(const DeviceJobResult& job) {
         emit scanFinished(true);
         return;
     }
-    if (outcome.publishFailed) log(tr("The result could not be written to the PLC"));
+    if (outcome.publishFailed) log(tr("The result could not be written to the PLC"), LogDock::Level::Error);
     if (!outcome.result) {
         core::LocatorResult empty;
         empty.reason = outcome.summary;

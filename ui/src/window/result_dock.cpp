@@ -82,7 +82,8 @@ void ResultDock::showResult(const core::LocatorResult& result) {
         table_->setItem(i, 0, new QTableWidgetItem(QString::fromLatin1(core::kKeyPointLabels[static_cast<std::size_t>(i)])));
         for (int axis = 0; axis < 3; ++axis)
             table_->setItem(i, axis + 1,
-                            new QTableWidgetItem(QString::number(result.keyPoints[static_cast<std::size_t>(i)][axis] * 1000.0, 'f', 0)));
+                            new QTableWidgetItem(metres_ ? QString::number(result.keyPoints[static_cast<std::size_t>(i)][axis], 'f', 3)
+                                                         : QString::number(result.keyPoints[static_cast<std::size_t>(i)][axis] * 1000.0, 'f', 0)));
     }
     const auto& box = result.loadableRegion;
     region_->setText(tr("Loadable region %1 x %2 x %3 m, %4 m³, yaw %5°")
@@ -93,6 +94,13 @@ void ResultDock::showResult(const core::LocatorResult& result) {
                          .arg(box.yawDegrees, 0, 'f', 1));
     copy_->setEnabled(true);
     exportCsv_->setEnabled(true);
+}
+
+void ResultDock::setMetres(bool metres) {
+    metres_ = metres;
+    if (metres) table_->setHorizontalHeaderLabels({tr("Corner"), tr("x (m)"), tr("y (m)"), tr("z (m)")});
+    else table_->setHorizontalHeaderLabels({tr("Corner"), tr("x (mm)"), tr("y (mm)"), tr("z (mm)")});
+    if (hasResult_) showResult(last_);
 }
 
 QString ResultDock::cornersAsText() const {

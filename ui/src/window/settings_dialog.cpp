@@ -48,6 +48,11 @@ SettingsDialog::SettingsDialog(const AppSettings& s, QWidget* parent) : QDialog(
     for (const QString& code : availableLanguages()) language_->addItem(code == QLatin1String("zh_CN") ? QStringLiteral("简体中文") : QStringLiteral("English"), code);
     language_->setCurrentIndex(std::max(0, language_->findData(s.language)));
     general->addRow(tr("Language (at the next start)"), language_);
+    units_ = new QComboBox;
+    units_->addItem(tr("millimetres"));
+    units_->addItem(tr("metres"));
+    units_->setCurrentIndex(s.metres ? 1 : 0);
+    general->addRow(tr("Corners shown in"), units_);
     layout->addLayout(general);
     problem_ = new QLabel;
     problem_->setStyleSheet(QStringLiteral("color: #b00020"));
@@ -140,6 +145,7 @@ AppSettings SettingsDialog::settings() const {
     s.resultServerAddress = serverAddress_->text().trimmed();
     s.resultServerPort = static_cast<quint16>(serverPort_->value());
     s.language = language_->currentData().toString();
+    s.metres = units_->currentIndex() == 1;
     return s;
 }
 

@@ -28,6 +28,7 @@ struct AppSettings {
     QString resultServerAddress = QStringLiteral("127.0.0.1");
     quint16 resultServerPort = 1502;
     QString language = QStringLiteral("en");
+    bool metres = false;                    // corners on screen in metres instead of millimetres
 
     static AppSettings load(const QSettings& store);
     void save(QSettings& store) const;

@@ -12,6 +12,7 @@
 #include "wltcl/core/keypoints/locator_result.h"
 #include "wltcl/hardware/plc/plc_client.h"
 #include "wltcl/ui/window/app_settings.h"
+#include "wltcl/ui/window/log_dock.h"
 
 class QAction;
 class QLabel;
@@ -44,6 +45,7 @@ public:
     ResultDock* resultDock() const { return resultDock_; }
     HistoryDock* historyDock() const { return historyDock_; }
     DeviceStatusDock* deviceDock() const { return deviceDock_; }
+    LogDock* logDock() const { return logDock_; }
     const core::Cloud& cloud() const { return *cloud_; }
     QAction* locateAction() const { return locateAction_; }
     QAction* scanAction() const { return scanAction_; }
@@ -108,7 +110,7 @@ private:
     void createColouringActions(QMenu* viewMenu);
     void showAbout();
     void reportError(const QString& title, const QString& message);
-    void log(const QString& message);
+    void log(const QString& message, LogDock::Level level = LogDock::Level::Info);
     void onLocateDone();
     void onDeviceJobDone(const DeviceJobResult& result);
     void whenDevicesReady(bool locate, const std::function<void()>& action);
@@ -124,7 +126,7 @@ private:
     DeviceSession* devices_ = nullptr;
     std::shared_ptr<RunHistory> history_;
     QString cloudPath_;
-    QPlainTextEdit* logView_ = nullptr;
+    LogDock* logDock_ = nullptr;
     QProgressBar* progressBar_ = nullptr;
     QPushButton* cancelButton_ = nullptr;
     core::Cloud::Ptr cloud_;
@@ -135,6 +137,7 @@ private:
     QAction* settingsAction_ = nullptr;
     QAction* siteSetupAction_ = nullptr;
     QAction* calibrationAction_ = nullptr;
+    QAction* historyAction_ = nullptr;
     core::Cloud::Ptr lastScene_{new core::Cloud};
     AppSettings settings_;
     QAction* saveAction_ = nullptr;

@@ -19,8 +19,12 @@ public:
 
     void showResult(const core::LocatorResult& result);
     void clear();
+    // The corners on screen and on the clipboard in millimetres (default) or metres; the
+    // exported files keep their documented units.
+    void setMetres(bool metres);
+    bool metres() const { return metres_; }
 
-    // Tab-separated label and x y z in mm, one corner per line: what Copy puts on the clipboard.
+    // Tab-separated label and x y z in the shown unit, one corner per line: what Copy puts on the clipboard.
     QString cornersAsText() const;
     bool exportJson(const QString& path) const;
     // label, x, y, z in mm: one line per corner, with a header line.
@@ -38,6 +42,7 @@ private:
     QPushButton* exportCsv_ = nullptr;
     core::LocatorResult last_;
     bool hasResult_ = false;
+    bool metres_ = false;
 };
 
 }  // namespace wltcl::ui

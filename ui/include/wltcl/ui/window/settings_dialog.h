@@ -47,6 +47,7 @@ private:
     QLineEdit* serverAddress_ = nullptr;
     QSpinBox* serverPort_ = nullptr;
     QComboBox* language_ = nullptr;
+    QComboBox* units_ = nullptr;
     QLabel* problem_ = nullptr;
     QDialogButtonBox* buttons_ = nullptr;
 };
