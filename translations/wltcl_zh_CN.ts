@@ -977,6 +977,14 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
             <source>Site files (*.json)</source>
             <translation>场地文件 (*.json)</translation>
         </message>
+        <message>
+            <source>Limit the selection's depth to</source>
+            <translation>将选择深度限制为</translation>
+        </message>
+        <message>
+            <source> m from the camera</source>
+            <translation> 米（距相机）</translation>
+        </message>
     </context>
     <context>
         <name>wltcl::ui::CalibrationWizard</name>

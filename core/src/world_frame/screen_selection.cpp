@@ -21,4 +21,12 @@ Eigen::Vector4d projectToScreen(const Eigen::Matrix4d& m, const Eigen::Vector3d&
     return {clip.x() / clip.w(), clip.y() / clip.w(), clip.z() / clip.w(), clip.w()};
 }
 
+SelectionRegion limitDepth(const SelectionRegion& frustum, const Eigen::Vector3d& eye, const Eigen::Vector3d& direction, double depth) {
+    const Eigen::Vector3d d = direction.normalized();
+    SelectionRegion limited = frustum;
+    // Inside when d.(p - eye) <= depth, written as n.p + w >= 0.
+    limited.planes.emplace_back(-d.x(), -d.y(), -d.z(), d.dot(eye) + depth);
+    return limited;
+}
+
 }  // namespace wltcl::core

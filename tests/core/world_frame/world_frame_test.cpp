@@ -331,3 +331,16 @@ TEST(ScreenSelectionTest, ADepthLimitCutsWhatLiesBehindTheBoard) {
 
 }  // namespace
 }  // namespace wltcl::core
+
+namespace wltcl::core {
+namespace {
+
+TEST(ScreenSelectionTest, ADepthLimitCutsTheFrustumAlongTheView) {
+    const SelectionRegion everything = SelectionRegion::frustum({});
+    const SelectionRegion near = limitDepth(everything, Eigen::Vector3d(0, 0, 10), Eigen::Vector3d(0, 0, -2), 4.0);
+    EXPECT_TRUE(near.contains(Eigen::Vector3d(3, 1, 7)));    // 3 m in front of the eye
+    EXPECT_FALSE(near.contains(Eigen::Vector3d(0, 0, 5)));   // 5 m: beyond the limit
+}
+
+}  // namespace
+}  // namespace wltcl::core

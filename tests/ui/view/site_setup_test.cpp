@@ -88,6 +88,18 @@ private slots:
         QVERIFY((p3 - Eigen::Vector3d(bay().bay.yard.parkingLength, bay().bay.yard.parkingWidth, 0.0)).norm() < 0.05);
     }
 
+    void aDepthLimitShortOfTheBoardsSelectsNothing() {
+        SiteSetupDialog dialog(bay().scene);
+        dialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        dialog.setDepthLimit(0.5);  // the camera is far above the bay
+        dragAround(dialog.view()->interactionSurface(), pixelOf(*dialog.view(), bay().boardInView(0)), 18);
+        QVERIFY(!dialog.fit(0));
+        dialog.setDepthLimit(0.0);
+        dragAround(dialog.view()->interactionSurface(), pixelOf(*dialog.view(), bay().boardInView(0)), 18);
+        QVERIFY2(dialog.fit(0).has_value(), qPrintable(dialog.boardStatus(0)));
+    }
+
     void aDragOverBareGroundSaysWhatIsWrong() {
         SiteSetupDialog dialog(bay().scene);
         dialog.show();

@@ -25,6 +25,7 @@
 #include <vtkMapper.h>
 #include <vtkPolyData.h>
 #include <vtkLookupTable.h>
+#include <vtkAxesActor.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
 
@@ -85,6 +86,7 @@ void CloudView::showCloud(const core::Cloud& cloud) {
     resultActors_.clear();
     for (auto* overlay : {&highlightActor_, &markerActor_, &outlineActor_})
         if (*overlay) renderer_->RemoveViewProp(*overlay), *overlay = nullptr;
+    if (axes_) axes_->SetVisibility(false);
     cloud_ = cloud;
     planeLabels_.clear();
     rebuildCloudActors();
@@ -198,6 +200,15 @@ Eigen::Matrix4d CloudView::viewProjection() const {
     return result;
 }
 
+std::pair<Eigen::Vector3d, Eigen::Vector3d> CloudView::cameraRay() const {
+    if (!bridge_) return {Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ()};
+    vtkCamera* camera = renderer_->GetActiveCamera();
+    Eigen::Vector3d eye, focus;
+    camera->GetPosition(eye.data());
+    camera->GetFocalPoint(focus.data());
+    return {eye, (focus - eye).normalized()};
+}
+
 core::SelectionRegion CloudView::selectionFrustum(const QRect& rectangle) const {
     const double w = std::max(1, width()), h = std::max(1, height());
     core::ScreenRectangle screen;
@@ -258,6 +269,23 @@ void CloudView::showOutline(const std::vector<Eigen::Vector3d>& corners) {
     if (outlineActor_) renderer_->RemoveViewProp(outlineActor_);
     outlineActor_ = corners.size() < 2 ? nullptr : makeOutlineActor(corners, 0.2, 0.9, 0.3);
     if (outlineActor_) renderer_->AddViewProp(outlineActor_);
+    bridge_->update();
+}
+
+void CloudView::showSite(const core::Site& site) {
+    if (!bridge_) return;
+    const double length = site.parkingArea.length, width = site.parkingArea.width;
+    showOutline({{0, 0, 0}, {length, 0, 0}, {length, width, 0}, {0, width, 0}});
+    std::vector<Eigen::Vector3d> reflectors;
+    for (const auto& centre : site.reflectorCentres) reflectors.push_back(site.worldFromPlatform * centre);
+    showMarkers(reflectors);
+    if (!axes_) {
+        axes_ = vtkSmartPointer<vtkAxesActor>::New();
+        axes_->SetTotalLength(1.0, 1.0, 1.0);
+        axes_->SetAxisLabels(true);
+        renderer_->AddViewProp(axes_);
+    }
+    axes_->SetVisibility(true);
     bridge_->update();
 }
 

@@ -3,7 +3,12 @@
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkCubeSource.h>
+#include <vtkBillboardTextActor3D.h>
+
+#include "wltcl/core/keypoints/keypoint_labelling.h"
+
 #include <vtkPoints.h>
+#include <vtkTextProperty.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -37,6 +42,37 @@ vtkSmartPointer<vtkActor> keyPointActor(const core::KeyPoints& points) {
     actor->GetProperty()->SetPointSize(12.0f);
     actor->GetProperty()->SetRenderPointsAsSpheres(true);
     return actor;
+}
+
+// Every 3-D segment the line detection kept, thin and pale under the edges.
+vtkSmartPointer<vtkActor> segmentActor(const std::vector<core::LineSegment>& segments) {
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    auto lines = vtkSmartPointer<vtkCellArray>::New();
+    for (const auto& segment : segments) {
+        const vtkIdType ids[2] = {points->InsertNextPoint(segment.start.data()), points->InsertNextPoint(segment.end.data())};
+        lines->InsertNextCell(2, ids);
+    }
+    auto data = vtkSmartPointer<vtkPolyData>::New();
+    data->SetPoints(points);
+    data->SetLines(lines);
+    auto actor = actorOf(data, 0.85, 0.85, 0.9);
+    actor->GetProperty()->SetLineWidth(1.0f);
+    actor->GetProperty()->SetOpacity(0.6);
+    return actor;
+}
+
+// "front-left-bottom" and so on beside each key point, always facing the camera.
+std::vector<vtkSmartPointer<vtkProp>> keyPointLabels(const core::KeyPoints& points) {
+    std::vector<vtkSmartPointer<vtkProp>> labels;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+        label->SetInput(core::kKeyPointLabels[i]);
+        label->SetPosition(points[i].x(), points[i].y(), points[i].z() + 0.15);
+        label->GetTextProperty()->SetFontSize(13);
+        label->GetTextProperty()->SetColor(1.0, 0.95, 0.6);
+        labels.push_back(label);
+    }
+    return labels;
 }
 
 vtkSmartPointer<vtkActor> edgeActor(const core::EdgeQuad& edges) {
@@ -74,10 +110,12 @@ vtkSmartPointer<vtkActor> regionActor(const core::LocatorResult& result) {
 
 std::vector<vtkSmartPointer<vtkProp>> makeResultActors(const core::LocatorResult& result) {
     std::vector<vtkSmartPointer<vtkProp>> actors;
+    if (!result.segments.empty()) actors.push_back(segmentActor(result.segments));
     if (result.hasContourLines) actors.push_back(edgeActor(result.contourLines));
     if (!result.located()) return actors;
     actors.push_back(keyPointActor(result.keyPoints));
     actors.push_back(regionActor(result));
+    for (auto& label : keyPointLabels(result.keyPoints)) actors.push_back(label);
     return actors;
 }
 

@@ -107,10 +107,12 @@ void MainWindow::createActions() {
     connect(locateCloudAction_, &QAction::triggered, this, &MainWindow::locateInCloud);
 
     siteSetupAction_ = new QAction(tr("Site set-&up..."), this);
+    siteSetupAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
     siteSetupAction_->setToolTip(tr("Pick the four reflective boards in a sweep of the empty bay and save the site file"));
     connect(siteSetupAction_, &QAction::triggered, this, &MainWindow::showSiteSetup);
 
     calibrationAction_ = new QAction(tr("&Calibration wizard..."), this);
+    calibrationAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C));
     calibrationAction_->setToolTip(tr("Calibrate the LiDAR's mounting on the platform from sweeps of boards"));
     connect(calibrationAction_, &QAction::triggered, this, &MainWindow::showCalibrationWizard);
 
@@ -386,7 +388,11 @@ void MainWindow::onLocateDone() {
 }
 
 void MainWindow::showLocatorResult(const core::LocatorResult& result, const QString& cloudPath) {
-    if (!history_->record(result, cloudPath)) log(tr("History: %1").arg(history_->errorString()));
+    // Which site and calibration the run used, so a later look at the history can tell.
+    const auto& site = devices_->site();
+    const QString siteName = site ? (settings_.siteFile.isEmpty() ? devices_->description() : settings_.siteFile) : QString();
+    const QString calibration = site ? QString::fromStdString(site->calibrationId) : QString();
+    if (!history_->record(result, cloudPath, siteName, calibration)) log(tr("History: %1").arg(history_->errorString()), LogDock::Level::Warning);
     historyDock_->refresh();
     resultDock_->showResult(result);
     view_->showResult(result);

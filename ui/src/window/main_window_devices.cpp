@@ -240,6 +240,7 @@ void MainWindow::onDeviceJobDone(const DeviceJobResult& job) {
     *cloud_ = shown;
     cloudPath_ = keepScanCloud(shown);
     view_->showCloud(*cloud_);
+    if (site) view_->showSite(*site);  // the scene and the vehicle are both shown in the world frame
     resultDock_->clear();
     emit cloudLoaded(static_cast<int>(cloud_->size()));
     if (!job.locate) {

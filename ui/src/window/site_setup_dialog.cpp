@@ -1,6 +1,7 @@
 #include "wltcl/ui/window/site_setup_dialog.h"
 
 #include <QButtonGroup>
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
@@ -15,6 +16,7 @@
 
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/io/cloud_io.h"
+#include "wltcl/core/world_frame/screen_selection.h"
 #include "wltcl/core/world_frame/site_file.h"
 #include "wltcl/ui/view/cloud_view.h"
 #include "wltcl/ui/window/intensity_histogram.h"
@@ -86,6 +88,14 @@ QWidget* SiteSetupDialog::boardPanel() {
     thresholdRow->addWidget(threshold_);
     thresholdRow->addWidget(thresholdLabel_);
     form->addRow(tr("Board intensity threshold"), thresholdRow);
+    limitDepth_ = new QCheckBox(tr("Limit the selection's depth to"));
+    depth_ = new QDoubleSpinBox;
+    depth_->setRange(0.5, 100.0);
+    depth_->setValue(20.0);
+    depth_->setSuffix(tr(" m from the camera"));
+    depth_->setEnabled(false);
+    connect(limitDepth_, &QCheckBox::toggled, depth_, &QWidget::setEnabled);
+    form->addRow(limitDepth_, depth_);
     cropLowest_ = new QDoubleSpinBox;
     cropLowest_->setRange(0.0, 2.0);
     cropLowest_->setValue(0.3);
@@ -152,7 +162,12 @@ void SiteSetupDialog::setCurrentBoard(int board) {
 int SiteSetupDialog::currentBoard() const { return boards_->checkedId(); }
 
 void SiteSetupDialog::selectRegion(const QRect& widgetRectangle) {
-    assignRegion(currentBoard(), view_->selectionFrustum(widgetRectangle));
+    core::SelectionRegion region = view_->selectionFrustum(widgetRectangle);
+    if (limitDepth_->isChecked()) {
+        const auto [eye, direction] = view_->cameraRay();
+        region = core::limitDepth(region, eye, direction, depth_->value());
+    }
+    assignRegion(currentBoard(), region);
     // The next board, so four drags in a row set up the site.
     if (currentBoard() < 3 && fits_[static_cast<std::size_t>(currentBoard())]) setCurrentBoard(currentBoard() + 1);
 }
@@ -162,6 +177,11 @@ void SiteSetupDialog::assignRegion(int board, const core::SelectionRegion& viewR
     refit(board);
     showBoard(board);
     rebuildSite();
+}
+
+void SiteSetupDialog::setDepthLimit(double metres) {
+    limitDepth_->setChecked(metres > 0.0);
+    if (metres > 0.0) depth_->setValue(metres);
 }
 
 void SiteSetupDialog::setIntensityThreshold(int rssi) {

@@ -19,6 +19,10 @@ struct ScreenRectangle {
 // of the camera". Needs only the camera, not the graphics card: testable without OpenGL.
 SelectionRegion frustumFromScreen(const Eigen::Matrix4d& viewProjection, const ScreenRectangle& rectangle);
 
+// The frustum cut at `depth` metres from the eye along the viewing direction, so a board is
+// picked without what lies behind it in the same rectangle.
+SelectionRegion limitDepth(const SelectionRegion& frustum, const Eigen::Vector3d& eye, const Eigen::Vector3d& direction, double depth);
+
 // Where a world point lands in normalised device coordinates (x, y, depth); w <= 0 is behind.
 Eigen::Vector4d projectToScreen(const Eigen::Matrix4d& viewProjection, const Eigen::Vector3d& point);
 

@@ -7,6 +7,7 @@
 #include "wltcl/core/common/point_types.h"
 #include "wltcl/core/keypoints/locator_result.h"
 #include "wltcl/core/world_frame/selection_region.h"
+#include "wltcl/core/world_frame/site_file.h"
 #include "wltcl/ui/view/cloud_colouring.h"
 
 #include <Eigen/Core>
@@ -20,6 +21,7 @@ class vtkActor;
 class vtkProp;
 class vtkRenderer;
 class vtkScalarBarActor;
+class vtkAxesActor;
 
 namespace wltcl::ui {
 
@@ -65,6 +67,8 @@ public:
 
     // The camera's world-to-clip matrix (VTK's composite projection for the view's aspect).
     Eigen::Matrix4d viewProjection() const;
+    // Where the camera is and where it looks (unit vector), in the scene's frame.
+    std::pair<Eigen::Vector3d, Eigen::Vector3d> cameraRay() const;
     // The selection frustum of a rubber band drawn in widget pixels (for picking reflectors).
     core::SelectionRegion selectionFrustum(const QRect& widgetRectangle) const;
 
@@ -80,6 +84,9 @@ public:
     void showMarkers(const std::vector<Eigen::Vector3d>& points);
     // A closed green outline (the parking area); an empty list removes it.
     void showOutline(const std::vector<Eigen::Vector3d>& corners);
+    // The site in the world frame: the parking area outlined on the ground, the reflector centres
+    // and the world axes (X red, Y green, Z blue, 1 m) at P1.
+    void showSite(const core::Site& site);
     // The widget that receives the mouse (the render surface), for tests that drag on it.
     QWidget* interactionSurface() const;
 
@@ -99,6 +106,7 @@ private:
 
     vtkSmartPointer<vtkActor> cloudActor_, thinnedActor_;
     vtkSmartPointer<vtkScalarBarActor> colourBar_;
+    vtkSmartPointer<vtkAxesActor> axes_;
     core::Cloud cloud_;
     std::vector<int> planeLabels_;
     CloudColouring colouring_;

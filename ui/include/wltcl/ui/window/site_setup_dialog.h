@@ -52,6 +52,8 @@ public:
     bool saveTo(const QString& path);
     QString savedPath() const { return savedPath_; }
 
+    // Rubber bands reach only this far from the camera (metres); 0 for no limit.
+    void setDepthLimit(double metres);
     // Board points' intensity threshold; 0 lets each board's histogram decide (Otsu).
     void setIntensityThreshold(int rssi);
 
@@ -73,7 +75,8 @@ private:
     QSlider* threshold_ = nullptr;
     QLabel* thresholdLabel_ = nullptr;
     QLabel* frame_ = nullptr;
-    QDoubleSpinBox *cropLowest_ = nullptr, *cropHighest_ = nullptr;
+    QDoubleSpinBox *cropLowest_ = nullptr, *cropHighest_ = nullptr, *depth_ = nullptr;
+    QCheckBox* limitDepth_ = nullptr;
     QPushButton* save_ = nullptr;
     std::array<std::optional<core::SelectionRegion>, 4> regions_;
     std::array<std::optional<core::ReflectorFit>, 4> fits_;
