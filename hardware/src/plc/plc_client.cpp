@@ -127,6 +127,7 @@ std::optional<PlcStatus> PlcClient::poll() {
                                          std::to_string(status.protocolVersion & 0xFF) + ", expected 1.0");
         return std::nullopt;
     }
+    if (observer_) observer_(status);
     return status;
 }
 

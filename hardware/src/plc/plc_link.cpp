@@ -5,6 +5,10 @@ namespace wltcl::hardware {
 PlcLink::PlcLink(PlcClient::Settings settings, std::chrono::milliseconds pollInterval, QObject* parent)
     : QObject(parent), client_(std::move(settings)), pollInterval_(pollInterval) {
     qRegisterMetaType<wltcl::hardware::PlcStatus>();
+    // Statuses read by jobs (a sweep) reach the displays too; the link's own polls emit below.
+    client_.setStatusObserver([this](const PlcStatus& status) {
+        if (inJob_ && confirmed_) emit statusChanged(status);
+    });
 }
 
 PlcLink::~PlcLink() { stop(); }
@@ -42,7 +46,11 @@ void PlcLink::run() {
         }
         if (!ensureConnected()) continue;
         pollOnce();
-        if (client_.connected()) runJobs();
+        if (client_.connected()) {
+            inJob_ = true;
+            runJobs();
+            inJob_ = false;
+        }
         waitFor(pollInterval_);
     }
 }

@@ -38,6 +38,8 @@ private slots:
         const int historyBefore = window.historyDock()->table()->rowCount();
         window.locateAction()->trigger();
         QVERIFY(!window.locateAction()->isEnabled());  // one job at a time
+        // The platform angle moves on the dock while the sweep runs.
+        QTRY_VERIFY_WITH_TIMEOUT(window.deviceDock()->stateText() == QStringLiteral("Sweeping"), 15000);
         QVERIFY(!window.scanAction()->isEnabled());
         QVERIFY(finished.wait(60000));
         QCOMPARE(finished.at(0).at(0).toBool(), true);
@@ -52,6 +54,8 @@ private slots:
         const double rate = dock->lidarText().section(QLatin1Char(' '), 0, 0).toDouble();  // 187.5 packets/s, give or take a timer tick
         QVERIFY2(rate > 100 && rate < 300, qPrintable(dock->lidarText()));
         QTRY_VERIFY_WITH_TIMEOUT(dock->heartbeatText().endsWith(QStringLiteral("ms ago")), 5000);
+        // Statuses kept coming while the sweep ran as a job, so the age stays short.
+        QVERIFY2(dock->heartbeatText().section(QLatin1Char(' '), 0, 0).toInt() < 2000, qPrintable(dock->heartbeatText()));
         QCOMPARE(dock->sweepText(), QStringLiteral("done"));
         QCOMPARE(dock->faultText(), QStringLiteral("none"));
     }

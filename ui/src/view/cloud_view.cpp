@@ -282,7 +282,7 @@ void CloudView::showSite(const core::Site& site) {
     if (!axes_) {
         axes_ = vtkSmartPointer<vtkAxesActor>::New();
         axes_->SetTotalLength(1.0, 1.0, 1.0);
-        axes_->SetAxisLabels(true);
+        axes_->SetAxisLabels(false);  // X red, Y green, Z blue (user guide)
         renderer_->AddViewProp(axes_);
     }
     axes_->SetVisibility(true);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -90,6 +91,8 @@ public:
     std::optional<std::uint16_t> readResultSequence();
 
     const PlcError& lastError() const { return error_; }
+    // Sees every status read, also those of a sweep running as a job, so displays stay live.
+    void setStatusObserver(std::function<void(const PlcStatus&)> observer) { observer_ = std::move(observer); }
     std::uint16_t lastSequence() const { return sequence_; }
 
 private:
@@ -99,6 +102,7 @@ private:
     Settings settings_;
     modbus_t* context_ = nullptr;
     PlcError error_;
+    std::function<void(const PlcStatus&)> observer_;
     std::uint16_t sequence_ = 0, heartbeat_ = 0;
 };
 

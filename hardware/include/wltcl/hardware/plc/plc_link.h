@@ -59,6 +59,7 @@ private:
     std::deque<Job> jobs_;
     bool running_ = false;
     bool lossReported_ = false, confirmed_ = false, haveAlive_ = false;
+    bool inJob_ = false;  // worker thread only
     int frozenPolls_ = 0;
     std::uint16_t lastAlive_ = 0;
 };
