@@ -9,3 +9,8 @@ target_link_libraries(wltcl_bench_calibration PRIVATE wltcl::core benchmark::ben
 
 add_executable(wltcl_bench_lidar lidar_bench.cpp)
 target_link_libraries(wltcl_bench_lidar PRIVATE wltcl::core wltcl::hardware benchmark::benchmark wltcl::warnings)
+
+if(WLTCL_BUILD_GUI)
+  add_executable(wltcl_bench_view view_bench.cpp)
+  target_link_libraries(wltcl_bench_view PRIVATE wltcl::ui benchmark::benchmark wltcl::warnings)
+endif()

@@ -136,8 +136,8 @@ private slots:
         view.showCloud(cloud);
         QCOMPARE(view.displayedPointCount(), cloud.size());
         view.setInteracting(true);
-        QVERIFY(view.displayedPointCount() <= CloudView::kLevelOfDetailPoints / 2);
-        QVERIFY(view.displayedPointCount() > 100'000);
+        QVERIFY(view.displayedPointCount() <= CloudView::kMovingPoints);
+        QVERIFY(view.displayedPointCount() > CloudView::kMovingPoints / 2);
         view.setInteracting(false);
         QCOMPARE(view.displayedPointCount(), cloud.size());
         // A drag on the view is an interaction: afterwards every point is back.

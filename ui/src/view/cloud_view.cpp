@@ -111,7 +111,7 @@ void CloudView::rebuildCloudActors() {
     colourHigh_ = full.high;
     renderer_->AddActor(cloudActor_);
     if (cloud_.size() > kLevelOfDetailPoints) {
-        thinnedActor_ = makeColouredCloud(cloud_, colouring, pointSize_, (cloud_.size() + kLevelOfDetailPoints / 2 - 1) / (kLevelOfDetailPoints / 2)).actor;
+        thinnedActor_ = makeColouredCloud(cloud_, colouring, pointSize_, (cloud_.size() + kMovingPoints - 1) / kMovingPoints).actor;
         renderer_->AddActor(thinnedActor_);
     }
     setInteracting(interacting_);

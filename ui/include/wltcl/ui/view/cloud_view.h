@@ -51,6 +51,7 @@ public:
 
     // Level of detail: clouds above this many points are drawn thinned while the camera moves.
     static constexpr std::size_t kLevelOfDetailPoints = 500'000;
+    static constexpr std::size_t kMovingPoints = 150'000;  // drawn while moving (docs/benchmarks.md)
     void setInteracting(bool interacting);
     std::size_t displayedPointCount() const;
     // Draws the located compartment over the cloud, replacing an earlier result.
