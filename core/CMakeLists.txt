@@ -35,6 +35,7 @@ add_library(wltcl_core
   src/world_frame/site_file.cpp
   src/world_frame/site_setup.cpp
   src/world_frame/selection_region.cpp
+  src/geometry/cloud_transform.cpp
   src/world_frame/screen_selection.cpp
   src/simulation/triangle_mesh.cpp
   src/simulation/ray_caster.cpp

@@ -1,5 +1,7 @@
 #include "wltcl/core/simulation/truck_scene.h"
 
+#include "wltcl/core/geometry/cloud_transform.h"
+
 #include <cmath>
 
 #include "wltcl/core/common/input_error.h"
@@ -112,10 +114,7 @@ TruckScene makeEmptyYard(const YardSettings& yard, std::mt19937_64& random) {
 Cloud scanScene(const TruckScene& scene, const ScannerSettings& scanner, const Eigen::Isometry3d& platformFromWorld,
                 std::uint64_t seed) {
     const RayCaster caster(scene.mesh);
-    Cloud cloud = scanSweep(caster, scene.mesh, scanner, seed);
-    const Eigen::Matrix4f m = platformFromWorld.matrix().cast<float>();
-    for (auto& p : cloud) p.getVector3fMap() = (m * Eigen::Vector4f(p.x, p.y, p.z, 1.0f)).head<3>();
-    return cloud;
+    return transformCloud(scanSweep(caster, scene.mesh, scanner, seed), platformFromWorld);
 }
 
 Cloud scanVehicle(const TruckScene& scene, ScanVariant variant, const YardSettings& yard,

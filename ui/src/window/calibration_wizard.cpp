@@ -16,6 +16,7 @@
 
 #include "wltcl/core/calibration/board_finder.h"
 #include "wltcl/core/common/input_error.h"
+#include "wltcl/core/geometry/cloud_transform.h"
 #include "wltcl/core/io/atomic_file.h"
 #include "wltcl/core/world_frame/site_file.h"
 #include "wltcl/core/world_frame/site_setup.h"
@@ -40,12 +41,7 @@ private:
     std::function<bool()> complete_;
 };
 
-core::Cloud turnedUp(const core::Cloud& cloud) {
-    core::Cloud out = cloud;
-    const Eigen::Matrix4f m = core::zUpFromPlatform().matrix().cast<float>();
-    for (auto& p : out) p.getVector3fMap() = (m * p.getVector4fMap()).head<3>();
-    return out;
-}
+core::Cloud turnedUp(const core::Cloud& cloud) { return core::transformCloud(cloud, core::zUpFromPlatform()); }
 
 // Both halves of every sweep, the first half dim and the second bright (intensity 0 and 255), so
 // with intensity colouring a board seen twice shows as two colours until the mounting is right.

@@ -9,6 +9,7 @@
 #include <QTimer>
 
 #include "wltcl/core/common/input_error.h"
+#include "wltcl/core/geometry/cloud_transform.h"
 #include "wltcl/core/io/cloud_io.h"
 #include "wltcl/hardware/common/pc_clock.h"
 #include "wltcl/hardware/lidar/lakibeam_receiver.h"
@@ -25,14 +26,6 @@
 
 namespace wltcl::ui {
 namespace {
-
-// The whole scene in the world frame, so the view's "top" looks down on the bay.
-core::Cloud toWorld(const core::Cloud& platformCloud, const core::Site& site) {
-    core::Cloud world = platformCloud;
-    const Eigen::Matrix4f transform = site.worldFromPlatform.matrix().cast<float>();
-    for (auto& point : world) point.getVector3fMap() = (transform * point.getVector4fMap()).head<3>();
-    return world;
-}
 
 // The device dock's LiDAR line, read from the receiver (which is thread-safe).
 void feedLidarCounters(DeviceStatusDock* dock, DeviceSession* devices) {
@@ -236,7 +229,7 @@ void MainWindow::onDeviceJobDone(const DeviceJobResult& job) {
             .arg(scan.lastLineToCloudMs, 0, 'f', 0));
     *lastScene_ = scan.cloud;
     const auto& site = devices_->site();
-    const core::Cloud shown = !job.locate && site ? toWorld(scan.cloud, *site) : job.locate ? outcome.vehicle : scan.cloud;
+    const core::Cloud shown = !job.locate && site ? core::transformCloud(scan.cloud, site->worldFromPlatform) : job.locate ? outcome.vehicle : scan.cloud;
     *cloud_ = shown;
     cloudPath_ = keepScanCloud(shown);
     view_->showCloud(*cloud_);

@@ -15,6 +15,7 @@
 #include <QVBoxLayout>
 
 #include "wltcl/core/common/input_error.h"
+#include "wltcl/core/geometry/cloud_transform.h"
 #include "wltcl/core/io/cloud_io.h"
 #include "wltcl/core/world_frame/screen_selection.h"
 #include "wltcl/core/world_frame/site_file.h"
@@ -23,13 +24,6 @@
 
 namespace wltcl::ui {
 namespace {
-
-core::Cloud turned(const core::Cloud& cloud, const Eigen::Isometry3d& pose) {
-    core::Cloud out = cloud;
-    const Eigen::Matrix4f m = pose.matrix().cast<float>();
-    for (auto& p : out) p.getVector3fMap() = (m * p.getVector4fMap()).head<3>();
-    return out;
-}
 
 QString metres(const Eigen::Vector3d& p) { return QStringLiteral("%1, %2, %3").arg(p.x(), 0, 'f', 3).arg(p.y(), 0, 'f', 3).arg(p.z(), 0, 'f', 3); }
 
@@ -47,7 +41,7 @@ SiteSetupDialog::SiteSetupDialog(const core::Cloud& platformScene, QWidget* pare
     connect(view_, &CloudView::rubberBandDrawn, this, &SiteSetupDialog::selectRegion);
     layout->addWidget(view_, 3);
     layout->addWidget(boardPanel(), 1);
-    viewScene_ = turned(platformScene, core::zUpFromPlatform());
+    viewScene_ = core::transformCloud(platformScene, core::zUpFromPlatform());
     showScene();
 }
 
@@ -140,7 +134,7 @@ void SiteSetupDialog::showScene() {
 
 bool SiteSetupDialog::openScene(const QString& path) {
     try {
-        viewScene_ = turned(*core::loadCloud(path.toStdString()).cloud, core::zUpFromPlatform());
+        viewScene_ = core::transformCloud(*core::loadCloud(path.toStdString()).cloud, core::zUpFromPlatform());
     } catch (const core::InputError& error) {
         frame_->setText(QString::fromUtf8(error.what()));
         return false;
