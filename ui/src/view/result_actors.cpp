@@ -44,8 +44,9 @@ vtkSmartPointer<vtkActor> keyPointActor(const core::KeyPoints& points) {
     return actor;
 }
 
-// Every 3-D segment the line detection kept, thin and pale under the edges.
-vtkSmartPointer<vtkActor> segmentActor(const std::vector<core::LineSegment>& segments) {
+// Line segments in one colour (the detected segments pale and thin, the edges bold).
+template <typename Segments>
+vtkSmartPointer<vtkActor> linesActor(const Segments& segments, double r, double g, double b, float width) {
     auto points = vtkSmartPointer<vtkPoints>::New();
     auto lines = vtkSmartPointer<vtkCellArray>::New();
     for (const auto& segment : segments) {
@@ -55,9 +56,8 @@ vtkSmartPointer<vtkActor> segmentActor(const std::vector<core::LineSegment>& seg
     auto data = vtkSmartPointer<vtkPolyData>::New();
     data->SetPoints(points);
     data->SetLines(lines);
-    auto actor = actorOf(data, 0.85, 0.85, 0.9);
-    actor->GetProperty()->SetLineWidth(1.0f);
-    actor->GetProperty()->SetOpacity(0.6);
+    auto actor = actorOf(data, r, g, b);
+    actor->GetProperty()->SetLineWidth(width);
     return actor;
 }
 
@@ -73,21 +73,6 @@ std::vector<vtkSmartPointer<vtkProp>> keyPointLabels(const core::KeyPoints& poin
         labels.push_back(label);
     }
     return labels;
-}
-
-vtkSmartPointer<vtkActor> edgeActor(const core::EdgeQuad& edges) {
-    auto points = vtkSmartPointer<vtkPoints>::New();
-    auto lines = vtkSmartPointer<vtkCellArray>::New();
-    for (const auto& edge : edges) {
-        const vtkIdType ids[2] = {points->InsertNextPoint(edge.start.data()), points->InsertNextPoint(edge.end.data())};
-        lines->InsertNextCell(2, ids);
-    }
-    auto data = vtkSmartPointer<vtkPolyData>::New();
-    data->SetPoints(points);
-    data->SetLines(lines);
-    auto actor = actorOf(data, 1.0, 0.2, 0.9);
-    actor->GetProperty()->SetLineWidth(3.0f);
-    return actor;
 }
 
 vtkSmartPointer<vtkActor> regionActor(const core::LocatorResult& result) {
@@ -110,8 +95,11 @@ vtkSmartPointer<vtkActor> regionActor(const core::LocatorResult& result) {
 
 std::vector<vtkSmartPointer<vtkProp>> makeResultActors(const core::LocatorResult& result) {
     std::vector<vtkSmartPointer<vtkProp>> actors;
-    if (!result.segments.empty()) actors.push_back(segmentActor(result.segments));
-    if (result.hasContourLines) actors.push_back(edgeActor(result.contourLines));
+    if (!result.segments.empty()) {
+        actors.push_back(linesActor(result.segments, 0.85, 0.85, 0.9, 1.0f));
+        vtkActor::SafeDownCast(actors.back())->GetProperty()->SetOpacity(0.6);
+    }
+    if (result.hasContourLines) actors.push_back(linesActor(result.contourLines, 1.0, 0.2, 0.9, 3.0f));
     if (!result.located()) return actors;
     actors.push_back(keyPointActor(result.keyPoints));
     actors.push_back(regionActor(result));
