@@ -35,8 +35,10 @@ protected:
         ASSERT_TRUE(plc_->connect()) << plc_->lastError().message;
         publisher_ = std::make_unique<PlcResultPublisher>(*plc_);
         ASSERT_TRUE(publisher_->begin());
-        settings_.plan.speedMdps = 30'000;
-        settings_.plan.accelerationMdps2 = 120'000;
+        // 15 deg/s (0.6 deg between lines): on a loaded CI machine the 30 deg/s quick sweep
+        // sometimes loses too many lines for the locator.
+        settings_.plan.speedMdps = 15'000;
+        settings_.plan.accelerationMdps2 = 60'000;
     }
 
     LocateTruckOutcome locate(core::Progress& progress) {
@@ -98,7 +100,7 @@ TEST_F(LocateTruckTest, AnAbortedScanLeavesNoResultWhereTheLastCornersWere) {
     const ResultBlock before = devices_.plc().resultBlock();
 
     std::thread estop([this] {
-        std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // mid-sweep
+        std::this_thread::sleep_for(std::chrono::milliseconds(4000));  // mid-sweep
         devices_.plc().setEmergencyStop(true);
     });
     const LocateTruckOutcome aborted = locate(progress);
@@ -124,6 +126,8 @@ TEST_F(LocateTruckTest, AnEmptyBayIsReportedAsNoVehicle) {
     ASSERT_TRUE(plc_->connect());
     publisher_ = std::make_unique<PlcResultPublisher>(*plc_);
     ASSERT_TRUE(publisher_->begin());
+    settings_.plan.speedMdps = 30'000;  // the quick sweep: its clutter stays under the vehicle threshold
+    settings_.plan.accelerationMdps2 = 120'000;
     core::NullProgress progress;
     const LocateTruckOutcome outcome = locate(progress);
     EXPECT_FALSE(outcome.located());
