@@ -1,5 +1,6 @@
 # wltcl_core: every algorithm of the product. Eigen, PCL (no visualisation), Ceres; no Qt, no VTK.
 add_library(wltcl_core
+  src/common/point_array.cpp
   src/io/atomic_file.cpp
   src/io/cloud_io.cpp
   src/io/pcd_header_check.cpp

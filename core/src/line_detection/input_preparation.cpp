@@ -5,6 +5,7 @@
 #include <string>
 
 #include "wltcl/core/common/input_error.h"
+#include "wltcl/core/common/point_array.h"
 
 namespace wltcl::core {
 namespace {
@@ -34,11 +35,29 @@ struct KeyedPoint {
     Eigen::Vector3f point;
 };
 
+// Stable least-significant-digit radix sort by key, 11 bits a pass, over only as many passes
+// as the largest key needs (a truck's cells need about 40 bits): several times faster than a
+// comparison sort of 24-byte records.
+void sortByKey(PointArray<KeyedPoint>& keyed) {
+    std::uint64_t largest = 0;
+    for (const auto& entry : keyed) largest = std::max(largest, entry.key);
+    constexpr int kDigitBits = 11;
+    constexpr std::uint64_t kDigitMask = (1u << kDigitBits) - 1;
+    PointArray<KeyedPoint> sorted(keyed.size());
+    for (int shift = 0; shift < 64 && (largest >> shift) != 0; shift += kDigitBits) {
+        std::vector<std::size_t> start(kDigitMask + 2, 0);
+        for (const auto& entry : keyed) ++start[((entry.key >> shift) & kDigitMask) + 1];
+        for (std::size_t d = 1; d < start.size(); ++d) start[d] += start[d - 1];
+        for (const auto& entry : keyed) sorted[start[(entry.key >> shift) & kDigitMask]++] = entry;
+        keyed.swap(sorted);
+    }
+}
+
 // Z-order (Morton) keys of the cells of size `cell`: neighbours in space become neighbours in
 // memory, which roughly halves the cost of the k-NN queries. Sorted by key, then coordinates,
 // so the order depends only on the points, not on the order they came in.
-std::vector<KeyedPoint> sortInZOrder(const PointList& points, double cell) {
-    std::vector<KeyedPoint> keyed(points.size());
+PointArray<KeyedPoint> sortInZOrder(const PointArray<Eigen::Vector3f>& points, double cell) {
+    PointArray<KeyedPoint> keyed(points.size());
     if (points.empty()) return keyed;
     Eigen::Vector3f lowest = points.front();
     for (const auto& p : points) lowest = lowest.cwiseMin(p);
@@ -49,9 +68,17 @@ std::vector<KeyedPoint> sortInZOrder(const PointList& points, double cell) {
                         spreadBits(static_cast<std::uint64_t>(c.z())) << 2,
                     points[i]};
     }
-    std::sort(keyed.begin(), keyed.end(), [](const KeyedPoint& a, const KeyedPoint& b) {
-        return a.key != b.key ? a.key < b.key : lexicographicLess(a.point, b.point);
-    });
+    sortByKey(keyed);
+    // Points sharing a cell: in coordinate order, whatever order they came in.
+    for (std::size_t begin = 0; begin < keyed.size();) {
+        std::size_t end = begin + 1;
+        while (end < keyed.size() && keyed[end].key == keyed[begin].key) ++end;
+        if (end - begin > 1) {
+            std::sort(keyed.begin() + static_cast<std::ptrdiff_t>(begin), keyed.begin() + static_cast<std::ptrdiff_t>(end),
+                      [](const KeyedPoint& a, const KeyedPoint& b) { return lexicographicLess(a.point, b.point); });
+        }
+        begin = end;
+    }
     return keyed;
 }
 
@@ -60,7 +87,7 @@ std::vector<KeyedPoint> sortInZOrder(const PointList& points, double cell) {
 PreparedInput prepareInput(const Cloud& cloud, std::size_t minimumPoints, double voxelSize) {
     PreparedInput prepared;
     prepared.pointsIn = cloud.size();
-    PointList finite;
+    PointArray<Eigen::Vector3f> finite;
     finite.reserve(cloud.size());
     for (const auto& point : cloud) {
         if (std::isfinite(point.x) && std::isfinite(point.y) && std::isfinite(point.z))
@@ -70,7 +97,7 @@ PreparedInput prepareInput(const Cloud& cloud, std::size_t minimumPoints, double
     }
     // One sort serves both paths: with thinning, the points of one voxel are adjacent and become
     // their centroid; without, exact duplicates are adjacent and are dropped.
-    const std::vector<KeyedPoint> keyed = sortInZOrder(finite, voxelSize > 0.0 ? voxelSize : kOrderCell);
+    const PointArray<KeyedPoint> keyed = sortInZOrder(finite, voxelSize > 0.0 ? voxelSize : kOrderCell);
     prepared.points.reserve(keyed.size());
     for (std::size_t begin = 0; begin < keyed.size();) {
         std::size_t end = begin + 1;

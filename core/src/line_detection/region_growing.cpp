@@ -2,18 +2,34 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 
 namespace wltcl::core {
 namespace {
 
-// Flattest first; the index breaks ties instead of the reference's random epsilon.
+// Flattest first, ties in index order (the reference breaks them with a random epsilon).
+// A stable least-significant-digit radix sort on the curvature's bits: curvature is never
+// negative, and non-negative floats order like their bit patterns. Three 11-bit passes cost
+// a fraction of a comparison sort through the curvature array.
 std::vector<std::uint32_t> starterOrder(const PointFeatures& features) {
-    std::vector<std::uint32_t> order(features.curvature.size());
+    const std::size_t count = features.curvature.size();
+    std::vector<std::uint32_t> keys(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const float curvature = features.curvature[i] > 0.0f ? features.curvature[i] : 0.0f;
+        std::memcpy(&keys[i], &curvature, sizeof curvature);
+    }
+    std::vector<std::uint32_t> order(count), sorted(count);
     std::iota(order.begin(), order.end(), 0u);
-    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-        return features.curvature[a] < features.curvature[b];
-    });
+    constexpr int kDigitBits = 11;
+    for (int shift = 0; shift < 32; shift += kDigitBits) {
+        std::vector<std::uint32_t> start((1u << kDigitBits) + 1, 0);
+        const auto digit = [&](std::uint32_t point) { return (keys[point] >> shift) & ((1u << kDigitBits) - 1); };
+        for (const std::uint32_t point : order) ++start[digit(point) + 1];
+        std::partial_sum(start.begin(), start.end(), start.begin());
+        for (const std::uint32_t point : order) sorted[start[digit(point)]++] = point;
+        order.swap(sorted);
+    }
     return order;
 }
 

@@ -1,0 +1,72 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <new>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace wltcl::core {
+
+namespace detail {
+// Large blocks come from their own 2 MiB-aligned mapping with transparent huge pages
+// requested; small ones from the ordinary heap.
+void* allocateLarge(std::size_t bytes);
+void deallocateLarge(void* block, std::size_t bytes) noexcept;
+constexpr std::size_t kLargeBlockBytes = std::size_t{1} << 20;
+}  // namespace detail
+
+// Allocator for the big per-point arrays of one run (neighbour tables, normals, labels).
+//
+// Two costs of std::vector dominate those arrays in a fresh process, and both are avoidable:
+// resize() zero-fills memory the algorithm overwrites anyway, and the first write to every
+// 4 KiB page is a page fault, which is expensive in a virtual machine. This allocator leaves
+// new elements default-initialised (uninitialised for numbers; the owner writes every one) and
+// backs blocks of 1 MiB and more with huge pages where the kernel offers them (Linux "madvise"
+// mode), one fault per 2 MiB instead of 512.
+template <class T>
+class PointArrayAllocator {
+public:
+    using value_type = T;
+
+    PointArrayAllocator() noexcept = default;
+    template <class U>
+    PointArrayAllocator(const PointArrayAllocator<U>&) noexcept {}
+
+    T* allocate(std::size_t count) {
+        const std::size_t bytes = count * sizeof(T);
+        if (bytes >= detail::kLargeBlockBytes) return static_cast<T*>(detail::allocateLarge(bytes));
+        return std::allocator<T>().allocate(count);
+    }
+    void deallocate(T* block, std::size_t count) noexcept {
+        const std::size_t bytes = count * sizeof(T);
+        if (bytes >= detail::kLargeBlockBytes) detail::deallocateLarge(block, bytes);
+        else std::allocator<T>().deallocate(block, count);
+    }
+
+    // Default-initialisation instead of value-initialisation: no zero fill.
+    template <class U>
+    void construct(U* place) noexcept(std::is_nothrow_default_constructible<U>::value) {
+        ::new (static_cast<void*>(place)) U;
+    }
+    template <class U, class... Arguments>
+    void construct(U* place, Arguments&&... arguments) {
+        ::new (static_cast<void*>(place)) U(std::forward<Arguments>(arguments)...);
+    }
+
+    template <class U>
+    bool operator==(const PointArrayAllocator<U>&) const noexcept {
+        return true;
+    }
+    template <class U>
+    bool operator!=(const PointArrayAllocator<U>&) const noexcept {
+        return false;
+    }
+};
+
+// A vector whose resize() leaves numbers unset; write every element before reading it.
+template <class T>
+using PointArray = std::vector<T, PointArrayAllocator<T>>;
+
+}  // namespace wltcl::core
