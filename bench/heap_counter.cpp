@@ -1,5 +1,6 @@
 #include "heap_counter.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -30,8 +31,35 @@ void release(void* pointer) noexcept {
     std::free(block);
 }
 
+// Aligned blocks keep their size one alignment unit in front, so the block stays aligned.
+void* allocateAligned(std::size_t size, std::align_val_t alignment) {
+    const auto unit = std::max(static_cast<std::size_t>(alignment), kHeader);
+    auto* block = static_cast<unsigned char*>(std::aligned_alloc(unit, size + unit));
+    if (!block) throw std::bad_alloc();
+    *reinterpret_cast<std::size_t*>(block + unit - sizeof(std::size_t)) = size;
+    const std::size_t now = inUse.fetch_add(size) + size;
+    std::size_t seen = peak.load();
+    while (now > seen && !peak.compare_exchange_weak(seen, now)) {
+    }
+    return block + unit;
+}
+
+void releaseAligned(void* pointer, std::align_val_t alignment) noexcept {
+    if (!pointer) return;
+    const auto unit = std::max(static_cast<std::size_t>(alignment), kHeader);
+    auto* block = static_cast<unsigned char*>(pointer) - unit;
+    inUse.fetch_sub(*reinterpret_cast<std::size_t*>(block + unit - sizeof(std::size_t)));
+    std::free(block);
+}
+
 }  // namespace
 
+void* operator new(std::size_t size, std::align_val_t alignment) { return allocateAligned(size, alignment); }
+void* operator new[](std::size_t size, std::align_val_t alignment) { return allocateAligned(size, alignment); }
+void operator delete(void* pointer, std::align_val_t alignment) noexcept { releaseAligned(pointer, alignment); }
+void operator delete[](void* pointer, std::align_val_t alignment) noexcept { releaseAligned(pointer, alignment); }
+void operator delete(void* pointer, std::size_t, std::align_val_t alignment) noexcept { releaseAligned(pointer, alignment); }
+void operator delete[](void* pointer, std::size_t, std::align_val_t alignment) noexcept { releaseAligned(pointer, alignment); }
 void* operator new(std::size_t size) { return allocate(size); }
 void* operator new[](std::size_t size) { return allocate(size); }
 void operator delete(void* pointer) noexcept { release(pointer); }

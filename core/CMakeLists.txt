@@ -6,6 +6,7 @@ add_library(wltcl_core
   src/io/pcd_header_check.cpp
   src/line_detection/input_preparation.cpp
   src/line_detection/point_set_pca.cpp
+  src/line_detection/box_hierarchy.cpp
   src/line_detection/nearest_neighbours.cpp
   src/line_detection/point_features.cpp
   src/line_detection/region_growing.cpp

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config ccache clang-format clang libclang-rt-14-dev
   qt6-base-dev qt6-tools-dev qt6-l10n-tools qt6-tools-dev-tools libqt6opengl6-dev libqt6sql6-sqlite
   libvtk9-dev libpcl-dev libceres-dev libmodbus-dev libeigen3-dev nlohmann-json3-dev
-  libembree-dev libtinygltf-dev libnanoflann-dev zlib1g-dev
+  libembree-dev libtinygltf-dev zlib1g-dev
   libgtest-dev googletest libbenchmark-dev
   xvfb xauth libgl1-mesa-dri libglx-mesa0
   mbpoll python3-pymodbus python3-serial-asyncio

@@ -7,7 +7,7 @@ wltcl_add_gtest(wltcl_core_io_test LABELS unit
   LIBRARIES wltcl::core)
 wltcl_add_gtest(wltcl_core_line_detection_test LABELS unit
   SOURCES line_detection/input_preparation_test.cpp line_detection/point_features_test.cpp
-          line_detection/nearest_neighbours_test.cpp
+          line_detection/nearest_neighbours_test.cpp line_detection/box_hierarchy_test.cpp
           line_detection/regions_test.cpp line_detection/contours_test.cpp
   LIBRARIES wltcl_test_support)
 wltcl_add_gtest(wltcl_core_keypoints_test LABELS unit

@@ -1,6 +1,6 @@
 #include "wltcl/core/line_detection/nearest_neighbours.h"
 
-#include <nanoflann.hpp>
+#include "wltcl/core/line_detection/box_hierarchy.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,42 +10,6 @@
 namespace wltcl::core {
 namespace {
 
-struct PointListAdaptor {
-    const PointList& points;
-    std::size_t kdtree_get_point_count() const { return points.size(); }
-    float kdtree_get_pt(std::size_t index, std::size_t dimension) const {
-        return points[index][static_cast<Eigen::Index>(dimension)];
-    }
-    template <class Box>
-    bool kdtree_get_bbox(Box&) const {
-        return false;
-    }
-};
-
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<
-    nanoflann::L2_Simple_Adaptor<float, PointListAdaptor>, PointListAdaptor, 3, std::uint32_t>;
-
-// A nanoflann result set that keeps every index within a fixed radius, unsorted, in a buffer
-// the caller reuses (nanoflann's RadiusResultSet would store pairs and sort them).
-class WithinRadius {
-public:
-    WithinRadius(float squaredRadius, std::vector<std::uint32_t>& found)
-        : squaredRadius_(squaredRadius), found_(found) {
-        found_.clear();
-    }
-    std::size_t size() const { return found_.size(); }
-    bool full() const { return true; }
-    bool addPoint(float squaredDistance, std::uint32_t index) {
-        if (squaredDistance <= squaredRadius_) found_.push_back(index);
-        return true;
-    }
-    float worstDist() const { return squaredRadius_; }
-
-private:
-    float squaredRadius_;
-    std::vector<std::uint32_t>& found_;
-};
-
 // Consecutive points searched together: at most this many, and only those within
 // kGroupExtent neighbourhood radii of the first, so a jump along the Z-order curve starts a new
 // group instead of widening this one.
@@ -53,14 +17,11 @@ constexpr std::size_t kGroupSize = 24;
 constexpr float kGroupExtent = 1.5f;
 // The group's candidate ball reaches this many of the previous point's neighbourhood radii past
 // the members. Each member then knows every point within its own remaining margin; when fewer
-// than k lie within it (the neighbourhood grew), the member gets a full tree descent.
+// than k lie within it (the neighbourhood grew), the member gets a search of its own.
 constexpr float kCandidateReach = 1.25f;
 // A member first keeps only the candidates within this many of its predecessor's radii, which
 // usually already holds k of them; selecting from a short list is the costly step.
 constexpr float kFirstGuess = 1.08f;
-// Tree leaves: the searches are one radius query per group, which favours larger leaves
-// than per-point k-NN descents would.
-constexpr std::size_t kLeafSize = 32;
 // Bounds are widened a hair, so float rounding can never drop the k-th neighbour itself.
 constexpr float kBoundMargin = 1.0001f;
 
@@ -83,10 +44,10 @@ float keyDistance(std::uint64_t key) {
 struct Scratch {
     explicit Scratch(int k)
         : row(static_cast<std::size_t>(k)), rowDistances(static_cast<std::size_t>(k)),
-          coldDistances(static_cast<std::size_t>(k)), placed(static_cast<std::size_t>(k)) {}
-    std::vector<std::uint32_t> row, coldRow;
-    std::vector<float> rowDistances, coldDistances;
-    std::vector<std::uint32_t> candidates;
+          placed(static_cast<std::size_t>(k)) {}
+    std::vector<std::uint32_t> row;
+    std::vector<float> rowDistances;
+    PointArray<std::uint32_t> candidates;
     std::vector<float> x, y, z, distances;
     std::vector<float> keptDistances;
     std::vector<std::uint32_t> keptIndices;
@@ -97,12 +58,8 @@ struct Scratch {
 }  // namespace
 
 struct NearestNeighbourSearch::Tree {
-    explicit Tree(const PointList& points)
-        : adaptor{points}, index(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(kLeafSize)) {
-        index.buildIndex();
-    }
-    PointListAdaptor adaptor;
-    KdTree index;
+    explicit Tree(const PointList& points) : boxes(points) {}
+    BoxHierarchy boxes;
 };
 
 NearestNeighbourSearch::NearestNeighbourSearch(const PointList& points, int k)
@@ -114,10 +71,10 @@ namespace {
 
 // Every point within `radius` of `centre`, with its coordinates copied into flat arrays for the
 // distance loop.
-void collectCandidates(const KdTree& tree, const PointList& points, const Eigen::Vector3f& centre,
+void collectCandidates(const BoxHierarchy& tree, const PointList& points, const Eigen::Vector3f& centre,
                        float radius, Scratch& scratch) {
-    WithinRadius collector(radius * radius, scratch.candidates);
-    tree.findNeighbors(collector, centre.data(), nanoflann::SearchParams());
+    scratch.candidates.clear();
+    tree.collectWithin(centre, radius, scratch.candidates);
     const std::size_t count = scratch.candidates.size();
     scratch.x.resize(count);
     scratch.y.resize(count);
@@ -199,24 +156,36 @@ int takeNearest(std::size_t kept, int k, Scratch& scratch) {
     return static_cast<int>(std::min(kept, static_cast<std::size_t>(k)));
 }
 
-// A full search for one point: a k-NN descent gives its k-th distance, and the candidates
-// within it go through the same selection as a group's, so ties break the same way.
-int searchCold(const KdTree& tree, const PointList& points, std::size_t point, int k, Scratch& scratch) {
-    nanoflann::KNNResultSet<float, std::uint32_t> best(static_cast<std::size_t>(k));
-    scratch.coldRow.resize(static_cast<std::size_t>(k));
-    best.init(scratch.coldRow.data(), scratch.coldDistances.data());
-    tree.findNeighbors(best, points[point].data(), nanoflann::SearchParams());
-    const float bound = scratch.coldDistances[best.size() - 1] * kBoundMargin + 1e-12f;
-    collectCandidates(tree, points, points[point], std::sqrt(bound), scratch);
-    measureCandidates(points[point], scratch);
-    return takeNearest(keepWithin(bound, scratch), k, scratch);
+// A full search for one point: candidates within a radius that grows until at least k are in;
+// the k nearest of those are exact, since every point within the radius is a candidate. The
+// radius starts at `hint` when the caller has an estimate, else at the point's leaf diagonal,
+// which already holds the leaf's points.
+int searchCold(const BoxHierarchy& tree, const PointList& points, std::size_t point, int k, float hint,
+               Scratch& scratch) {
+    const std::size_t wanted = std::min(points.size(), static_cast<std::size_t>(k));
+    float radius = std::max(hint > 0.0f ? hint : tree.leafDiagonal(point), 1e-6f);
+    for (;; radius *= 1.5f) {
+        collectCandidates(tree, points, points[point], radius * kBoundMargin, scratch);
+        measureCandidates(points[point], scratch);
+        std::size_t kept = keepWithin(radius * radius, scratch);
+        if (kept < wanted) continue;
+        // The leaf's box may be far larger than the neighbourhood: cut the list down to the
+        // k-th distance before ranking, which costs the square of the list's length.
+        if (kept > 2 * wanted) {
+            auto& distances = scratch.keptDistances;
+            std::nth_element(distances.begin(), distances.begin() + static_cast<std::ptrdiff_t>(wanted - 1),
+                             distances.begin() + static_cast<std::ptrdiff_t>(kept));
+            kept = keepWithin(distances[wanted - 1], scratch);
+        }
+        return takeNearest(kept, k, scratch);
+    }
 }
 
 }  // namespace
 
 void NearestNeighbourSearch::searchRange(std::size_t begin, std::size_t end,
                                          const std::function<void(const NeighbourRow&)>& visit) const {
-    const KdTree& tree = tree_->index;
+    const BoxHierarchy& tree = tree_->boxes;
     const PointList& points = points_;
     const int k = k_;
     Scratch scratch(k);
@@ -224,13 +193,13 @@ void NearestNeighbourSearch::searchRange(std::size_t begin, std::size_t end,
         visit(NeighbourRow{point, scratch.row.data(), scratch.rowDistances.data(), found});
     };
 
-    int found = searchCold(tree, points, begin, k, scratch);
+    int found = searchCold(tree, points, begin, k, 0.0f, scratch);
     emit(begin, found);
     std::size_t next = begin + 1;
     while (next < end) {
         // Too few points for the margins to mean anything: every point searched in full.
         if (found < k) {
-            found = searchCold(tree, points, next, k, scratch);
+            found = searchCold(tree, points, next, k, 0.0f, scratch);
             emit(next++, found);
             continue;
         }
@@ -263,7 +232,7 @@ void NearestNeighbourSearch::searchRange(std::size_t begin, std::size_t end,
             } else {
                 // The neighbourhood reaches past the candidates; the remaining members are
                 // regrouped around this point's fresh answer.
-                found = searchCold(tree, points, p, k, scratch);
+                found = searchCold(tree, points, p, k, 1.5f * std::sqrt(previousReach), scratch);
                 emit(p, found);
                 groupEnd = p + 1;
                 break;

@@ -10,11 +10,11 @@
 namespace wltcl::core {
 
 namespace detail {
-// Large blocks come from their own 2 MiB-aligned mapping with transparent huge pages
-// requested; small ones from the ordinary heap.
+// Large blocks start on a 2 MiB boundary and ask for transparent huge pages;
+// small ones come from the ordinary heap.
 void* allocateLarge(std::size_t bytes);
 void deallocateLarge(void* block, std::size_t bytes) noexcept;
-constexpr std::size_t kLargeBlockBytes = std::size_t{1} << 20;
+constexpr std::size_t kLargeBlockBytes = std::size_t{4} << 20;
 }  // namespace detail
 
 // Allocator for the big per-point arrays of one run (neighbour tables, normals, labels).
@@ -23,7 +23,7 @@ constexpr std::size_t kLargeBlockBytes = std::size_t{1} << 20;
 // resize() zero-fills memory the algorithm overwrites anyway, and the first write to every
 // 4 KiB page is a page fault, which is expensive in a virtual machine. This allocator leaves
 // new elements default-initialised (uninitialised for numbers; the owner writes every one) and
-// backs blocks of 1 MiB and more with huge pages where the kernel offers them (Linux "madvise"
+// backs blocks of 4 MiB and more (the neighbour table) with huge pages where the kernel offers them (Linux "madvise"
 // mode), one fault per 2 MiB instead of 512.
 template <class T>
 class PointArrayAllocator {

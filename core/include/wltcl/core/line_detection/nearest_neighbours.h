@@ -21,10 +21,10 @@ struct NeighbourRow {
 //
 // The points should be in Z-order (prepareInput sorts them), so consecutive points are close
 // and have neighbourhoods of about the same size. Runs of consecutive points are searched as a
-// group: one kd-tree radius query collects every point within the previous point's
+// group: one radius query on a BoxHierarchy collects every point within the previous point's
 // neighbourhood radius (with room to spare) of any member, and each member takes its k nearest
 // from that shared list by a flat distance loop and a branch-free rank count. A member whose
-// neighbourhood reaches past the list gets a full k-NN descent. Any point order gives the same,
+// neighbourhood reaches past the list gets a search of its own. Any point order gives the same,
 // exact answer; Z-order only makes it fast.
 class NearestNeighbourSearch {
 public:

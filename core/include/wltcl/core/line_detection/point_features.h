@@ -25,7 +25,8 @@ struct PointFeatures {
     }
 };
 
-// One kd-tree (nanoflann), one k-NN query per point, in parallel with OpenMP.
+// Exact k-NN of every point (NearestNeighbourSearch) and PCA per neighbourhood, in parallel with
+// OpenMP over chunks of consecutive points.
 PointFeatures computePointFeatures(const PointList& points, int k, const Progress& progress);
 
 }  // namespace wltcl::core
