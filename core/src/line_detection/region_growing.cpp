@@ -41,6 +41,7 @@ std::vector<Region> growRegions(const PointList& points, const PointFeatures& fe
     const std::vector<std::uint32_t> order = starterOrder(features);
     const auto starters = static_cast<std::size_t>(settings.starterFraction * order.size());
     std::vector<std::uint8_t> used(points.size(), 0);
+    std::vector<std::uint32_t> unused(static_cast<std::size_t>(features.neighbourCount));
     std::vector<Region> regions;
     Region region;
 
@@ -59,9 +60,15 @@ std::vector<Region> growRegions(const PointList& points, const PointFeatures& fe
             const std::uint32_t seed = region[next];
             const float seedScale = features.scale[seed];
             const std::uint32_t* neighbours = features.neighboursOf(seed);
+            // Most neighbours are taken already; skipping them branch-free first spares the
+            // mispredicted branches that would otherwise dominate this loop.
+            int open = 0;
             for (int j = 1; j < features.found[seed]; ++j) {
-                const std::uint32_t candidate = neighbours[j];
-                if (used[candidate]) continue;
+                unused[open] = neighbours[j];
+                open += used[neighbours[j]] ^ 1;
+            }
+            for (int u = 0; u < open; ++u) {
+                const std::uint32_t candidate = unused[u];
                 const Eigen::Vector3f& normal = features.normals[candidate];
                 if (std::abs(normal.dot(starterNormal)) < cosAngle) continue;
                 const Eigen::Vector3f offset = points[candidate] - starterPoint;

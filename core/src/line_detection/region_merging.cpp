@@ -61,16 +61,25 @@ std::vector<std::vector<int>> findAdjacency(const PointList& points, const Point
 #pragma omp parallel
     {
         std::vector<int> stamp(points.size(), -1);
+        std::vector<std::uint32_t> elsewhere(static_cast<std::size_t>(features.neighbourCount));
         std::vector<std::pair<int, std::size_t>> counts;  // (patch, unique neighbours)
 #pragma omp for schedule(dynamic, 16)
         for (std::int64_t i = 0; i < patchCount; ++i) {
             counts.clear();
             for (const std::uint32_t p : stats[static_cast<std::size_t>(i)].inliers) {
                 const std::uint32_t* row = features.neighboursOf(p);
+                // Most neighbours lie in the same patch; dropping them branch-free first spares
+                // the mispredicted branches that would otherwise dominate this loop.
+                int outside = 0;
                 for (int j = 1; j < features.found[p]; ++j) {
-                    const std::uint32_t q = row[j];
+                    elsewhere[outside] = row[j];
+                    const int other = label[row[j]];
+                    outside += (other >= 0 && other != i) ? 1 : 0;
+                }
+                for (int o = 0; o < outside; ++o) {
+                    const std::uint32_t q = elsewhere[o];
                     const int other = label[q];
-                    if (other < 0 || other == i || stamp[q] == i) continue;
+                    if (stamp[q] == i) continue;
                     if (!isNeighbourOf(points, features, p, q)) continue;
                     stamp[q] = static_cast<int>(i);
                     auto entry = std::find_if(counts.begin(), counts.end(),
