@@ -10,10 +10,13 @@
 namespace wltcl::core {
 
 namespace detail {
-// Large blocks start on a 2 MiB boundary and ask for transparent huge pages;
-// small ones come from the ordinary heap.
+// Medium blocks come from the heap and are mapped in at once; large blocks also start on a
+// 2 MiB boundary and ask for transparent huge pages. Small ones are ordinary heap blocks.
+void* allocateMedium(std::size_t bytes);
+void deallocateMedium(void* block) noexcept;
 void* allocateLarge(std::size_t bytes);
-void deallocateLarge(void* block, std::size_t bytes) noexcept;
+void deallocateLarge(void* block) noexcept;
+constexpr std::size_t kMediumBlockBytes = std::size_t{256} << 10;
 constexpr std::size_t kLargeBlockBytes = std::size_t{4} << 20;
 }  // namespace detail
 
@@ -21,10 +24,11 @@ constexpr std::size_t kLargeBlockBytes = std::size_t{4} << 20;
 //
 // Two costs of std::vector dominate those arrays in a fresh process, and both are avoidable:
 // resize() zero-fills memory the algorithm overwrites anyway, and the first write to every
-// 4 KiB page is a page fault, which is expensive in a virtual machine. This allocator leaves
-// new elements default-initialised (uninitialised for numbers; the owner writes every one) and
-// backs blocks of 4 MiB and more (the neighbour table) with huge pages where the kernel offers them (Linux "madvise"
-// mode), one fault per 2 MiB instead of 512.
+// 4 KiB page is a page fault, a trap that is expensive in a virtual machine (a 50 k-point run
+// touches about 3 000 pages). This allocator leaves new elements default-initialised
+// (uninitialised for numbers; the owner writes every one), maps blocks of 256 KiB and more in
+// with one call, and backs blocks of 4 MiB and more (the neighbour table) with huge pages
+// where the kernel offers them (Linux "madvise" mode).
 template <class T>
 class PointArrayAllocator {
 public:
@@ -37,11 +41,13 @@ public:
     T* allocate(std::size_t count) {
         const std::size_t bytes = count * sizeof(T);
         if (bytes >= detail::kLargeBlockBytes) return static_cast<T*>(detail::allocateLarge(bytes));
+        if (bytes >= detail::kMediumBlockBytes) return static_cast<T*>(detail::allocateMedium(bytes));
         return std::allocator<T>().allocate(count);
     }
     void deallocate(T* block, std::size_t count) noexcept {
         const std::size_t bytes = count * sizeof(T);
-        if (bytes >= detail::kLargeBlockBytes) detail::deallocateLarge(block, bytes);
+        if (bytes >= detail::kLargeBlockBytes) detail::deallocateLarge(block);
+        else if (bytes >= detail::kMediumBlockBytes) detail::deallocateMedium(block);
         else std::allocator<T>().deallocate(block, count);
     }
 
