@@ -35,6 +35,7 @@ add_library(wltcl_core
   src/world_frame/reflector_fit.cpp
   src/world_frame/world_frame.cpp
   src/world_frame/parking_area.cpp
+  src/world_frame/vehicle_presence.cpp
   src/world_frame/site_file.cpp
   src/world_frame/site_setup.cpp
   src/world_frame/selection_region.cpp

@@ -1,6 +1,7 @@
 #include "wltcl/hardware/sweep/truck_locating.h"
 
 #include "wltcl/core/world_frame/parking_area.h"
+#include "wltcl/core/world_frame/vehicle_presence.h"
 
 namespace wltcl::hardware {
 namespace {
@@ -27,9 +28,10 @@ LocateTruckOutcome locateTruck(PlcClient& plc, SweepOrchestrator& orchestrator, 
         return outcome;
     }
     outcome.vehicle = core::cropToParkingArea(outcome.scan.cloud, site.worldFromPlatform, site.parkingArea);
-    if (outcome.vehicle.size() < kMinimumVehiclePoints) {
+    const core::VehiclePresence presence = core::checkVehiclePresence(outcome.vehicle);
+    if (!presence.present) {
         publishNoResult(publisher, ResultStatus::NoVehicle, scanId, outcome);
-        outcome.summary = "No vehicle in the parking area (" + std::to_string(outcome.vehicle.size()) + " points)";
+        outcome.summary = "No vehicle: " + presence.reason;
         return outcome;
     }
     core::ProgressShare locateProgress(progress, kScanShare, 1.0 - kScanShare);

@@ -126,12 +126,15 @@ TEST_F(LocateTruckTest, AnEmptyBayIsReportedAsNoVehicle) {
     ASSERT_TRUE(plc_->connect());
     publisher_ = std::make_unique<PlcResultPublisher>(*plc_);
     ASSERT_TRUE(publisher_->begin());
-    settings_.plan.speedMdps = 30'000;  // the quick sweep: its clutter stays under the vehicle threshold
-    settings_.plan.accelerationMdps2 = 120'000;
+    // The same sweep as for a truck: the bay's clutter (a person, a pallet, now and then) gives
+    // thousands of points in the parking area, but no vehicle-sized object.
     core::NullProgress progress;
     const LocateTruckOutcome outcome = locate(progress);
     EXPECT_FALSE(outcome.located());
+    EXPECT_FALSE(outcome.result.has_value()) << "the locator is not even tried";
     EXPECT_EQ(outcome.published, ResultStatus::NoVehicle) << outcome.summary;
+    EXPECT_NE(outcome.summary.find("No vehicle: the largest object"), std::string::npos) << outcome.summary;
+    EXPECT_GT(outcome.vehicle.size(), 500u) << "this bay's clutter is more points than a bare count could tell from a truck";
     EXPECT_EQ(publishedStatus(), static_cast<std::uint16_t>(ResultStatus::NoVehicle));
 }
 

@@ -23,13 +23,12 @@ struct LocateTruckOutcome {
 
 // "Locate truck" (hardware-interface.md 3.5, all seven steps): invalidates the published
 // result when the sweep starts, scans, cuts the vehicle out with the site, locates the
-// compartment and publishes the corners; any abort or failure publishes "no result" instead, so
-// the robot never takes corners of an earlier truck. `publisher` may be null (scan and locate
+// compartment and publishes the corners. With no vehicle-sized object in the parking area
+// (core::checkVehiclePresence) it publishes "no vehicle" instead of trying; any abort or
+// failure publishes "no result" or the failure, so the robot never takes corners of an
+// earlier truck. `publisher` may be null (scan and locate
 // only). Runs on the thread that owns the PLC client.
 LocateTruckOutcome locateTruck(PlcClient& plc, SweepOrchestrator& orchestrator, const core::Site& site,
                                const core::CompartmentLocator& locator, ResultPublisher* publisher, core::Progress& progress);
-
-// Vehicle clouds with fewer points mean an empty parking area.
-constexpr std::size_t kMinimumVehiclePoints = 500;
 
 }  // namespace wltcl::hardware
