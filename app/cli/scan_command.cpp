@@ -47,6 +47,8 @@ Json scanJson(const hardware::ScanOutcome& scan) {
             {"reason", scan.reason},
             {"sweep_id", scan.sweepId},
             {"points", scan.cloud.size()},
+            {"lines_kept", scan.linesKept},
+            {"lines_off_speed", scan.linesOffSpeed},
             {"last_line_to_cloud_ms", scan.lastLineToCloudMs},
             {"lidar",
              {{"packets", scan.lidar.packets},

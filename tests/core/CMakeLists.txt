@@ -23,9 +23,9 @@ wltcl_add_gtest(wltcl_core_synthetic_benchmark_test LABELS integration
   SOURCES evaluation/synthetic_benchmark_test.cpp
   LIBRARIES wltcl_test_support)
 wltcl_add_gtest(wltcl_core_world_frame_test LABELS unit
-  SOURCES world_frame/world_frame_test.cpp
+  SOURCES world_frame/world_frame_test.cpp world_frame/vehicle_presence_test.cpp
   LIBRARIES wltcl_test_support)
 wltcl_add_gtest(wltcl_core_calibration_test LABELS unit
   SOURCES calibration/calibration_test.cpp calibration/streaming_test.cpp
           calibration/real_recording_test.cpp
-  LIBRARIES wltcl_test_support)
+  LIBRARIES wltcl_test_support ZLIB::ZLIB)

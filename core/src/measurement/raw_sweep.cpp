@@ -16,10 +16,11 @@ namespace wltcl::core {
 namespace {
 
 constexpr char kMagic[8] = {'W', 'L', 'T', 'C', 'L', 'R', 'A', 'W'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2 added the PLC time of each angle reading
 constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + 8 + 8 + 4;
 constexpr std::size_t kSampleBytes = 24;
-constexpr std::size_t kAngleBytes = 16;
+constexpr std::size_t kAngleBytesV1 = 16;
+constexpr std::size_t kAngleBytes = 24;
 // A 360 deg calibration sweep at the finest settings is about 4 M samples.
 constexpr std::uint64_t kMaximumSamples = 100'000'000;
 
@@ -101,7 +102,7 @@ private:
 std::vector<bool> steadyIntervals(const std::vector<AngleSample>& angles, double tolerance) {
     std::vector<double> speeds;
     for (std::size_t j = 1; j < angles.size(); ++j) {
-        const double dt = static_cast<double>(angles[j].timeUs - angles[j - 1].timeUs);
+        const double dt = readingIntervalUs(angles[j - 1], angles[j]);
         speeds.push_back(dt > 0 ? (angles[j].phi - angles[j - 1].phi) / dt : 0.0);
     }
     std::vector<double> magnitudes;
@@ -207,6 +208,7 @@ void saveRawSweep(const RawSweep& sweep, const std::filesystem::path& path) {
     for (const auto& a : sweep.angles) {
         w.u64(a.timeUs);
         w.f64(a.phi);
+        w.u64(a.deviceTimeUs);
     }
     w.crcSince(start);
     writeFileAtomically(path, [&](const std::filesystem::path& temporary) {
@@ -229,11 +231,12 @@ RawSweep loadRawSweep(const std::filesystem::path& path) {
     r.u32();
     const std::uint64_t samples = r.u64(), angles = r.u64();
     r.checkCrc(0, "header");
-    if (version != kVersion)
-        throw InputError(file + ": raw sweep version " + std::to_string(version) + " is not supported (expected 1)");
+    if (version != 1 && version != kVersion)
+        throw InputError(file + ": raw sweep version " + std::to_string(version) + " is not supported (expected 1 or 2)");
+    const std::size_t angleBytes = version == 1 ? kAngleBytesV1 : kAngleBytes;
     if (samples > kMaximumSamples || angles > kMaximumSamples)
         throw InputError(file + ": the header claims more samples than any sweep has");
-    const std::uint64_t expected = kHeaderBytes + samples * kSampleBytes + 4 + angles * kAngleBytes + 4;
+    const std::uint64_t expected = kHeaderBytes + samples * kSampleBytes + 4 + angles * angleBytes + 4;
     if (data.size() != expected)
         throw InputError(file + ": the file is " + std::to_string(data.size()) + " bytes, its header needs " +
                          std::to_string(expected) + " (truncated?)");
@@ -254,6 +257,7 @@ RawSweep loadRawSweep(const std::filesystem::path& path) {
     for (auto& a : sweep.angles) {
         a.timeUs = r.u64();
         a.phi = r.f64();
+        if (version >= 2) a.deviceTimeUs = r.u64();
     }
     r.checkCrc(start, "platform-angle");
     return sweep;

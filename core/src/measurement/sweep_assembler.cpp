@@ -20,15 +20,17 @@ void SweepAssembler::addSamples(const std::vector<RawSample>& samples) {
 
 bool SweepAssembler::steadyAround(std::size_t j) const {
     const auto& a = raw_.angles;
-    const double dt = static_cast<double>(a[j + 1].timeUs - a[j].timeUs);
+    const double dt = readingIntervalUs(a[j], a[j + 1]);
     const double speed = dt > 0 ? std::abs(a[j + 1].phi - a[j].phi) / dt : 0.0;
     return cruise_ == 0.0 || std::abs(speed - cruise_) <= settings_.speedTolerance * cruise_;
 }
 
 void SweepAssembler::closeLine() {
     if (anyLine_ && !lineSteady_) cloud_.erase(cloud_.begin() + static_cast<std::ptrdiff_t>(lineStart_), cloud_.end());
+    if (anyLine_) ++(lineSteady_ ? linesKept_ : lineOffSpeed_ ? linesOffSpeed_ : linesOutside_);
     lineStart_ = cloud_.size();
     lineSteady_ = true;
+    lineOffSpeed_ = false;
 }
 
 void SweepAssembler::assembleReady() {
@@ -48,7 +50,7 @@ void SweepAssembler::assembleReady() {
             continue;
         }
         while (interval_ + 2 < angles.size() && angles[interval_ + 1].timeUs < s.timeUs) ++interval_;
-        if (!steadyAround(interval_)) lineSteady_ = false;
+        if (!steadyAround(interval_)) lineSteady_ = false, lineOffSpeed_ = true;
         if (s.range < settings_.minimumRange) continue;
         const auto& a = angles[interval_];
         const auto& b = angles[interval_ + 1];

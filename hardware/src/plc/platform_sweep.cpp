@@ -52,8 +52,9 @@ public:
     void record(const PlcStatus& status, std::uint64_t receivedUs, std::vector<core::AngleSample>& angles) {
         const std::uint64_t plcUs = unwrapper_.unwrap(status.angleTimeMs) * 1000;
         mapper_.observe(plcUs, receivedUs);
-        const core::AngleSample sample{mapper_.toPc(plcUs), status.angleMdeg * kRadiansPerMilliDegree};
-        if (!angles.empty() && sample.timeUs <= angles.back().timeUs) return;  // same latch read twice
+        const core::AngleSample sample{mapper_.toPc(plcUs), status.angleMdeg * kRadiansPerMilliDegree, plcUs};
+        // The same latch read twice (or the mapping moved back past it): keep time order.
+        if (!angles.empty() && (plcUs <= angles.back().deviceTimeUs || sample.timeUs <= angles.back().timeUs)) return;
         angles.push_back(sample);
         if (onAngle_) onAngle_(sample);
     }

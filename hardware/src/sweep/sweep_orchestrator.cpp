@@ -216,6 +216,8 @@ ScanOutcome SweepOrchestrator::run(PlcClient& plc, core::Progress& progress, con
     feed.drain();
     outcome.cloud = assembler.finish();
     outcome.lastLineToCloudMs = stopwatch.totalMs();
+    outcome.linesKept = assembler.linesKept();
+    outcome.linesOffSpeed = assembler.linesOffSpeed();
     outcome.raw = assembler.takeRaw();
     outcome.lidar = diagnosticsSince(lidar_, statisticsBefore, droppedBefore);
     if (outcome.cloud.empty())

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <cmath>
 #include <cstdio>
@@ -88,7 +89,7 @@ class RawSweepFileTest : public ::testing::Test {
 protected:
     void SetUp() override {
         path_ = std::filesystem::temp_directory_path() / "wltcl_raw_sweep_test.wraw";
-        sweep_.angles = {{0, 0.0}, {50'000, 0.01}};
+        sweep_.angles = {{0, 0.0, 123}, {50'000, 0.01, 50'123}};
         for (std::uint32_t i = 0; i < 100; ++i) sweep_.samples.push_back({i * 100ull, 0.01f * i, 2.5f, 77, i / 10});
         saveRawSweep(sweep_, path_);
     }
@@ -112,6 +113,39 @@ TEST_F(RawSweepFileTest, RoundTrips) {
     EXPECT_FLOAT_EQ(back.samples[42].theta, 0.42f);
     EXPECT_EQ(back.samples[42].line, 4u);
     EXPECT_DOUBLE_EQ(back.angles[1].phi, 0.01);
+    EXPECT_EQ(back.angles[1].deviceTimeUs, 50'123u);
+}
+
+TEST_F(RawSweepFileTest, VersionOneFilesWithoutPlcTimesAreStillRead) {
+    // A version 1 file: the same layout with 16 bytes per angle reading (no PLC time).
+    std::ifstream in(path_, std::ios::binary);
+    std::vector<unsigned char> v2((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    const auto crc = [](const std::vector<unsigned char>& bytes, std::size_t from) {
+        const auto value = static_cast<std::uint32_t>(crc32(0L, bytes.data() + from, static_cast<uInt>(bytes.size() - from)));
+        return std::vector<unsigned char>{static_cast<unsigned char>(value), static_cast<unsigned char>(value >> 8),
+                                          static_cast<unsigned char>(value >> 16), static_cast<unsigned char>(value >> 24)};
+    };
+    std::vector<unsigned char> v1(v2.begin(), v2.begin() + 32);
+    v1[8] = 1;  // version
+    const auto headerCrc = crc(v1, 0);
+    v1.insert(v1.end(), headerCrc.begin(), headerCrc.end());
+    const std::size_t samplesEnd = 36 + 100 * 24 + 4;
+    v1.insert(v1.end(), v2.begin() + 36, v2.begin() + static_cast<std::ptrdiff_t>(samplesEnd));
+    const std::size_t anglesStart = v1.size();
+    for (int reading = 0; reading < 2; ++reading) {
+        const auto at = v2.begin() + static_cast<std::ptrdiff_t>(samplesEnd + 24 * reading);
+        v1.insert(v1.end(), at, at + 16);
+    }
+    const auto angleCrc = crc(v1, anglesStart);
+    v1.insert(v1.end(), angleCrc.begin(), angleCrc.end());
+    std::ofstream(path_, std::ios::binary).write(reinterpret_cast<const char*>(v1.data()), static_cast<std::streamsize>(v1.size()));
+
+    const RawSweep back = loadRawSweep(path_);
+    ASSERT_EQ(back.angles.size(), 2u);
+    EXPECT_DOUBLE_EQ(back.angles[1].phi, 0.01);
+    EXPECT_EQ(back.angles[1].deviceTimeUs, 0u) << "not known in version 1";
+    EXPECT_EQ(back.samples[42].line, 4u);
 }
 
 TEST_F(RawSweepFileTest, TruncatedAndCorruptFilesAreRefused) {

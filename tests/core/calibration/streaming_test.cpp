@@ -46,6 +46,44 @@ TEST(SweepAssemblerTest, StreamingGivesTheBatchCloudAndWaitsOnlyForTheNextReadin
     EXPECT_EQ(assembler.raw().samples.size(), sweep.samples.size());
 }
 
+// A platform at a steady 30 deg/s read every 50 ms, whose readings' PC times jump by 4 ms once
+// (the clock mapping learning a shorter link delay), with one LiDAR line per 40 ms.
+RawSweep steadySweepWithAMappingJump(bool plcTimeKnown) {
+    RawSweep sweep;
+    const double speed = 30.0 * M_PI / 180.0 / 1e6;  // rad per microsecond
+    for (std::uint64_t i = 0; i <= 60; ++i) {
+        const std::uint64_t device = i * 50'000;
+        const std::uint64_t pc = 1'000'000 + device + (i >= 30 ? 0 : 4'000);
+        sweep.angles.push_back({pc, speed * static_cast<double>(device), plcTimeKnown ? device + 7 : 0});
+    }
+    for (std::uint32_t line = 0; line < 70; ++line)
+        for (int k = 0; k < 10; ++k)
+            sweep.samples.push_back({1'010'000 + line * 40'000ull + static_cast<std::uint64_t>(k) * 1000, 0.1f * static_cast<float>(k), 5.0f, 50, line});
+    return sweep;
+}
+
+std::size_t linesDroppedBy(const RawSweep& sweep) {
+    SweepAssembler assembler(LidarMounting{}, 30.0 * M_PI / 180.0);
+    for (const AngleSample& angle : sweep.angles) assembler.addAngle(angle);
+    assembler.addSamples(sweep.samples);
+    assembler.finish();
+    return assembler.linesOffSpeed();
+}
+
+TEST(SweepAssemblerTest, AJumpOfTheClockMappingDropsNoLineWhenThePlcTimeIsKnown) {
+    // On PC times alone the interval across the jump lasts 46 ms and reads 9 % fast: its lines go.
+    EXPECT_GT(linesDroppedBy(steadySweepWithAMappingJump(false)), 0u);
+    const RawSweep sweep = steadySweepWithAMappingJump(true);
+    EXPECT_EQ(linesDroppedBy(sweep), 0u);
+    // The batch assembly of a saved sweep agrees.
+    const Cloud batch = assembleSweep(sweep, LidarMounting{});
+    SweepAssembler assembler(LidarMounting{}, 30.0 * M_PI / 180.0);
+    for (const AngleSample& angle : sweep.angles) assembler.addAngle(angle);
+    assembler.addSamples(sweep.samples);
+    EXPECT_EQ(assembler.finish().size(), batch.size());
+    EXPECT_GT(assembler.linesKept(), 60u);
+}
+
 TEST(ClockMapperTest, MinimumLatencyFilterFollowsOffsetAndDrift) {
     std::mt19937_64 random(5);
     std::exponential_distribution<double> latency(1.0 / 1500.0);  // mean 1.5 ms on top of 150 us

@@ -22,8 +22,18 @@ struct RawSample {
 // A platform angle reading from the PLC, on the same PC clock.
 struct AngleSample {
     std::uint64_t timeUs = 0;
-    double phi = 0.0;  // radians
+    double phi = 0.0;               // radians
+    std::uint64_t deviceTimeUs = 0; // the PLC's own time of the reading; 0 = not known
 };
+
+// Microseconds between two readings, for the platform speed: on the PLC's own clock when both
+// carry it, since the mapping to the PC clock moves by milliseconds as it learns the link's
+// delay, which would read as a change of speed; else on the PC clock.
+inline double readingIntervalUs(const AngleSample& from, const AngleSample& to) {
+    if (from.deviceTimeUs != 0 && to.deviceTimeUs != 0)
+        return static_cast<double>(to.deviceTimeUs) - static_cast<double>(from.deviceTimeUs);
+    return static_cast<double>(to.timeUs) - static_cast<double>(from.timeUs);
+}
 
 struct RawSweep {
     std::vector<RawSample> samples;      // in time order

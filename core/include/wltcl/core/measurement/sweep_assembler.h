@@ -21,6 +21,12 @@ public:
     const Cloud& cloud() const { return cloud_; }
     std::size_t pendingSamples() const { return raw_.samples.size() - next_; }
     const RawSweep& raw() const { return raw_; }
+    // Lines closed so far: kept, dropped for being taken off cruise speed (the ramps at start
+    // and end, or a platform that did not turn steadily), and dropped for starting before the
+    // first angle reading (the LiDAR runs before the sweep does).
+    std::size_t linesKept() const { return linesKept_; }
+    std::size_t linesOffSpeed() const { return linesOffSpeed_; }
+    std::size_t linesOutside() const { return linesOutside_; }
     // No more data: samples after the last reading cannot be placed and are left out. The cloud
     // is moved out (cloud() is empty afterwards), so a 400 000-point sweep is not copied.
     Cloud finish();
@@ -44,6 +50,8 @@ private:
     std::uint32_t line_ = 0;
     bool lineSteady_ = true;
     bool anyLine_ = false;
+    bool lineOffSpeed_ = false;
+    std::size_t linesKept_ = 0, linesOffSpeed_ = 0, linesOutside_ = 0;
 };
 
 }  // namespace wltcl::core

@@ -37,6 +37,7 @@ struct ScanOutcome {
     core::RawSweep raw;                   // for re-assembly with a new calibration
     core::Cloud cloud;                    // platform frame
     LidarDiagnostics lidar;
+    std::size_t linesKept = 0, linesOffSpeed = 0;  // the latter dropped: taken off cruise speed
     double lastLineToCloudMs = 0.0;       // from SWEEP_DONE to the finished cloud
 };
 
