@@ -62,7 +62,12 @@ void LidarEmulator::run(QHostAddress destination, quint16 port) {
     SimulatedLakibeam sensor(profile, settings_.scanFrequencyHz);
     sensor.setClockUs(settings_.clockStartUs);
     QUdpSocket socket;
+    double frequency = settings_.scanFrequencyHz;
     while (running_) {
+        if (const double requested = scanFrequencyHz_.load(); requested > 0.0 && requested != frequency) {
+            frequency = requested;
+            sensor.setScanFrequency(frequency);
+        }
         const std::vector<std::uint8_t> packet = sensor.nextPacket();
         // A packet leaves when its last point has been measured.
         std::this_thread::sleep_until(momentOf(sensor.clockUs()));

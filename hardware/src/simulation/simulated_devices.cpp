@@ -32,7 +32,10 @@ bool SimulatedDevices::start(const Settings& settings) {
     }
     LidarEmulator* lidar = lidar_.get();
     lidar->setSilent(!settings.laserEnabled);
-    http_->onChange([lidar](const LakibeamHttpStub::State& state) { lidar->setSilent(!state.laserEnabled); });
+    http_->onChange([lidar](const LakibeamHttpStub::State& state) {
+        lidar->setSilent(!state.laserEnabled);
+        lidar->setScanFrequency(state.scanFrequencyHz);
+    });
     lidar_->start(settings.lidarDestination, settings.lidarPort);
     return true;
 }

@@ -106,5 +106,30 @@ TEST(LakibeamConfigTest, TheSimulatedLidarArrivesWithTheLaserOffUntilEnabledOver
     EXPECT_GE(receiver.statistics().packets, 20u);
 }
 
+// Revolutions the receiver counts in `seconds` of data, after dropping what came before.
+double revolutionsPerSecond(LakibeamReceiver& receiver, double seconds) {
+    receiver.takePoints();
+    QThread::msleep(static_cast<unsigned long>(seconds * 1000));
+    const std::vector<LidarPoint> points = receiver.takePoints();
+    if (points.size() < 2) return 0.0;
+    const double span = static_cast<double>(points.back().sensorTimeUs - points.front().sensorTimeUs) * 1e-6;
+    return static_cast<double>(points.back().revolution - points.front().revolution) / span;
+}
+
+TEST(LakibeamConfigTest, TheSimulatedLidarTurnsAtTheScanFrequencySetOverHttp) {
+    LakibeamReceiver receiver;
+    ASSERT_TRUE(receiver.start(QHostAddress::LocalHost, 0));
+    SimulatedDevices devices;
+    SimulatedDevices::Settings settings;
+    settings.lidarPort = receiver.boundPort();
+    ASSERT_TRUE(devices.start(settings)) << devices.error();
+    EXPECT_NEAR(revolutionsPerSecond(receiver, 0.8), 25.0, 2.5);
+    auto client = clientFor(devices.lidarHttpPort());
+    ASSERT_TRUE(client.setScanFrequency(10)) << client.lastError().toStdString();
+    QThread::msleep(100);
+    EXPECT_NEAR(revolutionsPerSecond(receiver, 0.8), 10.0, 1.5);
+    EXPECT_EQ(client.overview()->scanFrequencyHz, 10);
+}
+
 }  // namespace
 }  // namespace wltcl::hardware

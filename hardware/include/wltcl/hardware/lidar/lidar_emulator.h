@@ -46,6 +46,8 @@ public:
     void stop();
     // A pulled cable or a stopped laser: nothing is sent while silent.
     void setSilent(bool silent) { silent_ = silent; }
+    // A new scan frequency (PUT scanfreq), taken from the next packet on.
+    void setScanFrequency(double hz) { scanFrequencyHz_ = hz; }
     std::uint64_t packetsSent() const { return packetsSent_.load(); }
 
 private:
@@ -59,6 +61,7 @@ private:
     std::thread sender_;
     std::atomic<bool> running_{false}, silent_{false};
     std::atomic<std::uint64_t> packetsSent_{0};
+    std::atomic<double> scanFrequencyHz_{0.0};
 };
 
 }  // namespace wltcl::hardware

@@ -25,6 +25,8 @@ public:
     std::vector<std::uint8_t> nextPacket();
     // Sets the sensor's free-running clock (it wraps at 2^32 us in the packets).
     void setClockUs(std::uint64_t timeUs) { timeUs_ = timeUs; }
+    // The mirror's new turn rate; the point rate stays 36 000/s, so the points spread out.
+    void setScanFrequency(double scanFrequencyHz) { stepHundredths_ = scanFrequencyHz; }
     std::uint64_t clockUs() const { return timeUs_; }
     // Sends `packets` packets to the host and port over UDP, returns how many went out.
     int send(const QHostAddress& host, quint16 port, int packets);
