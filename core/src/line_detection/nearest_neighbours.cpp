@@ -1,7 +1,5 @@
 #include "wltcl/core/line_detection/nearest_neighbours.h"
 
-#include "wltcl/core/line_detection/box_hierarchy.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -57,15 +55,7 @@ struct Scratch {
 
 }  // namespace
 
-struct NearestNeighbourSearch::Tree {
-    explicit Tree(const PointList& points) : boxes(points) {}
-    BoxHierarchy boxes;
-};
-
-NearestNeighbourSearch::NearestNeighbourSearch(const PointList& points, int k)
-    : points_(points), k_(k), tree_(std::make_unique<Tree>(points)) {}
-
-NearestNeighbourSearch::~NearestNeighbourSearch() = default;
+NearestNeighbourSearch::NearestNeighbourSearch(const PointList& points, int k) : points_(points), k_(k), boxes_(points) {}
 
 namespace {
 
@@ -181,11 +171,36 @@ int searchCold(const BoxHierarchy& tree, const PointList& points, std::size_t po
     }
 }
 
+// The end of the group that starts at `first`: consecutive points within kGroupExtent
+// neighbourhood radii of it, at most kGroupSize.
+std::size_t groupAfter(const PointList& points, std::size_t first, std::size_t end, float radius) {
+    std::size_t groupEnd = first + 1;
+    const std::size_t limit = std::min(end, first + kGroupSize);
+    while (groupEnd < limit && (points[groupEnd] - points[first]).norm() <= kGroupExtent * radius) ++groupEnd;
+    return groupEnd;
+}
+
+// The ball whose points are candidates for the whole group: around the members' centre,
+// reaching kCandidateReach neighbourhood radii past the farthest member.
+struct CandidateBall {
+    Eigen::Vector3f centre;
+    float reach;
+};
+
+CandidateBall candidateBall(const PointList& points, std::size_t begin, std::size_t end, float radius) {
+    Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+    for (std::size_t p = begin; p < end; ++p) centre += points[p];
+    centre /= static_cast<float>(end - begin);
+    float spread = 0.0f;
+    for (std::size_t p = begin; p < end; ++p) spread = std::max(spread, (points[p] - centre).norm());
+    return {centre, spread + kCandidateReach * radius};
+}
+
 }  // namespace
 
 void NearestNeighbourSearch::searchRange(std::size_t begin, std::size_t end,
                                          const std::function<void(const NeighbourRow&)>& visit) const {
-    const BoxHierarchy& tree = tree_->boxes;
+    const BoxHierarchy& tree = boxes_;
     const PointList& points = points_;
     const int k = k_;
     Scratch scratch(k);
@@ -204,18 +219,10 @@ void NearestNeighbourSearch::searchRange(std::size_t begin, std::size_t end,
             continue;
         }
         const float radius = std::sqrt(scratch.rowDistances[static_cast<std::size_t>(k - 1)]);
-        const Eigen::Vector3f& first = points[next];
-        std::size_t groupEnd = next + 1;
-        while (groupEnd < std::min(end, next + kGroupSize) &&
-               (points[groupEnd] - first).norm() <= kGroupExtent * radius) {
-            ++groupEnd;
-        }
-        Eigen::Vector3f centre = Eigen::Vector3f::Zero();
-        for (std::size_t p = next; p < groupEnd; ++p) centre += points[p];
-        centre /= static_cast<float>(groupEnd - next);
-        float spread = 0.0f;
-        for (std::size_t p = next; p < groupEnd; ++p) spread = std::max(spread, (points[p] - centre).norm());
-        const float reach = spread + kCandidateReach * radius;
+        std::size_t groupEnd = groupAfter(points, next, end, radius);
+        const CandidateBall ball = candidateBall(points, next, groupEnd, radius);
+        const Eigen::Vector3f& centre = ball.centre;
+        const float reach = ball.reach;
         collectCandidates(tree, points, centre, reach * kBoundMargin + 1e-6f, scratch);
 
         for (std::size_t p = next; p < groupEnd; ++p) {

@@ -2,8 +2,8 @@
 
 #include <cstdint>
 #include <functional>
-#include <memory>
 
+#include "wltcl/core/line_detection/box_hierarchy.h"
 #include "wltcl/core/line_detection/input_preparation.h"
 
 namespace wltcl::core {
@@ -29,9 +29,6 @@ struct NeighbourRow {
 class NearestNeighbourSearch {
 public:
     NearestNeighbourSearch(const PointList& points, int k);
-    ~NearestNeighbourSearch();
-    NearestNeighbourSearch(const NearestNeighbourSearch&) = delete;
-    NearestNeighbourSearch& operator=(const NearestNeighbourSearch&) = delete;
 
     int k() const { return k_; }
 
@@ -41,10 +38,9 @@ public:
                      const std::function<void(const NeighbourRow&)>& visit) const;
 
 private:
-    struct Tree;
     const PointList& points_;
     int k_;
-    std::unique_ptr<Tree> tree_;
+    BoxHierarchy boxes_;
 };
 
 }  // namespace wltcl::core
