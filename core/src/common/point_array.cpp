@@ -23,7 +23,12 @@ void populate(void* block, std::size_t bytes) {
     const auto start = reinterpret_cast<std::uintptr_t>(block);
     const std::uintptr_t first = (start + page - 1) / page * page;
     const std::uintptr_t last = (start + bytes) / page * page;
+#if defined(MADV_POPULATE_WRITE)
     if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_POPULATE_WRITE);
+#else
+    (void)first;
+    (void)last;
+#endif
 }
 #endif
 
