@@ -2,6 +2,9 @@ add_library(wltcl_test_support STATIC support/synthetic_clouds.cpp)
 target_include_directories(wltcl_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wltcl_test_support PUBLIC wltcl::core PRIVATE wltcl::warnings)
 
+wltcl_add_gtest(wltcl_core_common_test LABELS unit
+  SOURCES common/point_array_test.cpp
+  LIBRARIES wltcl::core)
 wltcl_add_gtest(wltcl_core_io_test LABELS unit
   SOURCES io/cloud_io_test.cpp io/atomic_file_test.cpp
   LIBRARIES wltcl::core)
