@@ -444,6 +444,10 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
             <source>Show the runs of this station (Ctrl+H)</source>
             <translation>显示本工位的运行记录（Ctrl+H）</translation>
         </message>
+        <message>
+            <source>The platform did not turn steadily: %1 of %2 lines were taken off its cruise speed and left out. Check the drive's speed control.</source>
+            <translation>平台转动不平稳：%2 条扫描线中有 %1 条偏离巡航速度，已被舍弃。请检查驱动器的速度控制。</translation>
+        </message>
     </context>
     <context>
         <name>wltcl::ui::ResultDock</name>

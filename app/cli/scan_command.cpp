@@ -49,6 +49,7 @@ Json scanJson(const hardware::ScanOutcome& scan) {
             {"points", scan.cloud.size()},
             {"lines_kept", scan.linesKept},
             {"lines_off_speed", scan.linesOffSpeed},
+            {"platform_unsteady", scan.platformUnsteady},
             {"last_line_to_cloud_ms", scan.lastLineToCloudMs},
             {"lidar",
              {{"packets", scan.lidar.packets},

@@ -180,7 +180,10 @@ void PlcEmulator::step(double dt) {
     const double remaining = motion_.target - motion_.angle;
     const double direction = remaining >= 0.0 ? 1.0 : -1.0;
     const double brakeLimited = std::sqrt(2.0 * motion_.accel * std::abs(remaining));
-    const double desired = direction * std::min(std::max(motion_.cruise, 0.0), brakeLimited);
+    constexpr double kRippleHz = 2.0;
+    ripplePhase_ = std::fmod(ripplePhase_ + 2.0 * M_PI * kRippleHz * dt, 2.0 * M_PI);
+    const double cruise = std::max(motion_.cruise, 0.0) * (1.0 + speedRipple_.load() * std::sin(ripplePhase_));
+    const double desired = direction * std::min(cruise, brakeLimited);
     const double change = std::clamp(desired - motion_.speed, -motion_.accel * dt, motion_.accel * dt);
     motion_.speed += change;
     const double advance = motion_.speed * dt;

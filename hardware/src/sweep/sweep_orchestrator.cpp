@@ -126,6 +126,17 @@ const char* toString(SweepState state) {
     return "unknown";
 }
 
+bool platformTurnedUnsteadily(const SweepPlan& plan, std::size_t linesKept, std::size_t linesOffSpeed) {
+    // Each ramp lasts v / a and the cruise span / v, so the ramps' lines are 2 v^2 / (a span)
+    // of the kept ones (8 % at 30 deg/s, 2 % at 7.5 deg/s).
+    const double speed = std::abs(static_cast<double>(plan.speedMdps));
+    const double acceleration = std::abs(static_cast<double>(plan.accelerationMdps2));
+    const double span = std::abs(static_cast<double>(plan.endMdeg) - static_cast<double>(plan.startMdeg));
+    const double rampShare = acceleration > 0.0 && span > 0.0 ? 2.0 * speed * speed / (acceleration * span) : 0.0;
+    const double allowed = 1.5 * rampShare * static_cast<double>(linesKept) + 0.05 * static_cast<double>(linesKept) + 5.0;
+    return static_cast<double>(linesOffSpeed) > allowed;
+}
+
 SweepOrchestrator::SweepOrchestrator(LakibeamReceiver& lidar, ScanSettings settings, StateListener listener)
     : lidar_(lidar), settings_(std::move(settings)), listener_(std::move(listener)) {}
 
@@ -218,6 +229,7 @@ ScanOutcome SweepOrchestrator::run(PlcClient& plc, core::Progress& progress, con
     outcome.lastLineToCloudMs = stopwatch.totalMs();
     outcome.linesKept = assembler.linesKept();
     outcome.linesOffSpeed = assembler.linesOffSpeed();
+    outcome.platformUnsteady = platformTurnedUnsteadily(settings_.plan, outcome.linesKept, outcome.linesOffSpeed);
     outcome.raw = assembler.takeRaw();
     outcome.lidar = diagnosticsSince(lidar_, statisticsBefore, droppedBefore);
     if (outcome.cloud.empty())

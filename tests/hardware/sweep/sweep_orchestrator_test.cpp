@@ -95,6 +95,8 @@ TEST_F(SweepOrchestratorTest, AFullScanHomesSweepsAndLocatesTheParkedTruck) {
     EXPECT_EQ(outcome.lidar.malformed, 0u);
     EXPECT_EQ(outcome.lidar.lostPackets, 0u);
     EXPECT_GE(outcome.sweepId, 1u);
+    EXPECT_GT(outcome.linesKept, 100u);
+    EXPECT_FALSE(outcome.platformUnsteady) << outcome.linesOffSpeed << " lines off speed, " << outcome.linesKept << " kept";
 
     // The cloud is the bay: in the world frame the truck sits where it was parked.
     const core::LoadingBay& bay = devices_.bay();
@@ -109,6 +111,26 @@ TEST_F(SweepOrchestratorTest, AFullScanHomesSweepsAndLocatesTheParkedTruck) {
     EXPECT_TRUE(score.correctAt(0.05)) << "ADD " << score.add << " m of " << score.size;
     RecordProperty("add_mm", static_cast<int>(score.add * 1000));
     RecordProperty("last_line_to_cloud_ms", static_cast<int>(outcome.lastLineToCloudMs));
+}
+
+TEST_F(SweepOrchestratorTest, ADriveThatCannotHoldItsSpeedIsReportedAsTurningUnsteadily) {
+    devices_.plc().setSpeedRipple(0.15);
+    core::NullProgress progress;
+    const ScanOutcome outcome = scan(progress);
+    ASSERT_EQ(outcome.state, SweepState::Done) << outcome.reason;
+    EXPECT_TRUE(outcome.platformUnsteady) << outcome.linesOffSpeed << " lines off speed, " << outcome.linesKept << " kept";
+    EXPECT_GT(outcome.linesOffSpeed, 40u);
+}
+
+TEST(PlatformSteadinessTest, OnlyLinesBeyondTheTwoRampsCount) {
+    SweepPlan quick;
+    quick.speedMdps = 30'000;
+    quick.accelerationMdps2 = 120'000;
+    EXPECT_FALSE(platformTurnedUnsteadily(quick, 144, 12));  // what a good quick sweep gives
+    EXPECT_TRUE(platformTurnedUnsteadily(quick, 144, 60));
+    const SweepPlan paper;  // 7.5 deg/s
+    EXPECT_FALSE(platformTurnedUnsteadily(paper, 593, 13));
+    EXPECT_TRUE(platformTurnedUnsteadily(paper, 593, 100));
 }
 
 TEST_F(SweepOrchestratorTest, ALidarThatFallsSilentMidSweepStopsThePlatform) {

@@ -75,6 +75,19 @@ private slots:
         QCOMPARE(window.lastScene().size(), window.cloud().size());  // kept for the site set-up, platform frame
     }
 
+    void aPlatformThatDoesNotTurnSteadilyIsWarnedAbout() {
+        MainWindow window;
+        QVERIFY(window.connectSimulatedDevices(4));
+        QTRY_VERIFY_WITH_TIMEOUT(window.scanAction()->isEnabled(), 15000);
+        window.devices()->simulatedDevices()->plc().setSpeedRipple(0.15);
+        QSignalSpy finished(&window, &MainWindow::scanFinished);
+        window.scanAction()->trigger();
+        QVERIFY(finished.wait(60000));
+        QCOMPARE(finished.at(0).at(0).toBool(), true);  // the scan itself still completes
+        const QString log = window.logDock()->shownText();
+        QVERIFY2(log.contains(QStringLiteral("WARNING")) && log.contains(QStringLiteral("did not turn steadily")), qPrintable(log));
+    }
+
     void theCalibrationWizardRecordsAFullTurnWithTheDevices() {
         MainWindow window;
         QVERIFY(window.connectSimulatedDevices(10));

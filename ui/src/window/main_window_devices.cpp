@@ -227,6 +227,12 @@ void MainWindow::onDeviceJobDone(const DeviceJobResult& job) {
     log(tr("Scan %1: %n points, cloud ready %2 ms after the last line", nullptr, static_cast<int>(scan.cloud.size()))
             .arg(scan.sweepId)
             .arg(scan.lastLineToCloudMs, 0, 'f', 0));
+    if (scan.platformUnsteady)
+        log(tr("The platform did not turn steadily: %1 of %2 lines were taken off its cruise speed and left out. "
+               "Check the drive's speed control.")
+                .arg(scan.linesOffSpeed)
+                .arg(scan.linesOffSpeed + scan.linesKept),
+            LogDock::Level::Warning);
     *lastScene_ = scan.cloud;
     const auto& site = devices_->site();
     const core::Cloud shown = !job.locate && site ? core::transformCloud(scan.cloud, site->worldFromPlatform) : job.locate ? outcome.vehicle : scan.cloud;

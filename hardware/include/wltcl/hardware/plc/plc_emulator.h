@@ -48,6 +48,9 @@ public:
     void freezeProgram(bool frozen) { frozen_ = frozen; }
     // A misconfigured MB_SERVER: writes of the command block are answered with a Modbus exception.
     void refuseCommandWrites(bool refuse) { refuseCommands_ = refuse; }
+    // A drive that cannot hold its speed (a worn belt, a badly tuned speed loop): at cruise the
+    // speed swings by this fraction either way, about twice a second.
+    void setSpeedRipple(double fraction) { speedRipple_ = fraction; }
     // Every reply waits this long: past the client's response timeout it looks like a dead link.
     void setReplyDelay(std::chrono::milliseconds delay) { replyDelayMs_ = static_cast<int>(delay.count()); }
 
@@ -82,6 +85,8 @@ private:
     mutable std::mutex mutex_;  // the platform state; taken before the register lock
     std::thread ticker_;
     std::atomic<bool> running_{false}, dropRequested_{false}, frozen_{false}, refuseCommands_{false};
+    std::atomic<double> speedRipple_{0.0};
+    double ripplePhase_ = 0.0;
     std::atomic<int> replyDelayMs_{0};
     Motion motion_;
     std::uint16_t faultCode_ = 0, lastSeq_ = 0, lastHeartbeat_ = 0;

@@ -30,6 +30,10 @@ struct LidarDiagnostics {
     std::uint64_t packets = 0, malformed = 0, lostPackets = 0, outOfOrder = 0, droppedPoints = 0;
 };
 
+// Whether `linesOffSpeed` lines off cruise speed, next to `linesKept` kept, are more than the
+// two ramps (accelerate, brake) of the plan account for, with room for the odd line.
+bool platformTurnedUnsteadily(const SweepPlan& plan, std::size_t linesKept, std::size_t linesOffSpeed);
+
 struct ScanOutcome {
     SweepState state = SweepState::Idle;  // Done, Fault or Cancelled
     std::string reason;                   // why it is not Done, in words
@@ -38,6 +42,9 @@ struct ScanOutcome {
     core::Cloud cloud;                    // platform frame
     LidarDiagnostics lidar;
     std::size_t linesKept = 0, linesOffSpeed = 0;  // the latter dropped: taken off cruise speed
+    // More lines off cruise speed than the plan's two ramps explain: the platform does not turn
+    // steadily, and the cloud is thinner than it should be (check the drive's speed control).
+    bool platformUnsteady = false;
     double lastLineToCloudMs = 0.0;       // from SWEEP_DONE to the finished cloud
 };
 

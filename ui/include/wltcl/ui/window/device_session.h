@@ -58,6 +58,8 @@ public:
     hardware::LakibeamReceiver* lidar() const { return lidar_.get(); }
     QString description() const { return description_; }
     bool simulated() const { return simulated_ != nullptr; }
+    // The simulated bay behind the session (null with real devices): tests inject faults here.
+    hardware::SimulatedDevices* simulatedDevices() const { return simulated_.get(); }
     const std::optional<core::Site>& site() const { return site_; }
     hardware::ScanSettings& scanSettings() { return scanSettings_; }
     bool busy() const { return busy_; }
