@@ -16,7 +16,6 @@ bool SimulatedDevices::start(const Settings& settings) {
         return false;
     }
     PlcEmulator* plc = plc_.get();
-    plc->setSpeedRipple(settings.plcSpeedRipple);
     lidar_ = std::make_unique<LidarEmulator>(
         core::platformFrameMesh(bay_), bay_.mounting,
         [plc](std::chrono::steady_clock::time_point time) { return plc->angleDegreesAt(time); }, settings.lidar);

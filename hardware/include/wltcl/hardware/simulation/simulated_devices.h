@@ -31,7 +31,6 @@ public:
         LidarEmulator::Settings lidar;
         quint16 lidarHttpPort = 0;   // the LiDAR's configuration web server (0: a free port)
         bool laserEnabled = true;    // a unit can arrive with its laser off
-        double plcSpeedRipple = 0.0; // a drive that cannot hold its speed (PlcEmulator::setSpeedRipple)
     };
 
     SimulatedDevices();
