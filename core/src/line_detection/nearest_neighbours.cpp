@@ -148,12 +148,13 @@ int takeNearest(std::size_t kept, int k, Scratch& scratch) {
 
 // A full search for one point: candidates within a radius that grows until at least k are in;
 // the k nearest of those are exact, since every point within the radius is a candidate. The
-// radius starts at `hint` when the caller has an estimate, else at the point's leaf diagonal,
-// which already holds the leaf's points.
+// radius starts at `hint` when the caller has an estimate, else at a quarter of the point's
+// leaf diagonal: a leaf straddling a jump of the Z-order curve can be far larger than the
+// neighbourhood, and a few small queries cost less than one huge candidate list.
 int searchCold(const BoxHierarchy& tree, const PointList& points, std::size_t point, int k, float hint,
                Scratch& scratch) {
     const std::size_t wanted = std::min(points.size(), static_cast<std::size_t>(k));
-    float radius = std::max(hint > 0.0f ? hint : tree.leafDiagonal(point), 1e-6f);
+    float radius = std::max(hint > 0.0f ? hint : 0.25f * tree.leafDiagonal(point), 1e-6f);
     for (;; radius *= 1.5f) {
         collectCandidates(tree, points, points[point], radius * kBoundMargin, scratch);
         measureCandidates(points[point], scratch);

@@ -77,6 +77,22 @@ TEST(NearestNeighbourSearchTest, UnsortedPointsWithDensityJumpsMatchBruteForce) 
     expectExact(points, 33, 1000);
 }
 
+TEST(NearestNeighbourSearchTest, IsolatedPointsFarFromADensePatchMatchBruteForce) {
+    // Dust and far returns: single points metres away from everything, in Z-order with the rest.
+    Cloud cloud = testing::horizontalPatch(0.6, 0.01, 0.0);
+    std::mt19937 random(11);
+    std::uniform_real_distribution<float> far(-40.0f, 40.0f);
+    for (int i = 0; i < 300; ++i) {
+        pcl::PointXYZI point;
+        point.x = far(random);
+        point.y = far(random);
+        point.z = 0.1f * far(random);
+        point.intensity = 0.0f;
+        cloud.push_back(point);
+    }
+    expectExact(inZOrder(cloud), 33, 2048);
+}
+
 TEST(NearestNeighbourSearchTest, FewerPointsThanKGivesEveryPoint) {
     PointList points{{0, 0, 0}, {1, 0, 0}, {0, 2, 0}, {0, 0, 3}, {1, 1, 1}};
     expectExact(points, 33, 3);
