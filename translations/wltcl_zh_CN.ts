@@ -301,12 +301,6 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
             <translation>扫描失败</translation>
         </message>
         <message numerus="yes">
-            <source>Scan %1: %n points, cloud ready %2 ms after the last line</source>
-            <translation>
-                <numerusform>扫描 %1：%n 个点，最后一行后 %2 毫秒点云就绪</numerusform>
-            </translation>
-        </message>
-        <message numerus="yes">
             <source>Scan done: %n points</source>
             <translation>
                 <numerusform>扫描完成：%n 个点</numerusform>
@@ -447,6 +441,12 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
         <message>
             <source>The platform did not turn steadily: %1 of %2 lines were taken off its cruise speed and left out. Check the drive's speed control.</source>
             <translation>平台转动不平稳：%2 条扫描线中有 %1 条偏离巡航速度，已被舍弃。请检查驱动器的速度控制。</translation>
+        </message>
+        <message numerus="yes">
+            <source>Scan %1: %n points from %2 lines (%3 off cruise speed, left out), cloud ready %4 ms after the last line</source>
+            <translation>
+                <numerusform>扫描 %1：%n 个点，来自 %2 条扫描线（%3 条偏离巡航速度，已舍弃），最后一行后 %4 毫秒点云就绪</numerusform>
+            </translation>
         </message>
     </context>
     <context>

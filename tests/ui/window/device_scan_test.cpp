@@ -73,6 +73,10 @@ private slots:
         for (const auto& point : window.cloud()) ground += std::abs(point.z) < 0.05f;
         QVERIFY2(ground > 10000, qPrintable(QString::number(ground)));
         QCOMPARE(window.lastScene().size(), window.cloud().size());  // kept for the site set-up, platform frame
+        // The log tells how many scan lines made the cloud, and that a steady platform gives no warning.
+        const QString log = window.logDock()->shownText();
+        QVERIFY2(log.contains(QStringLiteral("off cruise speed, left out")), qPrintable(log));
+        QVERIFY2(!log.contains(QStringLiteral("did not turn steadily")), qPrintable(log));
     }
 
     void aPlatformThatDoesNotTurnSteadilyIsWarnedAbout() {

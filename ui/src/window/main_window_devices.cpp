@@ -224,8 +224,11 @@ void MainWindow::onDeviceJobDone(const DeviceJobResult& job) {
         job.locate ? emit locateFinished(false) : emit scanFinished(false);
         return;
     }
-    log(tr("Scan %1: %n points, cloud ready %2 ms after the last line", nullptr, static_cast<int>(scan.cloud.size()))
+    log(tr("Scan %1: %n points from %2 lines (%3 off cruise speed, left out), cloud ready %4 ms after the last line", nullptr,
+           static_cast<int>(scan.cloud.size()))
             .arg(scan.sweepId)
+            .arg(scan.linesKept)
+            .arg(scan.linesOffSpeed)
             .arg(scan.lastLineToCloudMs, 0, 'f', 0));
     if (scan.platformUnsteady)
         log(tr("The platform did not turn steadily: %1 of %2 lines were taken off its cruise speed and left out. "
