@@ -83,12 +83,8 @@ TEST(NearestNeighbourSearchTest, IsolatedPointsFarFromADensePatchMatchBruteForce
     std::mt19937 random(11);
     std::uniform_real_distribution<float> far(-40.0f, 40.0f);
     for (int i = 0; i < 300; ++i) {
-        pcl::PointXYZI point;
-        point.x = far(random);
-        point.y = far(random);
-        point.z = 0.1f * far(random);
-        point.intensity = 0.0f;
-        cloud.push_back(point);
+        const double x = far(random), y = far(random), z = 0.1 * far(random);
+        cloud.push_back(testing::pointAt(x, y, z));
     }
     expectExact(inZOrder(cloud), 33, 2048);
 }

@@ -75,17 +75,19 @@ core::Cloud shuffled(const core::Cloud& cloud, std::uint64_t seed) {
     return result;
 }
 
+core::Point pointAt(double x, double y, double z, float intensity) {
+    core::Point point;
+    point.x = static_cast<float>(x);
+    point.y = static_cast<float>(y);
+    point.z = static_cast<float>(z);
+    point.intensity = intensity;
+    return point;
+}
+
 core::Cloud horizontalPatch(double size, double spacing, double height) {
     core::Cloud cloud;
     for (double x = 0; x <= size + 1e-9; x += spacing)
-        for (double y = 0; y <= size + 1e-9; y += spacing) {
-            core::Point point;
-            point.x = static_cast<float>(x);
-            point.y = static_cast<float>(y);
-            point.z = static_cast<float>(height);
-            point.intensity = 0.0f;
-            cloud.push_back(point);
-        }
+        for (double y = 0; y <= size + 1e-9; y += spacing) cloud.push_back(pointAt(x, y, height));
     return cloud;
 }
 

@@ -26,6 +26,9 @@ std::array<Eigen::Vector3d, 8> openBoxKeyPoints(const OpenBox& box);
 core::Cloud transformed(const core::Cloud& cloud, const Eigen::Isometry3d& motion);
 core::Cloud shuffled(const core::Cloud& cloud, std::uint64_t seed);
 
+// One cloud point.
+core::Point pointAt(double x, double y, double z, float intensity = 0.0f);
+
 // A flat square patch of the plane z = height, side `size`, grid spacing `spacing`.
 core::Cloud horizontalPatch(double size, double spacing, double height);
 

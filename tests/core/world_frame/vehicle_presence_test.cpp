@@ -3,6 +3,7 @@
 #include <limits>
 #include <random>
 
+#include "support/synthetic_clouds.h"
 #include "wltcl/core/simulation/truck_scene.h"
 #include "wltcl/core/world_frame/vehicle_presence.h"
 
@@ -12,14 +13,7 @@ namespace {
 // Points on the top and the four sides of an upright box standing on the ground, 2 cm apart.
 void addBox(Cloud& cloud, double x, double y, double length, double width, double height) {
     const double step = 0.02;
-    const auto add = [&](double px, double py, double pz) {
-        pcl::PointXYZI point;
-        point.x = static_cast<float>(px);
-        point.y = static_cast<float>(py);
-        point.z = static_cast<float>(pz);
-        point.intensity = 100.0f;
-        cloud.push_back(point);
-    };
+    const auto add = [&](double px, double py, double pz) { cloud.push_back(testing::pointAt(px, py, pz, 100.0f)); };
     for (double a = 0; a <= length; a += step)
         for (double b = 0; b <= width; b += step) add(x + a, y + b, height);
     for (double a = 0; a <= length; a += step)

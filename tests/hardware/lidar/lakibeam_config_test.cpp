@@ -89,14 +89,22 @@ TEST(LakibeamConfigTest, AnAbsentSensorIsReportedNotHung) {
     EXPECT_FALSE(client.lastError().isEmpty());
 }
 
-TEST(LakibeamConfigTest, TheSimulatedLidarArrivesWithTheLaserOffUntilEnabledOverHttp) {
+// The simulated devices sending to a receiver of our own.
+class SimulatedLidarTest : public ::testing::Test {
+protected:
+    void start(bool laserEnabled) {
+        ASSERT_TRUE(receiver.start(QHostAddress::LocalHost, 0));
+        SimulatedDevices::Settings settings;
+        settings.lidarPort = receiver.boundPort();
+        settings.laserEnabled = laserEnabled;
+        ASSERT_TRUE(devices.start(settings)) << devices.error();
+    }
     LakibeamReceiver receiver;
-    ASSERT_TRUE(receiver.start(QHostAddress::LocalHost, 0));
     SimulatedDevices devices;
-    SimulatedDevices::Settings settings;
-    settings.lidarPort = receiver.boundPort();
-    settings.laserEnabled = false;
-    ASSERT_TRUE(devices.start(settings)) << devices.error();
+};
+
+TEST_F(SimulatedLidarTest, ItArrivesWithTheLaserOffUntilEnabledOverHttp) {
+    ASSERT_NO_FATAL_FAILURE(start(false));
     QThread::msleep(300);
     EXPECT_EQ(receiver.statistics().packets, 0u);
     auto client = clientFor(devices.lidarHttpPort());
@@ -116,13 +124,8 @@ double revolutionsPerSecond(LakibeamReceiver& receiver, double seconds) {
     return static_cast<double>(points.back().revolution - points.front().revolution) / span;
 }
 
-TEST(LakibeamConfigTest, TheSimulatedLidarTurnsAtTheScanFrequencySetOverHttp) {
-    LakibeamReceiver receiver;
-    ASSERT_TRUE(receiver.start(QHostAddress::LocalHost, 0));
-    SimulatedDevices devices;
-    SimulatedDevices::Settings settings;
-    settings.lidarPort = receiver.boundPort();
-    ASSERT_TRUE(devices.start(settings)) << devices.error();
+TEST_F(SimulatedLidarTest, ItTurnsAtTheScanFrequencySetOverHttp) {
+    ASSERT_NO_FATAL_FAILURE(start(true));
     EXPECT_NEAR(revolutionsPerSecond(receiver, 0.8), 25.0, 2.5);
     auto client = clientFor(devices.lidarHttpPort());
     ASSERT_TRUE(client.setScanFrequency(10)) << client.lastError().toStdString();
