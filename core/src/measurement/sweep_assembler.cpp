@@ -27,7 +27,11 @@ bool SweepAssembler::steadyAround(std::size_t j) const {
 
 void SweepAssembler::closeLine() {
     if (anyLine_ && !lineSteady_) cloud_.erase(cloud_.begin() + static_cast<std::ptrdiff_t>(lineStart_), cloud_.end());
-    if (anyLine_) ++(lineSteady_ ? linesKept_ : lineOffSpeed_ ? linesOffSpeed_ : linesOutside_);
+    if (anyLine_) {
+        if (lineSteady_) ++linesKept_;
+        else if (lineOffSpeed_) ++linesOffSpeed_;
+        else ++linesOutside_;
+    }
     lineStart_ = cloud_.size();
     lineSteady_ = true;
     lineOffSpeed_ = false;
@@ -50,7 +54,10 @@ void SweepAssembler::assembleReady() {
             continue;
         }
         while (interval_ + 2 < angles.size() && angles[interval_ + 1].timeUs < s.timeUs) ++interval_;
-        if (!steadyAround(interval_)) lineSteady_ = false, lineOffSpeed_ = true;
+        if (!steadyAround(interval_)) {
+            lineSteady_ = false;
+            lineOffSpeed_ = true;
+        }
         if (s.range < settings_.minimumRange) continue;
         const auto& a = angles[interval_];
         const auto& b = angles[interval_ + 1];
