@@ -1,5 +1,7 @@
 #include "wltcl/core/world_frame/vehicle_presence.h"
 
+#include "wltcl/core/common/point_array.h"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -12,13 +14,6 @@
 namespace wltcl::core {
 namespace {
 
-constexpr std::int64_t kCellBias = std::int64_t{1} << 20;  // cells per axis either side of 0
-
-std::uint64_t cellKey(std::int64_t x, std::int64_t y, std::int64_t z) {
-    const auto pack = [](std::int64_t v) { return static_cast<std::uint64_t>(std::clamp<std::int64_t>(v + kCellBias, 0, 2 * kCellBias - 1)); };
-    return pack(x) << 42 | pack(y) << 21 | pack(z);
-}
-
 // Union-find over cells, with path halving.
 struct Components {
     explicit Components(std::size_t count) : parent(count) { std::iota(parent.begin(), parent.end(), 0u); }
@@ -30,69 +25,99 @@ struct Components {
     std::vector<std::uint32_t> parent;
 };
 
+// A dense grid over the cloud's bounding box; coarser cells when the box is very large (an
+// uncropped scene), so it stays within a few megabytes.
+constexpr std::size_t kMostGridCells = std::size_t{2} << 20;
+
+constexpr std::uint32_t kNoCell = 0xFFFFFFFFu;  // a point that is not finite
+
 struct Occupancy {
-    std::vector<std::uint64_t> cells;       // occupied cell keys, sorted
-    std::vector<std::uint32_t> cellOfPoint;  // per finite point
-    std::vector<std::size_t> points;        // indices into the cloud of the finite points
+    PointArray<std::uint32_t> cellOfPoint;  // per cloud point: its occupied cell, or kNoCell
+    std::size_t finitePoints = 0;
+    PointArray<std::int32_t> grid;           // per grid cell: its occupied cell, or -1
+    std::vector<Eigen::Vector3i> occupied;   // grid coordinates of each occupied cell
+    Eigen::Vector3i size = Eigen::Vector3i::Zero();
+
+    std::int32_t at(const Eigen::Vector3i& c) const {
+        if ((c.array() < 0).any() || (c.array() >= size.array()).any()) return -1;
+        return grid[static_cast<std::size_t>(c.x()) + static_cast<std::size_t>(size.x()) *
+                                                          (static_cast<std::size_t>(c.y()) + static_cast<std::size_t>(size.y()) * static_cast<std::size_t>(c.z()))];
+    }
 };
 
 Occupancy occupy(const Cloud& cloud, double cellSize) {
     Occupancy occupancy;
-    std::vector<std::uint64_t> keys;
+    Eigen::Vector3d lowest = Eigen::Vector3d::Constant(1e300), highest = Eigen::Vector3d::Constant(-1e300);
+    for (const auto& p : cloud) {
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+        ++occupancy.finitePoints;
+        const Eigen::Vector3d v(p.x, p.y, p.z);
+        lowest = lowest.cwiseMin(v);
+        highest = highest.cwiseMax(v);
+    }
+    if (occupancy.finitePoints == 0) return occupancy;
+    const auto cellsFor = [&](double cell) {
+        return Eigen::Vector3i(((highest - lowest) / cell).array().floor().cast<int>() + 1);
+    };
+    while (cellsFor(cellSize).cast<double>().prod() > static_cast<double>(kMostGridCells)) cellSize *= 1.25;
+    occupancy.size = cellsFor(cellSize);
+    occupancy.grid.assign(static_cast<std::size_t>(occupancy.size.cast<std::int64_t>().prod()), -1);
+    occupancy.cellOfPoint.resize(cloud.size());
     for (std::size_t i = 0; i < cloud.size(); ++i) {
         const auto& p = cloud[i];
+        occupancy.cellOfPoint[i] = kNoCell;
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
-        const auto cell = [&](float v) { return static_cast<std::int64_t>(std::floor(v / cellSize)); };
-        keys.push_back(cellKey(cell(p.x), cell(p.y), cell(p.z)));
-        occupancy.points.push_back(i);
-    }
-    occupancy.cells = keys;
-    std::sort(occupancy.cells.begin(), occupancy.cells.end());
-    occupancy.cells.erase(std::unique(occupancy.cells.begin(), occupancy.cells.end()), occupancy.cells.end());
-    occupancy.cellOfPoint.reserve(keys.size());
-    for (const std::uint64_t key : keys) {
-        const auto found = std::lower_bound(occupancy.cells.begin(), occupancy.cells.end(), key);
-        occupancy.cellOfPoint.push_back(static_cast<std::uint32_t>(found - occupancy.cells.begin()));
+        const Eigen::Vector3d v(p.x, p.y, p.z);
+        const Eigen::Vector3i c = ((v - lowest) / cellSize).array().floor().cast<int>().min(occupancy.size.array() - 1);
+        const std::size_t index = static_cast<std::size_t>(c.x()) +
+                                  static_cast<std::size_t>(occupancy.size.x()) *
+                                      (static_cast<std::size_t>(c.y()) + static_cast<std::size_t>(occupancy.size.y()) * static_cast<std::size_t>(c.z()));
+        if (occupancy.grid[index] < 0) {
+            occupancy.grid[index] = static_cast<std::int32_t>(occupancy.occupied.size());
+            occupancy.occupied.push_back(c);
+        }
+        occupancy.cellOfPoint[i] = static_cast<std::uint32_t>(occupancy.grid[index]);
     }
     return occupancy;
 }
 
-// Joins every occupied cell with its occupied neighbours (26-connectivity; each pair once).
-Components connect(const std::vector<std::uint64_t>& cells) {
-    Components components(cells.size());
-    const auto unpack = [](std::uint64_t key, int shift) { return static_cast<std::int64_t>((key >> shift) & ((1u << 21) - 1)) - kCellBias; };
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-        const std::int64_t x = unpack(cells[c], 42), y = unpack(cells[c], 21), z = unpack(cells[c], 0);
+// Joins every occupied cell with its occupied neighbours (26-connectivity).
+Components connect(const Occupancy& occupancy) {
+    Components components(occupancy.occupied.size());
+    for (std::size_t cell = 0; cell < occupancy.occupied.size(); ++cell)
         for (int dx = -1; dx <= 1; ++dx)
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dz = -1; dz <= 1; ++dz) {
-                    const std::uint64_t neighbour = cellKey(x + dx, y + dy, z + dz);
-                    if (neighbour <= cells[c]) continue;  // each pair once, and not the cell itself
-                    const auto found = std::lower_bound(cells.begin() + static_cast<std::ptrdiff_t>(c), cells.end(), neighbour);
-                    if (found != cells.end() && *found == neighbour)
-                        components.join(static_cast<std::uint32_t>(c), static_cast<std::uint32_t>(found - cells.begin()));
+                    const std::int32_t other = occupancy.at(occupancy.occupied[cell] + Eigen::Vector3i(dx, dy, dz));
+                    if (other > static_cast<std::int32_t>(cell)) components.join(static_cast<std::uint32_t>(cell), static_cast<std::uint32_t>(other));
                 }
-    }
     return components;
 }
 
-// Footprint along and across the object's main horizontal direction, and its top.
-ObjectExtent measure(const Cloud& cloud, const std::vector<std::size_t>& members) {
+// Footprint along and across the object's main horizontal direction, and its top, of the
+// points `belongs` accepts.
+template <class Belongs>
+ObjectExtent measure(const Cloud& cloud, Belongs belongs) {
     ObjectExtent extent;
-    extent.points = members.size();
-    if (members.empty()) return extent;
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    for (const std::size_t i : members) mean += Eigen::Vector2d(cloud[i].x, cloud[i].y);
-    mean /= static_cast<double>(members.size());
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        if (!belongs(i)) continue;
+        mean += Eigen::Vector2d(cloud[i].x, cloud[i].y);
+        ++extent.points;
+    }
+    if (extent.points == 0) return extent;
+    mean /= static_cast<double>(extent.points);
     Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
-    for (const std::size_t i : members) {
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        if (!belongs(i)) continue;
         const Eigen::Vector2d d = Eigen::Vector2d(cloud[i].x, cloud[i].y) - mean;
         covariance += d * d.transpose();
     }
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(covariance);
     const Eigen::Vector2d along = solver.eigenvectors().col(1), across = solver.eigenvectors().col(0);
     double lowAlong = 1e300, highAlong = -1e300, lowAcross = 1e300, highAcross = -1e300, top = -1e300;
-    for (const std::size_t i : members) {
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        if (!belongs(i)) continue;
         const Eigen::Vector2d p(cloud[i].x, cloud[i].y);
         lowAlong = std::min(lowAlong, p.dot(along));
         highAlong = std::max(highAlong, p.dot(along));
@@ -121,20 +146,22 @@ std::string describe(const ObjectExtent& object, const VehiclePresenceSettings& 
 VehiclePresence checkVehiclePresence(const Cloud& vehicleCloud, const VehiclePresenceSettings& settings) {
     VehiclePresence presence;
     const Occupancy occupancy = occupy(vehicleCloud, settings.cellSize);
-    if (occupancy.points.empty()) {
+    if (occupancy.finitePoints == 0) {
         presence.reason = "no points in the parking area";
         return presence;
     }
-    Components components = connect(occupancy.cells);
-    std::vector<std::size_t> pointsPerRoot(occupancy.cells.size(), 0);
-    for (const std::uint32_t cell : occupancy.cellOfPoint) ++pointsPerRoot[components.root(cell)];
-    const auto largestRoot = static_cast<std::uint32_t>(
+    Components components = connect(occupancy);
+    std::vector<std::uint32_t> rootOfCell(occupancy.occupied.size());
+    std::vector<std::size_t> pointsPerRoot(occupancy.occupied.size(), 0);
+    for (std::uint32_t cell = 0; cell < rootOfCell.size(); ++cell) rootOfCell[cell] = components.root(cell);
+    for (const std::uint32_t cell : occupancy.cellOfPoint)
+        if (cell != kNoCell) ++pointsPerRoot[rootOfCell[cell]];
+    const auto largest = static_cast<std::uint32_t>(
         std::max_element(pointsPerRoot.begin(), pointsPerRoot.end()) - pointsPerRoot.begin());
-    std::vector<std::size_t> members;
-    for (std::size_t j = 0; j < occupancy.points.size(); ++j)
-        if (components.root(occupancy.cellOfPoint[j]) == largestRoot) members.push_back(occupancy.points[j]);
-
-    presence.largest = measure(vehicleCloud, members);
+    presence.largest = measure(vehicleCloud, [&](std::size_t i) {
+        const std::uint32_t cell = occupancy.cellOfPoint[i];
+        return cell != kNoCell && rootOfCell[cell] == largest;
+    });
     presence.present = presence.largest.points >= settings.minimumPoints &&
                        presence.largest.length >= settings.minimumLength &&
                        presence.largest.height >= settings.minimumHeight;

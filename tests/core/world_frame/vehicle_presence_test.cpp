@@ -72,6 +72,15 @@ TEST(VehiclePresenceTest, ALongLowObjectIsNoVehicle) {
     EXPECT_GT(presence.largest.length, 4.9);
 }
 
+TEST(VehiclePresenceTest, AStrayPointFarAwayOnlyCoarsensTheGrid) {
+    Cloud bay;
+    addBox(bay, 1.0, 1.0, 6.0, 2.4, 3.0);  // a box body
+    bay.push_back(testing::pointAt(2000.0, -1500.0, 1.0));
+    const VehiclePresence presence = checkVehiclePresence(bay);
+    EXPECT_TRUE(presence.present) << presence.reason;
+    EXPECT_NEAR(presence.largest.length, 6.0, 0.05);
+}
+
 TEST(VehiclePresenceTest, AnEmptyOrNonFiniteCloudIsNoVehicle) {
     EXPECT_EQ(checkVehiclePresence(Cloud{}).reason, "no points in the parking area");
     Cloud broken;
