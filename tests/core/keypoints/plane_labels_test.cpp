@@ -1,36 +1,27 @@
 // Colouring by plane segment: each point gets the plane whose rectangle holds it.
 #include <gtest/gtest.h>
 
+#include "support/synthetic_clouds.h"
 #include "wltcl/core/keypoints/plane_labels.h"
 
 namespace wltcl::core {
 namespace {
 
-DetectedPlane floorPlane() {
+// A rectangle along x with the given centre, normal and size.
+DetectedPlane rectangle(const Eigen::Vector3d& centre, const Eigen::Vector3d& normal, double length, double width) {
     DetectedPlane plane;
-    plane.centroid = plane.extentCentre = Eigen::Vector3d(2.0, 1.0, 1.0);
-    plane.normal = Eigen::Vector3d::UnitZ();
+    plane.centroid = plane.extentCentre = centre;
+    plane.normal = normal;
     plane.principalAxis = Eigen::Vector3d::UnitX();
-    plane.length = 4.0;
-    plane.width = 2.0;
+    plane.length = length;
+    plane.width = width;
     return plane;
 }
 
-DetectedPlane wallPlane() {
-    DetectedPlane plane;
-    plane.centroid = plane.extentCentre = Eigen::Vector3d(2.0, 0.0, 1.5);
-    plane.normal = Eigen::Vector3d::UnitY();
-    plane.principalAxis = Eigen::Vector3d::UnitX();
-    plane.length = 4.0;
-    plane.width = 1.0;
-    return plane;
-}
+DetectedPlane floorPlane() { return rectangle({2.0, 1.0, 1.0}, Eigen::Vector3d::UnitZ(), 4.0, 2.0); }
+DetectedPlane wallPlane() { return rectangle({2.0, 0.0, 1.5}, Eigen::Vector3d::UnitY(), 4.0, 1.0); }
 
-Point at(float x, float y, float z) {
-    Point p;
-    p.x = x, p.y = y, p.z = z;
-    return p;
-}
+Point at(float x, float y, float z) { return testing::pointAt(x, y, z); }
 
 TEST(PlaneLabelsTest, PointsGetTheirPlaneAndOthersNone) {
     Cloud cloud;
