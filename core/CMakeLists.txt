@@ -23,6 +23,7 @@ add_library(wltcl_core
   src/keypoints/loadable_region.cpp
   src/keypoints/plane_labels.cpp
   src/keypoints/locator_parameters.cpp
+  src/keypoints/end_profile.cpp
   src/keypoints/cross_section_fit.cpp
   src/keypoints/compartment_locator.cpp
   src/keypoints/locator_result_json.cpp

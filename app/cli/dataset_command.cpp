@@ -44,15 +44,24 @@ nlohmann::json evaluationsToJson(const std::vector<core::TruckEvaluation>& truck
             {"sd_error_pct", s.sdError},    {"min_error_pct", s.minError},
             {"median_error_pct", s.medianError}, {"max_error_pct", s.maxError},
             {"mean_runtime_ms", s.meanRuntimeMs}, {"max_runtime_ms", s.maxRuntimeMs},
-            {"label_mismatches", s.labelMismatches}};
+            {"label_mismatches", s.labelMismatches},
+            {"by_label_5", s.labelled5},    {"by_label_7", s.labelled7},
+            {"by_label_10", s.labelled10},  {"withheld", s.withheld},
+            {"withheld_within_5", s.withheldCorrect},
+            {"false_localisations", s.falseLocalisations}};
     for (const auto& t : trucks)
         document["trucks"].push_back({{"id", t.id},
                                       {"size_class", t.sizeClass},
                                       {"located", t.located},
+                                      {"uncertain", t.uncertain},
                                       {"reason", t.reason},
+                                      {"confidence", t.confidence},
                                       {"add_m", t.score.add},
                                       {"best_add_m", t.score.bestAdd},
                                       {"error_pct", t.score.relativeError},
+                                      {"by_label_error_pct", t.score.labelledError},
+                                      {"uncertain_by_label_error_pct", t.uncertainScore.labelledError},
+                                      {"false_localisation", t.falseLocalisation()},
                                       {"labels_valid", t.score.labelsValid},
                                       {"runtime_ms", t.runtimeMs},
                                       {"points", t.points}});
@@ -120,8 +129,19 @@ int runEval(const QStringList& arguments) {
                                      "fusion and completion off.")});
     parser.addOption({QStringLiteral("output"), QStringLiteral("Also write per-truck results (JSON)."),
                       QStringLiteral("file")});
+    parser.addOption({QStringLiteral("clouds"),
+                      QStringLiteral("In an independent-scene folder (scene_XXX.json): standard "
+                                     "(vehicle_XXX.pcd, default) or no-ends (vehicle_nofr_XXX.pcd)."),
+                      QStringLiteral("name")});
     if (!parseArguments(parser, arguments, {QStringLiteral("data")})) return kBadInput;
     try {
+        core::SceneCloud clouds = core::SceneCloud::Standard;
+        if (parser.isSet(QStringLiteral("clouds"))) {
+            const QString name = parser.value(QStringLiteral("clouds"));
+            if (name != QLatin1String("standard") && name != QLatin1String("no-ends"))
+                throw core::InputError("--clouds must be standard or no-ends, not '" + name.toStdString() + "'");
+            if (name == QLatin1String("no-ends")) clouds = core::SceneCloud::NoEnds;
+        }
         core::LocatorParameters parameters;
         if (parser.isSet(QStringLiteral("params")))
             parameters = core::loadLocatorParameters(parser.value(QStringLiteral("params")).toStdString());
@@ -137,13 +157,19 @@ int runEval(const QStringList& arguments) {
             parameters.edgeMethod = core::EdgeMethod::Paper;
             parameters.fusion = parameters.completion = false;
         }
-        const auto entries = core::readDataset(parser.value(QStringLiteral("data")).toStdString());
+        const auto entries = core::readDataset(parser.value(QStringLiteral("data")).toStdString(), clouds);
         StderrProgress progress;
         const auto trucks = core::evaluateDataset(entries, parameters, progress);
         const auto summary = core::summarise(trucks);
         std::cout << core::formatReport(summary);
         for (const auto& t : trucks)
-            if (!t.located) std::cout << "failed: " << t.id << " (" << t.sizeClass << "): " << t.reason << '\n';
+            if (!t.located)
+                std::cout << (t.uncertain ? "uncertain: " : "failed: ") << t.id << " (" << t.sizeClass
+                          << "): " << t.reason << '\n';
+        for (const auto& t : trucks)
+            if (t.falseLocalisation())
+                std::cout << "FALSE LOCALISATION: " << t.id << " (" << t.sizeClass << "): "
+                          << t.score.labelledError << " % off by label at confidence " << t.confidence << '\n';
         if (parser.isSet(QStringLiteral("output")))
             writeOutput(parser.value(QStringLiteral("output")), evaluationsToJson(trucks, summary).dump(2));
     } catch (const core::InputError& error) {

@@ -59,7 +59,11 @@ AddScore scoreKeyPoints(const KeyPointSet& predicted, const KeyPointSet& truth,
     } else {
         score.add = score.bestAdd;
     }
+    double labelled = 0.0;
+    for (std::size_t i = 0; i < 8; ++i) labelled += (predicted[i] - truth[i]).norm();
+    score.labelledAdd = labelled / 8.0;
     score.relativeError = 100.0 * score.add / score.size;
+    score.labelledError = 100.0 * score.labelledAdd / score.size;
     return score;
 }
 

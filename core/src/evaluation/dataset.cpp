@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "wltcl/core/common/input_error.h"
@@ -18,6 +19,16 @@ namespace wltcl::core {
 namespace {
 
 using Json = nlohmann::json;
+
+Json parseJsonFile(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path.string() + ": cannot be read");
+    try {
+        return Json::parse(in);
+    } catch (const Json::exception& error) {
+        throw InputError(path.string() + ": not valid JSON (" + error.what() + ")");
+    }
+}
 
 Json toJson(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
@@ -71,13 +82,7 @@ double readNumber(const Json& document, const std::string& key, const std::strin
 
 DatasetEntry readEntry(const std::filesystem::path& path) {
     const std::string file = path.string();
-    std::ifstream in(path);
-    Json document;
-    try {
-        document = Json::parse(in);
-    } catch (const Json::exception& error) {
-        throw InputError(file + ": not valid JSON (" + error.what() + ")");
-    }
+    const Json document = parseJsonFile(path);
     if (!document.is_object()) throw InputError(file + ": expected a JSON object");
     DatasetEntry entry;
     entry.id = path.stem().string();
@@ -96,6 +101,50 @@ DatasetEntry readEntry(const std::filesystem::path& path) {
     entry.length = readNumber(document, "length", file);
     entry.width = readNumber(document, "width", file);
     entry.height = readNumber(document, "height", file);
+    return entry;
+}
+
+bool isIndependentFolder(const std::filesystem::path& folder) {
+    for (const auto& item : std::filesystem::directory_iterator(folder)) {
+        const std::string name = item.path().filename().string();
+        if (name.rfind("scene_", 0) == 0 && item.path().extension() == ".json") return true;
+    }
+    return false;
+}
+
+// scene_XXX.json of the independent generator: corners in K1..K8 order, front = cab end.
+std::optional<DatasetEntry> readIndependentScene(const std::filesystem::path& path, SceneCloud which) {
+    const std::string file = path.string();
+    const Json document = parseJsonFile(path);
+    if (!document.is_object()) throw InputError(file + ": expected a JSON object");
+    const std::string number = path.stem().string().substr(6);
+    DatasetEntry entry;
+    entry.id = (which == SceneCloud::NoEnds ? "vehicle_nofr_" : "vehicle_") + number;
+    entry.cloud = path.parent_path() / (entry.id + ".pcd");
+    if (!std::filesystem::exists(entry.cloud)) {
+        if (which == SceneCloud::NoEnds) return std::nullopt;
+        throw InputError(file + ": its cloud " + entry.cloud.string() + " is missing");
+    }
+    if (!document.contains("class") || !document["class"].is_string())
+        throw InputError(file + ": field 'class' must be small, medium, large or van");
+    entry.sizeClass = document["class"].get<std::string>();
+    if (entry.sizeClass != "small" && entry.sizeClass != "medium" && entry.sizeClass != "large" &&
+        entry.sizeClass != "van")
+        throw InputError(file + ": field 'class' must be small, medium, large or van");
+    entry.bodyType = entry.sizeClass == "van" ? "box" : "fence";
+    if (!document.contains("corners_world") || !document["corners_world"].is_array() ||
+        document["corners_world"].size() != 8)
+        throw InputError(file + ": field 'corners_world' must hold 8 points");
+    for (std::size_t i = 0; i < 8; ++i)
+        entry.keyPoints[i] = readVector(document["corners_world"][i],
+                                        file + ": corners_world[" + std::to_string(i) + "]");
+    const auto& k = entry.keyPoints;
+    entry.forward = (k[0] + k[1] + k[4] + k[5] - k[2] - k[3] - k[6] - k[7]) / 4.0;
+    if (entry.forward.head<2>().norm() < 1e-6)
+        throw InputError(file + ": field 'corners_world': the front and rear corners coincide");
+    entry.length = readNumber(document, "l", file);
+    entry.width = readNumber(document, "w", file);
+    entry.height = readNumber(document, "h", file);
     return entry;
 }
 
@@ -156,17 +205,28 @@ void writeDataset(const std::filesystem::path& folder, const DatasetSettings& se
     progress.report(1.0, "dataset written");
 }
 
-std::vector<DatasetEntry> readDataset(const std::filesystem::path& folder) {
+std::vector<DatasetEntry> readDataset(const std::filesystem::path& folder, SceneCloud which) {
     std::error_code error;
     if (!std::filesystem::is_directory(folder, error))
         throw InputError(folder.string() + ": no such folder");
+    const bool independent = isIndependentFolder(folder);
     std::vector<std::filesystem::path> files;
-    for (const auto& item : std::filesystem::directory_iterator(folder))
-        if (item.path().extension() == ".json") files.push_back(item.path());
+    for (const auto& item : std::filesystem::directory_iterator(folder)) {
+        if (item.path().extension() != ".json") continue;
+        const bool isScene = item.path().filename().string().rfind("scene_", 0) == 0;
+        if (independent == isScene) files.push_back(item.path());
+    }
     std::sort(files.begin(), files.end());
     if (files.empty()) throw InputError(folder.string() + ": no truth files (*.json) in the folder");
     std::vector<DatasetEntry> entries;
-    for (const auto& file : files) entries.push_back(readEntry(file));
+    for (const auto& file : files) {
+        if (!independent) {
+            entries.push_back(readEntry(file));
+        } else if (auto entry = readIndependentScene(file, which)) {
+            entries.push_back(std::move(*entry));
+        }
+    }
+    if (entries.empty()) throw InputError(folder.string() + ": no scene of the folder has that cloud");
     return entries;
 }
 
@@ -193,10 +253,14 @@ std::vector<TruckEvaluation> evaluateDataset(const std::vector<DatasetEntry>& en
         evaluation.runtimeMs =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         evaluation.located = result.located();
+        evaluation.uncertain = result.uncertain();
         evaluation.reason = result.reason;
-        if (evaluation.located)
-            evaluation.score = scoreKeyPoints(result.keyPoints, entry.keyPoints, entry.forward,
-                                              entry.length, entry.width, entry.height);
+        evaluation.confidence = result.confidence;
+        if (evaluation.located || evaluation.uncertain) {
+            const AddScore score = scoreKeyPoints(result.keyPoints, entry.keyPoints, entry.forward,
+                                                  entry.length, entry.width, entry.height);
+            (evaluation.located ? evaluation.score : evaluation.uncertainScore) = score;
+        }
         evaluations.push_back(evaluation);
     }
     progress.report(1.0, "evaluation done");

@@ -16,17 +16,25 @@ ClassSummary summariseGroup(const std::vector<const TruckEvaluation*>& group) {
     ClassSummary s;
     s.trucks = group.size();
     if (group.empty()) return s;
-    std::size_t c5 = 0, c7 = 0, c10 = 0;
+    std::size_t c5 = 0, c7 = 0, c10 = 0, l5 = 0, l7 = 0, l10 = 0;
     std::vector<double> errors;
     double runtime = 0.0, points = 0.0;
     for (const auto* truck : group) {
         runtime += truck->runtimeMs;
         s.maxRuntimeMs = std::max(s.maxRuntimeMs, truck->runtimeMs);
         points += static_cast<double>(truck->points);
+        if (truck->uncertain) {
+            ++s.withheld;
+            s.withheldCorrect += truck->uncertainScore.correctByLabelAt(0.05);
+        }
         if (!truck->located) {
             ++s.failures;
             continue;
         }
+        s.falseLocalisations += truck->falseLocalisation();
+        l5 += truck->score.correctByLabelAt(0.05);
+        l7 += truck->score.correctByLabelAt(0.07);
+        l10 += truck->score.correctByLabelAt(0.10);
         c5 += truck->score.correctAt(0.05);
         c7 += truck->score.correctAt(0.07);
         c10 += truck->score.correctAt(0.10);
@@ -37,6 +45,9 @@ ClassSummary summariseGroup(const std::vector<const TruckEvaluation*>& group) {
     s.correct5 = truncateToHundredths(c5 / n);
     s.correct7 = truncateToHundredths(c7 / n);
     s.correct10 = truncateToHundredths(c10 / n);
+    s.labelled5 = truncateToHundredths(l5 / n);
+    s.labelled7 = truncateToHundredths(l7 / n);
+    s.labelled10 = truncateToHundredths(l10 / n);
     s.meanRuntimeMs = runtime / n;
     s.meanPoints = points / n;
     if (!errors.empty()) {
@@ -71,7 +82,8 @@ std::string formatReport(const std::map<std::string, ClassSummary>& summary) {
     char line[512];
     out << "| size | trucks | ADD 5 % | ADD 7 % | ADD 10 % | failures | mean e % | SD | min | median | max | runtime ms (mean / max) | points (mean) |\n"
            "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    for (const char* name : {"large", "medium", "small", "all"}) {
+    static const char* const kGroups[] = {"large", "medium", "small", "van", "all"};
+    for (const char* name : kGroups) {
         const auto found = summary.find(name);
         if (found == summary.end()) continue;
         const ClassSummary& s = found->second;
@@ -80,6 +92,17 @@ std::string formatReport(const std::map<std::string, ClassSummary>& summary) {
                       name, s.trucks, s.correct5, s.correct7, s.correct10, s.failures, s.meanError,
                       s.sdError, s.minError, s.medianError, s.maxError, s.meanRuntimeMs,
                       s.maxRuntimeMs, s.meanPoints);
+        out << line;
+    }
+    out << "\n| size | trucks | by label 5 % | 7 % | 10 % | withheld (of them within 5 %) | other failures | false localisations |\n"
+           "|---|---|---|---|---|---|---|---|\n";
+    for (const char* name : kGroups) {
+        const auto found = summary.find(name);
+        if (found == summary.end()) continue;
+        const ClassSummary& s = found->second;
+        std::snprintf(line, sizeof line, "| %s | %zu | %.2f | %.2f | %.2f | %zu (%zu) | %zu | %zu |\n", name,
+                      s.trucks, s.labelled5, s.labelled7, s.labelled10, s.withheld, s.withheldCorrect,
+                      s.failures - s.withheld, s.falseLocalisations);
         out << line;
     }
     return out.str();

@@ -138,6 +138,8 @@ std::optional<EdgeQuad> CompartmentLocator::findEdges(LocatorResult& result, con
         result.reason = fit.failure;
         result.bodyType = fit.bodyType;
         result.evidence = fit.evidence;
+        result.faces = fit.faces;
+        result.doubts = fit.doubts;
         return fit.edges;
     }
     EdgeSelectionSettings settings = parameters_.edgeSettings;

@@ -1,6 +1,9 @@
 #include "wltcl/core/keypoints/cross_section_fit.h"
 
+#include "wltcl/core/keypoints/end_profile.h"
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -165,6 +168,11 @@ void boxFromRoof(const DetectedPlane& roof, const PointList& points, const Frame
 // horizontal plane higher up is the top of the cargo.
 constexpr double kMaximumFloorAboveFoot = 0.35;
 
+// The floor: the largest level plane inside the box below the rails and wide enough to be a
+// deck. The lowest plane is not it: a chassis rail or a step under the floor is lower, and the
+// narrow top of a frame rail is a plane too.
+constexpr double kMinimumFloorWidth = 0.5;
+
 const DetectedPlane* findFloor(const std::vector<DetectedPlane>& planes, const Box& box,
                                const Frame& frame, const CrossSectionSettings& settings,
                                const double* wallFoot) {
@@ -173,22 +181,29 @@ const DetectedPlane* findFloor(const std::vector<DetectedPlane>& planes, const B
     for (const auto& plane : planes) {
         if (std::abs(plane.normal.z()) < kAxisCosine || plane.pointCount < kMinimumSurfacePoints) continue;
         if (plane.centroid.z() > top - settings.levelTolerance) continue;
+        if (plane.width < kMinimumFloorWidth) continue;
         if (!isInside(box, frame, plane.centroid, 0.1)) continue;
         if (wallFoot && plane.centroid.z() > *wallFoot + kMaximumFloorAboveFoot) continue;
-        if (!floor || plane.centroid.z() < floor->centroid.z()) floor = &plane;
+        if (!floor || plane.length * plane.width > floor->length * floor->width) floor = &plane;
     }
     return floor;
 }
 
-// Lowest long edge below the top: the foot of the near wall when no floor is seen.
+// Lowest long edge below the top along either side: the foot of the near wall when no floor is
+// seen. Edges between the sides are the chassis under the floor, not a wall's foot.
+constexpr double kFootSideTolerance = 0.25;
+
 bool findBottomEdge(const std::vector<Edge>& edges, const Box& box, double& bottom) {
     const double top = std::min(box.topLeft, box.topRight);
     bool found = false;
-    for (const auto& e : edges)
-        if (e.height < top - 0.2 && (!found || e.height < bottom)) {
+    for (const auto& e : edges) {
+        const bool alongSide = std::abs(e.side - box.left) < kFootSideTolerance ||
+                               std::abs(e.side - box.right) < kFootSideTolerance;
+        if (alongSide && e.height < top - 0.2 && (!found || e.height < bottom)) {
             bottom = e.height;
             found = true;
         }
+    }
     return found;
 }
 
@@ -208,7 +223,7 @@ double extentAlong(const DetectedPlane& plane, const Eigen::Vector3d& axis) {
 // Walls and ends span most of the box; cargo faces near them do not.
 constexpr double kMinimumWallCover = 0.6;
 
-void refineWithPlanes(const std::vector<DetectedPlane>& planes, const Eigen::Vector3d& axis,
+bool refineWithPlanes(const std::vector<DetectedPlane>& planes, const Eigen::Vector3d& axis,
                       const Span& across, double& position, double centre, bool inner,
                       double tolerance, double bottom, double top, const char* name,
                       std::vector<std::string>& evidence) {
@@ -234,6 +249,7 @@ void refineWithPlanes(const std::vector<DetectedPlane>& planes, const Eigen::Vec
         position = best;
         evidence.push_back(std::string(name) + " from a plane");
     }
+    return found;
 }
 
 // Far from the scanner the fence tops thin out and their lines stop short; the floor seen up to
@@ -317,6 +333,78 @@ void alignWithSideWalls(const std::vector<DetectedPlane>& planes, Frame& frame) 
     frame.forward = frame.left.cross(frame.up);
 }
 
+
+// Per face of the box, where it came from, for the result and the confidence.
+enum class Face { Left, Right, Bottom, Top, Front, Rear };
+
+// A face taken from a documented prior instead of a measurement: what it is worth.
+constexpr double kPriorSupport = 0.6;
+// An end found where the top closes is refined onto a plane no farther than this.
+constexpr double kClosedEndTolerance = 0.3;
+// A fence box whose footprint is this much covered above its rails holds a roof or a cab.
+constexpr double kMaximumCoveredAboveTop = 0.2;
+
+class FaceLog {
+public:
+    void set(Face face, std::string source, std::string detail, double support) {
+        auto& entry = faces_[static_cast<std::size_t>(face)];
+        entry.source = std::move(source);
+        entry.detail = std::move(detail);
+        entry.support = std::clamp(support, 0.0, 1.0);
+        closed_[static_cast<std::size_t>(face)] = false;
+    }
+    void setClosed(Face face, std::string detail) {
+        set(face, "points", std::move(detail), 1.0);
+        closed_[static_cast<std::size_t>(face)] = true;
+    }
+    bool closed(Face face) const { return closed_[static_cast<std::size_t>(face)]; }
+    // The frame's forward is only a guess of the cab end; front and rear are named in it and
+    // swapped by the labelling when the cab is found at the other end.
+    std::vector<FaceEvidence> list(const Eigen::Vector3d&) const {
+        static const char* const kNames[] = {"left", "right", "bottom", "top", "front", "rear"};
+        std::vector<FaceEvidence> out;
+        for (std::size_t i = 0; i < faces_.size(); ++i) {
+            FaceEvidence face = faces_[i];
+            face.face = kNames[i];
+            out.push_back(face);
+        }
+        return out;
+    }
+
+private:
+    std::array<FaceEvidence, 6> faces_{};
+    std::array<bool, 6> closed_{};
+};
+
+CompartmentSpan spanOf(const Box& box, const Frame& frame) {
+    CompartmentSpan span;
+    span.forward = frame.forward;
+    span.left = frame.left;
+    span.rear = box.rear;
+    span.front = box.front;
+    span.right = box.right;
+    span.left_ = box.left;
+    span.top = std::min(box.topLeft, box.topRight);
+    return span;
+}
+
+// Each end moves in to where the compartment's open top closes (a headboard, a gate, a cab):
+// the rails and the floor may run on under or beside it.
+void cutAtClosedEnds(const PointList& points, const Frame& frame, Box& box, FaceLog& faces,
+                     std::vector<std::string>& evidence) {
+    const ClosedEnds ends = findClosedEnds(points, spanOf(box, frame));
+    if (ends.front && *ends.front < box.front) {
+        evidence.push_back(describe("front end to where the top closes", box.front, *ends.front));
+        box.front = *ends.front;
+        faces.setClosed(Face::Front, "where the open top closes (headboard, gate or cab)");
+    }
+    if (ends.rear && *ends.rear > box.rear) {
+        evidence.push_back(describe("rear end to where the top closes", box.rear, *ends.rear));
+        box.rear = *ends.rear;
+        faces.setClosed(Face::Rear, "where the open top closes (headboard, gate or cab)");
+    }
+}
+
 }  // namespace
 
 CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
@@ -339,6 +427,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
 
     const auto edges = candidateEdges(lines, *longest, frame, settings);
     Box box;
+    FaceLog faces;
     const DetectedPlane* roof = findRoof(planes, edges, frame, settings);
     const bool isBox = roof != nullptr;
     fit.bodyType = isBox ? "box" : "fence";
@@ -347,11 +436,22 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     if (isBox) {
         boxFromRoof(*roof, points, frame, box);
         fit.evidence.push_back("top, sides and ends from the roof plane");
+        const double roofCover = std::min(1.0, roof->length / std::max(1e-9, box.front - box.rear));
+        for (Face f : {Face::Left, Face::Right, Face::Top, Face::Front, Face::Rear})
+            faces.set(f, "plane", "the roof's outline", roofCover);
     } else if (findTopPair(edges, settings, box, leftTop, rightTop)) {
         const Box before = box;
         extendToTopBands(points, frame, box);
         fit.evidence.push_back(describe("front end to the top rails", before.front, box.front));
         fit.evidence.push_back(describe("rear end to the top rails", before.rear, box.rear));
+        const double length = std::max(1e-9, box.front - box.rear);
+        const double leftCover = std::min(1.0, leftTop->covered / length);
+        const double rightCover = std::min(1.0, rightTop->covered / length);
+        faces.set(Face::Left, "edge", "the left top rail", leftCover);
+        faces.set(Face::Right, "edge", "the right top rail", rightCover);
+        faces.set(Face::Top, "edge", "both top rails", std::min(leftCover, rightCover));
+        faces.set(Face::Front, "edge", "where the top rails end", std::min(leftCover, rightCover));
+        faces.set(Face::Rear, "edge", "where the top rails end", std::min(leftCover, rightCover));
     } else {
         fit.failure = "fewer than 4 longitudinal edges found (no pair of top edges)";
         return fit;
@@ -359,7 +459,6 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     if (isBox) extendToEdges(edges, box.topLeft, box);
     const double top = std::min(box.topLeft, box.topRight);
     const double sideCentre = 0.5 * (box.left + box.right);
-    const double endCentre = 0.5 * (box.front + box.rear);
 
     double foot = 0.0;
     const bool hasFoot = findBottomEdge(edges, box, foot);
@@ -372,38 +471,61 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         extendToFloorEnds(*floor, points, frame, settings.endTolerance, box);
         fit.evidence.push_back(describe("front end to the floor's end", before.front, box.front));
         fit.evidence.push_back(describe("rear end to the floor's end", before.rear, box.rear));
+        faces.set(Face::Bottom, "plane", "the floor plane",
+                  std::min(1.0, floor->length / std::max(1e-9, box.front - box.rear)));
     } else if (hasFoot && isBox) {
         box.bottom = foot;
         fit.evidence.push_back("bottom from the lowest edge");
         extendToEdges(edges, box.bottom, box);
+        faces.set(Face::Bottom, "edge", "the lowest edge of the body", 1.0);
     } else if (hasFoot) {
         box.bottom = foot + settings.typicalFloorThickness;
         fit.evidence.push_back("floor not seen: bottom from the wall foot plus a typical floor slab");
+        faces.set(Face::Bottom, "prior", "the wall foot plus a typical floor slab", kPriorSupport);
     } else {
         fit.failure = "fewer than 4 longitudinal edges found (no floor and no bottom edge)";
         return fit;
     }
+    if (!isBox) cutAtClosedEnds(points, frame, box, faces, fit.evidence);
+    const double endCentre = 0.5 * (box.front + box.rear);
     const bool inner = !isBox;
     const Span alongBox{frame.forward, box.rear, box.front};
     const Span acrossBox{frame.left, box.right, box.left};
-    refineWithPlanes(planes, frame.left, alongBox, box.left, sideCentre, inner,
-                     settings.surfaceTolerance, box.bottom, top, "left side", fit.evidence);
-    refineWithPlanes(planes, frame.left, alongBox, box.right, sideCentre, inner,
-                     settings.surfaceTolerance, box.bottom, top, "right side", fit.evidence);
-    refineWithPlanes(planes, frame.forward, acrossBox, box.front, endCentre, inner,
-                     settings.endTolerance, box.bottom, top, "front end", fit.evidence);
-    refineWithPlanes(planes, frame.forward, acrossBox, box.rear, endCentre, inner,
-                     settings.endTolerance, box.bottom, top, "rear end", fit.evidence);
+    if (refineWithPlanes(planes, frame.left, alongBox, box.left, sideCentre, inner,
+                         settings.surfaceTolerance, box.bottom, top, "left side", fit.evidence))
+        faces.set(Face::Left, "plane", "the left wall's plane", 1.0);
+    if (refineWithPlanes(planes, frame.left, alongBox, box.right, sideCentre, inner,
+                         settings.surfaceTolerance, box.bottom, top, "right side", fit.evidence))
+        faces.set(Face::Right, "plane", "the right wall's plane", 1.0);
+    const double frontTolerance = faces.closed(Face::Front) ? kClosedEndTolerance : settings.endTolerance;
+    const double rearTolerance = faces.closed(Face::Rear) ? kClosedEndTolerance : settings.endTolerance;
+    if (refineWithPlanes(planes, frame.forward, acrossBox, box.front, endCentre, inner, frontTolerance,
+                         box.bottom, top, "front end", fit.evidence))
+        faces.set(Face::Front, "plane", "the front end's plane", 1.0);
+    if (refineWithPlanes(planes, frame.forward, acrossBox, box.rear, endCentre, inner, rearTolerance,
+                         box.bottom, top, "rear end", fit.evidence))
+        faces.set(Face::Rear, "plane", "the rear end's plane", 1.0);
     if (box.left - box.right < settings.minimumWidth || box.front - box.rear <= 0.0 ||
         box.topLeft <= box.bottom || box.topRight <= box.bottom) {
         fit.failure = "degenerate cross-section";
         return fit;
+    }
+    if (!isBox) {
+        const double covered = coveredAboveTop(points, spanOf(box, frame));
+        if (covered > kMaximumCoveredAboveTop) {
+            char text[160];
+            std::snprintf(text, sizeof text,
+                          "points above the rails cover %.0f %% of the box: a roof or a cab lies inside it",
+                          100.0 * covered);
+            fit.doubts.push_back(text);
+        }
     }
     auto edge = [&](double side, double height) {
         return LineSegment{frame.point(box.rear, side, height), frame.point(box.front, side, height)};
     };
     fit.edges = EdgeQuad{edge(box.left, box.topLeft), edge(box.left, box.bottom),
                          edge(box.right, box.bottom), edge(box.right, box.topRight)};
+    fit.faces = faces.list(frame.forward);
     return fit;
 }
 

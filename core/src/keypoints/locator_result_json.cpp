@@ -13,22 +13,48 @@ Json toJson(const LineSegment& line) {
     return Json{{"start", toJson(line.start)}, {"end", toJson(line.end)}};
 }
 
+Json keyPointsJson(const KeyPoints& points) {
+    Json list = Json::array();
+    for (const auto& p : points) list.push_back(toJson(p));
+    return list;
+}
+
+Json facesJson(const std::vector<FaceEvidence>& faces) {
+    Json list = Json::array();
+    for (const auto& face : faces)
+        list.push_back({{"face", face.face}, {"source", face.source}, {"support", face.support},
+                        {"detail", face.detail}});
+    return list;
+}
+
 }  // namespace
+
+const char* toString(LocateStatus status) {
+    switch (status) {
+        case LocateStatus::Located: return "ok";
+        case LocateStatus::Uncertain: return "uncertain";
+        case LocateStatus::Failed: return "failed";
+    }
+    return "failed";
+}
 
 std::string locatorResultToJson(const LocatorResult& result, bool includeSegments) {
     Json document;
-    document["status"] = result.located() ? "ok" : "failed";
+    document["status"] = toString(result.status);
     document["reason"] = result.reason;
     document["frame"] = "world";
     document["body_type"] = result.bodyType;
     document["keypoints"] = Json::array();
     document["keypoint_labels"] = Json::array();
     document["lines"] = Json::array();
+    for (const char* label : kKeyPointLabels) document["keypoint_labels"].push_back(label);
+    document["confidence"] = result.confidence;
+    document["faces"] = facesJson(result.faces);
+    // An uncertain box is shown as a candidate, never under "keypoints", so that a script
+    // reading the corners cannot take it for a result.
+    if (result.uncertain()) document["candidate_keypoints"] = keyPointsJson(result.keyPoints);
     if (result.located()) {
-        for (std::size_t i = 0; i < result.keyPoints.size(); ++i) {
-            document["keypoints"].push_back(toJson(result.keyPoints[i]));
-            document["keypoint_labels"].push_back(kKeyPointLabels[i]);
-        }
+        document["keypoints"] = keyPointsJson(result.keyPoints);
         const auto& box = result.loadableRegion;
         document["loadable_region"] = {{"centre", toJson(box.centre)}, {"length", box.length},
                                        {"width", box.width},           {"height", box.height},

@@ -13,11 +13,13 @@
 
 namespace wltcl::core {
 
-// One scanned truck of a dataset folder: <id>.pcd (the vehicle cloud) and <id>.json (truth).
+// One scanned truck of a dataset folder: ours (<id>.pcd, the vehicle cloud, and <id>.json, the
+// truth) or the independent scene format (scene_XXX.json next to vehicle_XXX.pcd and
+// vehicle_nofr_XXX.pcd, ../shared/independent-scenes/README.md).
 struct DatasetEntry {
     std::string id;
     std::filesystem::path cloud;
-    std::string sizeClass;
+    std::string sizeClass;  // small, medium, large, or van (independent scenes)
     std::string bodyType;
     KeyPointSet keyPoints;
     Eigen::Vector3d forward = Eigen::Vector3d::UnitX();
@@ -48,8 +50,14 @@ SizeClass sizeClassForIndex(std::size_t index, const DatasetSettings& settings);
 void writeDataset(const std::filesystem::path& folder, const DatasetSettings& settings,
                   Progress& progress);
 
-// Reads every <id>.json in the folder, sorted by id. Throws InputError naming the file and field.
-std::vector<DatasetEntry> readDataset(const std::filesystem::path& folder);
+// Which clouds of an independent-scene folder to read (our own folders hold one variant each).
+enum class SceneCloud { Standard, NoEnds };
+
+// Reads every truth file of the folder, sorted by id: <id>.json of ours, or scene_XXX.json of
+// the independent format with the cloud chosen by `which` (a scene without a no-ends cloud, a
+// van, is left out of NoEnds). Throws InputError naming the file and field.
+std::vector<DatasetEntry> readDataset(const std::filesystem::path& folder,
+                                      SceneCloud which = SceneCloud::Standard);
 
 // Locates every truck and scores it against its truth.
 std::vector<TruckEvaluation> evaluateDataset(const std::vector<DatasetEntry>& entries,

@@ -11,12 +11,18 @@ namespace wltcl::core {
 // One evaluated truck.
 struct TruckEvaluation {
     std::string id;
-    std::string sizeClass;   // small, medium, large
-    bool located = false;
-    std::string reason;      // why locating failed
+    std::string sizeClass;   // small, medium, large, van
+    bool located = false;    // status ok: handed to the robot
+    bool uncertain = false;  // a box was found but withheld as uncertain
+    std::string reason;      // why locating failed or was withheld
+    double confidence = 0.0;
+    AddScore uncertainScore; // what the withheld box would have scored
     AddScore score;          // meaningful when located
     double runtimeMs = 0.0;  // loaded cloud to result
     std::size_t points = 0;
+
+    // Handed to the robot but more than 10 % off by label: it would load into the wrong place.
+    bool falseLocalisation() const { return located && !score.correctByLabelAt(0.10); }
 };
 
 struct ClassSummary {
@@ -27,13 +33,18 @@ struct ClassSummary {
     double meanRuntimeMs = 0.0, maxRuntimeMs = 0.0;
     double meanPoints = 0.0;
     std::size_t labelMismatches = 0;  // label-matched ADD differs from the permissive bound
+    double labelled5 = 0.0, labelled7 = 0.0, labelled10 = 0.0;  // correct by the locator's labels
+    std::size_t withheld = 0;            // uncertain: a box found but not handed on
+    std::size_t withheldCorrect = 0;     // of those, within 5 % by label (withheld needlessly)
+    std::size_t falseLocalisations = 0;  // ok, but more than 10 % off by label
 };
 
 // Summaries per class ("small", "medium", "large") and "all", as the paper's tables report
 // them: failures count as incorrect and are left out of the error statistics.
 std::map<std::string, ClassSummary> summarise(const std::vector<TruckEvaluation>& trucks);
 
-// The paper's tables for our data, as Markdown.
+// The paper's tables for our data, as Markdown, then the by-label table with withheld results
+// and false localisations.
 std::string formatReport(const std::map<std::string, ClassSummary>& summary);
 
 }  // namespace wltcl::core

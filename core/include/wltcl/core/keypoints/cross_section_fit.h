@@ -28,6 +28,9 @@ struct CrossSectionFit {
     std::string bodyType = "fence";
     std::string failure;
     std::vector<std::string> evidence;  // which surfaces fixed which side, for the log
+    std::vector<FaceEvidence> faces;    // left, right, bottom, top, front, rear (front along
+                                        // the fit's own forward, before the cab end is known)
+    std::vector<std::string> doubts;    // checks the box failed: it is not to be loaded by
 };
 
 // Our replacement for the paper's clustering, grouping and completion (algorithm.md 11-13),

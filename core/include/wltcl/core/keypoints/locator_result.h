@@ -10,7 +10,19 @@
 
 namespace wltcl::core {
 
-enum class LocateStatus { Located, Failed };
+// Located: handed to the robot. Uncertain: a box was found but the evidence is too thin to
+// load by (the reason says why); it is shown, never published as a result. Failed: no box.
+enum class LocateStatus { Located, Uncertain, Failed };
+
+const char* toString(LocateStatus status);
+
+// Where one face of the compartment box came from, and how well the cloud supports it.
+struct FaceEvidence {
+    std::string face;          // left, right, bottom, top, front, rear
+    std::string source;        // plane, edge, points, prior
+    std::string detail;        // in words, for the log
+    double support = 0.0;      // 0..1: share of the face's expected evidence found in the cloud
+};
 
 struct DetectedPlane {
     Eigen::Vector3d centroid;
@@ -36,6 +48,10 @@ struct LocatorResult {
     std::string frontEvidence;              // how front was decided
     double boxResidual = 0.0;               // metres, RMS of key points from their box
     double quality = 0.0;                   // 1 for a perfect box, falling with boxResidual
+    double confidence = 0.0;                // 0..1 from the faces' evidence; below the
+                                            // threshold the result is Uncertain
+    std::vector<FaceEvidence> faces;        // one per face of the box, when a box was found
+    std::vector<std::string> doubts;        // checks the box failed, each lowering confidence
     std::map<std::string, double> timingMs; // per stage and "total"
     std::size_t pointsIn = 0;
     std::size_t pointsUsed = 0;
@@ -43,6 +59,7 @@ struct LocatorResult {
     std::vector<std::string> evidence;      // which surfaces fixed which side of the box
 
     bool located() const { return status == LocateStatus::Located; }
+    bool uncertain() const { return status == LocateStatus::Uncertain; }
 };
 
 }  // namespace wltcl::core

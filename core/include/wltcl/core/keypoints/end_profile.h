@@ -1,0 +1,37 @@
+#pragma once
+
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "wltcl/core/line_detection/input_preparation.h"
+
+namespace wltcl::core {
+
+// The open compartment between its two top rails, in the vehicle frame (along = forward,
+// side = left, heights above the ground).
+struct CompartmentSpan {
+    Eigen::Vector3d forward, left;
+    double rear = 0, front = 0;  // along
+    double right = 0, left_ = 0; // side (right < left_)
+    double top = 0;              // the lower of the two rails
+};
+
+// Where the compartment's open top ends, walking out from its middle: the first stretch along
+// the box where points at or above the rails cover nearly the whole width between them. An open
+// compartment has nothing there but cargo; a headboard, a rear gate, a cab roof or a van roof
+// closes it. The rails of a fence truck often run on past the compartment (a cab whose side
+// walls line up with the fences, a headboard taller than the fences), so their extent alone
+// stretches an end by a cab's length; this profile is the independent evidence that cuts it.
+struct ClosedEnds {
+    std::optional<double> front, rear;  // along, the inner edge of the closing stretch
+    bool middleOpen = false;            // the middle itself is open (else: not a fence body)
+};
+
+ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span);
+
+// Share of the compartment's footprint (inset from the rails) whose cells hold points above the
+// rails: near 0 for an open compartment, near 1 where a roof or cab lies inside the box.
+double coveredAboveTop(const PointList& points, const CompartmentSpan& span);
+
+}  // namespace wltcl::core

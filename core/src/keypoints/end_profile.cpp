@@ -1,0 +1,101 @@
+#include "wltcl/core/keypoints/end_profile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace wltcl::core {
+namespace {
+
+// Bins along the box; a closing face is a few centimetres thick, a scan line spacing at the
+// far end of the bay is up to about 10 cm, so a closed stretch is looked for over 3 bins.
+constexpr double kAlongBin = 0.05;
+constexpr int kWindowBins = 3;
+constexpr double kSideCell = 0.1;
+// The rails and the fences' inner faces are left out: only the width between them counts.
+constexpr double kRailInset = 0.15;
+// A closing surface reaches the rails' height; cargo usually stays below it.
+constexpr double kBelowTop = 0.10;
+// This share of the width covered closes the compartment (cargo stands on part of the width).
+constexpr double kClosedShare = 0.7;
+// Beyond the rails' ends by this much the search goes on (a cab starts within a gap).
+constexpr double kBeyondRails = 0.5;
+
+struct Grid {
+    double alongStart = 0, sideStart = 0;
+    int alongBins = 0, sideCells = 0;
+    std::vector<unsigned char> high;  // alongBins x sideCells
+};
+
+Grid highGrid(const PointList& points, const CompartmentSpan& span, double beyond) {
+    Grid grid;
+    grid.alongStart = span.rear - beyond;
+    grid.sideStart = span.right + kRailInset;
+    grid.alongBins = std::max(1, static_cast<int>(std::ceil((span.front - span.rear + 2 * beyond) / kAlongBin)));
+    grid.sideCells = std::max(1, static_cast<int>(std::floor((span.left_ - span.right - 2 * kRailInset) / kSideCell)));
+    grid.high.assign(static_cast<std::size_t>(grid.alongBins * grid.sideCells), 0);
+    const double sideCell = (span.left_ - span.right - 2 * kRailInset) / grid.sideCells;
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        if (p.z() < span.top - kBelowTop) continue;
+        const int a = static_cast<int>(std::floor((p.dot(span.forward) - grid.alongStart) / kAlongBin));
+        const int s = static_cast<int>(std::floor((p.dot(span.left) - grid.sideStart) / sideCell));
+        if (a < 0 || a >= grid.alongBins || s < 0 || s >= grid.sideCells) continue;
+        grid.high[static_cast<std::size_t>(a * grid.sideCells + s)] = 1;
+    }
+    return grid;
+}
+
+// Share of side cells with a high point in bins [a, a + kWindowBins).
+double windowCover(const Grid& grid, int a) {
+    int covered = 0;
+    for (int s = 0; s < grid.sideCells; ++s) {
+        bool any = false;
+        for (int k = a; k < std::min(grid.alongBins, a + kWindowBins) && !any; ++k)
+            any = grid.high[static_cast<std::size_t>(k * grid.sideCells + s)] != 0;
+        covered += any;
+    }
+    return static_cast<double>(covered) / grid.sideCells;
+}
+
+}  // namespace
+
+ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span) {
+    ClosedEnds ends;
+    if (span.left_ - span.right < 2 * kRailInset + kSideCell || span.front <= span.rear) return ends;
+    const Grid grid = highGrid(points, span, kBeyondRails);
+    const int middle = static_cast<int>((0.5 * (span.front + span.rear) - grid.alongStart) / kAlongBin);
+    ends.middleOpen = windowCover(grid, std::max(0, middle - 1)) < kClosedShare;
+    if (!ends.middleOpen) return ends;
+    // The closing face's inner edge: the first bin of the closed window with any high point.
+    auto anyHigh = [&](int a) {
+        for (int s = 0; s < grid.sideCells; ++s)
+            if (grid.high[static_cast<std::size_t>(a * grid.sideCells + s)]) return true;
+        return false;
+    };
+    for (int a = middle; a + kWindowBins <= grid.alongBins; ++a)
+        if (windowCover(grid, a) >= kClosedShare) {
+            int first = a;
+            while (!anyHigh(first)) ++first;
+            ends.front = grid.alongStart + first * kAlongBin;
+            break;
+        }
+    for (int a = middle; a - kWindowBins + 1 >= 0; --a)
+        if (windowCover(grid, a - kWindowBins + 1) >= kClosedShare) {
+            int last = a;
+            while (!anyHigh(last)) --last;
+            ends.rear = grid.alongStart + (last + 1) * kAlongBin;
+            break;
+        }
+    return ends;
+}
+
+double coveredAboveTop(const PointList& points, const CompartmentSpan& span) {
+    if (span.left_ - span.right < 2 * kRailInset + kSideCell || span.front <= span.rear) return 0.0;
+    const Grid grid = highGrid(points, span, 0.0);
+    std::size_t covered = 0;
+    for (unsigned char h : grid.high) covered += h;
+    return static_cast<double>(covered) / static_cast<double>(grid.high.size());
+}
+
+}  // namespace wltcl::core
