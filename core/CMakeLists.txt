@@ -25,6 +25,7 @@ add_library(wltcl_core
   src/keypoints/locator_parameters.cpp
   src/keypoints/end_profile.cpp
   src/keypoints/cross_section_fit.cpp
+  src/keypoints/result_confidence.cpp
   src/keypoints/compartment_locator.cpp
   src/keypoints/locator_result_json.cpp
   src/measurement/measurement_model.cpp

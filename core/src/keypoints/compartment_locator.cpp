@@ -8,6 +8,7 @@
 #include "wltcl/core/keypoints/contour_completion.h"
 #include "wltcl/core/keypoints/cross_section_fit.h"
 #include "wltcl/core/keypoints/edge_selection.h"
+#include "wltcl/core/keypoints/result_confidence.h"
 #include "wltcl/core/line_detection/input_preparation.h"
 #include "wltcl/core/line_detection/line_detector.h"
 
@@ -76,12 +77,14 @@ Eigen::Vector3d frontHint(const PointList& points, const EdgeQuad& edges, CabDir
     if (setting != CabDirection::Automatic) {
         const int configured = setting == CabDirection::PlusX ? 1 : -1;
         result.frontEvidence = "site setting";
+        result.frontFromEvidence = true;
         if (fromPoints != 0 && fromPoints != configured)
             result.warnings.push_back("the cab appears to be at the other end than the site setting says");
         return configured * forward;
     }
     if (fromPoints != 0) {
         result.frontEvidence = "cab points beyond the compartment end";
+        result.frontFromEvidence = true;
         return fromPoints * forward;
     }
     // Cannot be told from the data: the end nearer the world origin is the front.
@@ -95,6 +98,10 @@ Eigen::Vector3d frontHint(const PointList& points, const EdgeQuad& edges, CabDir
 // Empty when the box can be a truck compartment, else why not.
 std::string implausibility(const LoadableRegion& box, const KeyPoints& points, const PlausibilityLimits& limits) {
     char text[160];
+    for (const auto& p : points)
+        if (!p.allFinite()) return "no truck compartment: a corner is not a finite number";
+    if (!std::isfinite(box.length) || !std::isfinite(box.width) || !std::isfinite(box.height))
+        return "no truck compartment: its size is not a finite number";
     auto outside = [&](const char* what, double value, double low, double high) {
         std::snprintf(text, sizeof text, "no truck compartment: %s %.2f m is outside %.2f-%.2f m", what,
                       value, low, high);
@@ -212,6 +219,7 @@ LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud, Progress& pr
     result.loadableRegion =
         loadableRegionOf(result.keyPoints, result.vehicleAxes, parameters_.regionSettings);
     result.status = LocateStatus::Located;
+    assessConfidence(result, hint.dot(edges[0].direction()) > 0.0, parameters_.confidence);
     return finish(result);
 }
 

@@ -301,17 +301,36 @@ std::vector<double> topBand(const PointList& points, const Frame& frame, double 
     return alongs;
 }
 
-// Far from the scanner the top edges break up before the rails' points end. Each end moves out
-// to where the rail points of both sides still reach: the far rail never continues into the
-// cab, which the scanner sees only from the near side.
-void extendToTopBands(const PointList& points, const Frame& frame, Box& box) {
+// How far the points of each top rail reach at either end: the shorter of the two (both rails
+// still there) and the longer one (at least one rail still there).
+struct RailReach {
+    bool valid = false;
+    double frontBoth = 0, rearBoth = 0, frontEither = 0, rearEither = 0;
+};
+
+RailReach railReach(const PointList& points, const Frame& frame, const Box& box) {
     auto left = topBand(points, frame, box.left, box.topLeft);
     auto right = topBand(points, frame, box.right, box.topRight);
-    if (left.size() < kMinimumSurfacePoints || right.size() < kMinimumSurfacePoints) return;
-    const double front = std::min(quantile(left, 0.999), quantile(right, 0.999));
-    const double rear = std::max(quantile(left, 0.001), quantile(right, 0.001));
-    box.front = std::max(box.front, front);
-    box.rear = std::min(box.rear, rear);
+    RailReach reach;
+    if (left.size() < kMinimumSurfacePoints || right.size() < kMinimumSurfacePoints) return reach;
+    const double leftFront = quantile(left, 0.999), rightFront = quantile(right, 0.999);
+    const double leftRear = quantile(left, 0.001), rightRear = quantile(right, 0.001);
+    reach.valid = true;
+    reach.frontBoth = std::min(leftFront, rightFront);
+    reach.frontEither = std::max(leftFront, rightFront);
+    reach.rearBoth = std::max(leftRear, rightRear);
+    reach.rearEither = std::min(leftRear, rightRear);
+    return reach;
+}
+
+// Far from the scanner the top edges break up before the rails' points end. Each end moves out
+// to where the rail points of both sides still reach: one rail alone may run on beside a cab
+// or a headboard; the closed-end profile then decides.
+void extendToTopBands(const PointList& points, const Frame& frame, Box& box) {
+    const RailReach reach = railReach(points, frame, box);
+    if (!reach.valid) return;
+    box.front = std::max(box.front, reach.frontBoth);
+    box.rear = std::min(box.rear, reach.rearBoth);
 }
 
 // The side walls' normals fix the vehicle's heading far better than any one line, whose
@@ -337,8 +356,16 @@ void alignWithSideWalls(const std::vector<DetectedPlane>& planes, Frame& frame) 
 // Per face of the box, where it came from, for the result and the confidence.
 enum class Face { Left, Right, Bottom, Top, Front, Rear };
 
-// A face taken from a documented prior instead of a measurement: what it is worth.
+// What each kind of evidence is worth, by how far off it has been seen to go (docs/algorithm.md):
+// a face from a documented prior (the floor slab under a hidden floor) is bounded but not
+// measured; a floor plane can be the wrong level plane; a rail's end can be a thinned-out
+// rail, and when the two rails' ends disagree, one of them is.
 constexpr double kPriorSupport = 0.6;
+constexpr double kFloorPlaneSupport = 0.9;
+constexpr double kRailBase = 0.5;
+constexpr double kRailEndSupport = 0.7;
+constexpr double kRailEndDisagreeSupport = 0.55;
+constexpr double kRailEndAgreement = 0.3;
 // An end found where the top closes is refined onto a plane no farther than this.
 constexpr double kClosedEndTolerance = 0.3;
 // A fence box whose footprint is this much covered above its rails holds a roof or a cab.
@@ -388,17 +415,26 @@ CompartmentSpan spanOf(const Box& box, const Frame& frame) {
     return span;
 }
 
-// Each end moves in to where the compartment's open top closes (a headboard, a gate, a cab):
-// the rails and the floor may run on under or beside it.
+// Each end goes to where the compartment's open top closes (a headboard, a gate, a cab): in,
+// where the rails or the floor run on under or beside it, or out, where one rail still reaches
+// it and the other thinned out before it (far from the scanner, or in an unevenly thinned cloud).
 void cutAtClosedEnds(const PointList& points, const Frame& frame, Box& box, FaceLog& faces,
                      std::vector<std::string>& evidence) {
-    const ClosedEnds ends = findClosedEnds(points, spanOf(box, frame));
-    if (ends.front && *ends.front < box.front) {
+    CompartmentSpan span = spanOf(box, frame);
+    const RailReach reach = railReach(points, frame, box);
+    if (reach.valid) {
+        span.front = std::max(span.front, reach.frontEither);
+        span.rear = std::min(span.rear, reach.rearEither);
+        span.bothRailsFront = reach.frontBoth;
+        span.bothRailsRear = reach.rearBoth;
+    }
+    const ClosedEnds ends = findClosedEnds(points, span);
+    if (ends.front) {
         evidence.push_back(describe("front end to where the top closes", box.front, *ends.front));
         box.front = *ends.front;
         faces.setClosed(Face::Front, "where the open top closes (headboard, gate or cab)");
     }
-    if (ends.rear && *ends.rear > box.rear) {
+    if (ends.rear) {
         evidence.push_back(describe("rear end to where the top closes", box.rear, *ends.rear));
         box.rear = *ends.rear;
         faces.setClosed(Face::Rear, "where the open top closes (headboard, gate or cab)");
@@ -444,14 +480,20 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         extendToTopBands(points, frame, box);
         fit.evidence.push_back(describe("front end to the top rails", before.front, box.front));
         fit.evidence.push_back(describe("rear end to the top rails", before.rear, box.rear));
+        // A rail's side and height are measured well by any long piece of it; its end is not.
         const double length = std::max(1e-9, box.front - box.rear);
         const double leftCover = std::min(1.0, leftTop->covered / length);
         const double rightCover = std::min(1.0, rightTop->covered / length);
-        faces.set(Face::Left, "edge", "the left top rail", leftCover);
-        faces.set(Face::Right, "edge", "the right top rail", rightCover);
-        faces.set(Face::Top, "edge", "both top rails", std::min(leftCover, rightCover));
-        faces.set(Face::Front, "edge", "where the top rails end", std::min(leftCover, rightCover));
-        faces.set(Face::Rear, "edge", "where the top rails end", std::min(leftCover, rightCover));
+        faces.set(Face::Left, "edge", "the left top rail", kRailBase + leftCover);
+        faces.set(Face::Right, "edge", "the right top rail", kRailBase + rightCover);
+        faces.set(Face::Top, "edge", "both top rails", kRailBase + std::min(leftCover, rightCover));
+        const RailReach reach = railReach(points, frame, box);
+        const bool frontAgrees = reach.valid && reach.frontEither - reach.frontBoth < kRailEndAgreement;
+        const bool rearAgrees = reach.valid && reach.rearBoth - reach.rearEither < kRailEndAgreement;
+        faces.set(Face::Front, "edge", frontAgrees ? "where both top rails end" : "where the top rails end, which disagree",
+                  frontAgrees ? kRailEndSupport : kRailEndDisagreeSupport);
+        faces.set(Face::Rear, "edge", rearAgrees ? "where both top rails end" : "where the top rails end, which disagree",
+                  rearAgrees ? kRailEndSupport : kRailEndDisagreeSupport);
     } else {
         fit.failure = "fewer than 4 longitudinal edges found (no pair of top edges)";
         return fit;
@@ -471,8 +513,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         extendToFloorEnds(*floor, points, frame, settings.endTolerance, box);
         fit.evidence.push_back(describe("front end to the floor's end", before.front, box.front));
         fit.evidence.push_back(describe("rear end to the floor's end", before.rear, box.rear));
-        faces.set(Face::Bottom, "plane", "the floor plane",
-                  std::min(1.0, floor->length / std::max(1e-9, box.front - box.rear)));
+        faces.set(Face::Bottom, "plane", "the floor plane", kFloorPlaneSupport);
     } else if (hasFoot && isBox) {
         box.bottom = foot;
         fit.evidence.push_back("bottom from the lowest edge");

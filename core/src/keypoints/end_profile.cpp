@@ -20,6 +20,9 @@ constexpr double kBelowTop = 0.10;
 constexpr double kClosedShare = 0.7;
 // Beyond the rails' ends by this much the search goes on (a cab starts within a gap).
 constexpr double kBeyondRails = 0.5;
+// Both rails reach at most this far past a real end (a headboard's or gate's thickness, the
+// scatter of the rails' last points); cargo has the compartment, and both rails, beyond it.
+constexpr double kBothRailsPastEnd = 0.4;
 
 struct Grid {
     double alongStart = 0, sideStart = 0;
@@ -37,11 +40,10 @@ Grid highGrid(const PointList& points, const CompartmentSpan& span, double beyon
     const double sideCell = (span.left_ - span.right - 2 * kRailInset) / grid.sideCells;
     for (const auto& point : points) {
         const Eigen::Vector3d p = point.cast<double>();
-        if (p.z() < span.top - kBelowTop) continue;
         const int a = static_cast<int>(std::floor((p.dot(span.forward) - grid.alongStart) / kAlongBin));
         const int s = static_cast<int>(std::floor((p.dot(span.left) - grid.sideStart) / sideCell));
         if (a < 0 || a >= grid.alongBins || s < 0 || s >= grid.sideCells) continue;
-        grid.high[static_cast<std::size_t>(a * grid.sideCells + s)] = 1;
+        if (p.z() >= span.top - kBelowTop) grid.high[static_cast<std::size_t>(a * grid.sideCells + s)] = 1;
     }
     return grid;
 }
@@ -73,20 +75,27 @@ ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span) 
             if (grid.high[static_cast<std::size_t>(a * grid.sideCells + s)]) return true;
         return false;
     };
-    for (int a = middle; a + kWindowBins <= grid.alongBins; ++a)
-        if (windowCover(grid, a) >= kClosedShare) {
-            int first = a;
-            while (!anyHigh(first)) ++first;
-            ends.front = grid.alongStart + first * kAlongBin;
-            break;
-        }
-    for (int a = middle; a - kWindowBins + 1 >= 0; --a)
-        if (windowCover(grid, a - kWindowBins + 1) >= kClosedShare) {
-            int last = a;
-            while (!anyHigh(last)) --last;
-            ends.rear = grid.alongStart + (last + 1) * kAlongBin;
-            break;
-        }
+    // A closing stretch with both rails running on well past it is cargo standing in a
+    // compartment that goes on; the first stretch nearer the rails' common end closes it.
+    const double frontLimit = span.bothRailsFront - kBothRailsPastEnd;
+    const double rearLimit = span.bothRailsRear + kBothRailsPastEnd;
+    auto along = [&](int a) { return grid.alongStart + a * kAlongBin; };
+    for (int a = middle; a + kWindowBins <= grid.alongBins; ++a) {
+        if (windowCover(grid, a) < kClosedShare) continue;
+        int first = a;
+        while (!anyHigh(first)) ++first;
+        if (along(first) < frontLimit) continue;
+        ends.front = along(first);
+        break;
+    }
+    for (int a = middle; a - kWindowBins + 1 >= 0; --a) {
+        if (windowCover(grid, a - kWindowBins + 1) < kClosedShare) continue;
+        int last = a;
+        while (!anyHigh(last)) --last;
+        if (along(last + 1) > rearLimit) continue;
+        ends.rear = along(last + 1);
+        break;
+    }
     return ends;
 }
 

@@ -15,6 +15,9 @@ struct CompartmentSpan {
     double rear = 0, front = 0;  // along
     double right = 0, left_ = 0; // side (right < left_)
     double top = 0;              // the lower of the two rails
+    // Where the points of both rails still reach (along): a closing stretch with both rails
+    // running on well beyond it is cargo standing in a compartment that goes on.
+    double bothRailsFront = 1e300, bothRailsRear = -1e300;
 };
 
 // Where the compartment's open top ends, walking out from its middle: the first stretch along

@@ -7,6 +7,7 @@
 #include "wltcl/core/keypoints/edge_selection.h"
 #include "wltcl/core/keypoints/line_fusion.h"
 #include "wltcl/core/keypoints/loadable_region.h"
+#include "wltcl/core/keypoints/result_confidence.h"
 
 namespace wltcl::core {
 
@@ -41,6 +42,7 @@ struct LocatorParameters {
     CrossSectionSettings crossSectionSettings;
     LoadableRegionSettings regionSettings;
     PlausibilityLimits limits;
+    ConfidenceSettings confidence;
     CabDirection cabDirection = CabDirection::Automatic;
 };
 

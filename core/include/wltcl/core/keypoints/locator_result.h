@@ -46,6 +46,7 @@ struct LocatorResult {
     LoadableRegion loadableRegion;
     VehicleAxes vehicleAxes;
     std::string frontEvidence;              // how front was decided
+    bool frontFromEvidence = false;         // the cab was seen or the site fixes it
     double boxResidual = 0.0;               // metres, RMS of key points from their box
     double quality = 0.0;                   // 1 for a perfect box, falling with boxResidual
     double confidence = 0.0;                // 0..1 from the faces' evidence; below the
