@@ -301,6 +301,20 @@ std::vector<double> topBand(const PointList& points, const Frame& frame, double 
     return alongs;
 }
 
+// A rail is continuous; a gap this long in its points is the end of it, and what lies beyond at
+// the rail's height and side (a cab's rear wall, a pole) is something else.
+constexpr double kRailGap = 0.5;
+
+// The first and last point of the rail's run through its middle, with no gap over kRailGap.
+std::pair<double, double> contiguousReach(std::vector<double>& alongs) {
+    std::sort(alongs.begin(), alongs.end());
+    const std::size_t middle = alongs.size() / 2;
+    std::size_t last = middle, first = middle;
+    while (last + 1 < alongs.size() && alongs[last + 1] - alongs[last] <= kRailGap) ++last;
+    while (first > 0 && alongs[first] - alongs[first - 1] <= kRailGap) --first;
+    return {alongs[first], alongs[last]};
+}
+
 // How far the points of each top rail reach at either end: the shorter of the two (both rails
 // still there) and the longer one (at least one rail still there).
 struct RailReach {
@@ -313,8 +327,8 @@ RailReach railReach(const PointList& points, const Frame& frame, const Box& box)
     auto right = topBand(points, frame, box.right, box.topRight);
     RailReach reach;
     if (left.size() < kMinimumSurfacePoints || right.size() < kMinimumSurfacePoints) return reach;
-    const double leftFront = quantile(left, 0.999), rightFront = quantile(right, 0.999);
-    const double leftRear = quantile(left, 0.001), rightRear = quantile(right, 0.001);
+    const auto [leftRear, leftFront] = contiguousReach(left);
+    const auto [rightRear, rightFront] = contiguousReach(right);
     reach.valid = true;
     reach.frontBoth = std::min(leftFront, rightFront);
     reach.frontEither = std::max(leftFront, rightFront);
@@ -368,8 +382,9 @@ constexpr double kRailEndDisagreeSupport = 0.55;
 constexpr double kRailEndAgreement = 0.3;
 // An end found where the top closes is refined onto a plane no farther than this.
 constexpr double kClosedEndTolerance = 0.3;
-// A fence box whose footprint is this much covered above its rails holds a roof or a cab.
-constexpr double kMaximumCoveredAboveTop = 0.2;
+// A fence box with a stretch this long covered across its width above the rails holds a roof
+// or a cab (the shortest cabs are about 1.4 m; cargo leaves gaps).
+constexpr double kMaximumClosedStretch = 0.8;
 
 class FaceLog {
 public:
@@ -552,12 +567,13 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         return fit;
     }
     if (!isBox) {
-        const double covered = coveredAboveTop(points, spanOf(box, frame));
-        if (covered > kMaximumCoveredAboveTop) {
+        const double closed = longestClosedStretch(points, spanOf(box, frame));
+        if (closed > kMaximumClosedStretch) {
             char text[160];
             std::snprintf(text, sizeof text,
-                          "points above the rails cover %.0f %% of the box: a roof or a cab lies inside it",
-                          100.0 * covered);
+                          "a %.1f m stretch of the box is covered across its width above the rails: "
+                          "a roof or a cab lies inside it",
+                          closed);
             fit.doubts.push_back(text);
         }
     }

@@ -18,6 +18,8 @@ constexpr double kRailInset = 0.15;
 constexpr double kBelowTop = 0.10;
 // This share of the width covered closes the compartment (cargo stands on part of the width).
 constexpr double kClosedShare = 0.7;
+// A roof covers the width nearly completely; cargo standing above the rails leaves gaps.
+constexpr double kRoofShare = 0.9;
 // Beyond the rails' ends by this much the search goes on (a cab starts within a gap).
 constexpr double kBeyondRails = 0.5;
 // Both rails reach at most this far past a real end (a headboard's or gate's thickness, the
@@ -99,12 +101,15 @@ ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span) 
     return ends;
 }
 
-double coveredAboveTop(const PointList& points, const CompartmentSpan& span) {
+double longestClosedStretch(const PointList& points, const CompartmentSpan& span) {
     if (span.left_ - span.right < 2 * kRailInset + kSideCell || span.front <= span.rear) return 0.0;
     const Grid grid = highGrid(points, span, 0.0);
-    std::size_t covered = 0;
-    for (unsigned char h : grid.high) covered += h;
-    return static_cast<double>(covered) / static_cast<double>(grid.high.size());
+    int longest = 0, run = 0;
+    for (int a = 0; a < grid.alongBins; ++a) {
+        run = windowCover(grid, a) >= kRoofShare ? run + 1 : 0;
+        longest = std::max(longest, run);
+    }
+    return longest * kAlongBin;
 }
 
 }  // namespace wltcl::core

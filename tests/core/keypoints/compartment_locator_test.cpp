@@ -22,7 +22,7 @@ double largestError(const KeyPoints& found, const std::array<Eigen::Vector3d, 8>
 TEST(CompartmentLocatorTest, IdealOpenBoxIsLocatedWithinTwoCentimetres) {
     const testing::OpenBox box;
     const LocatorResult result = CompartmentLocator().locate(testing::sampleOpenBox(box));
-    ASSERT_TRUE(result.located()) << result.reason;
+    ASSERT_TRUE(result.located()) << result.reason << "; " << ::testing::PrintToString(result.evidence);
     EXPECT_LT(largestError(result.keyPoints, testing::openBoxKeyPoints(box)), 0.02);
     EXPECT_EQ(result.bodyType, "fence");
     EXPECT_EQ(result.frontEvidence, "cab points beyond the compartment end");

@@ -33,8 +33,9 @@ struct ClosedEnds {
 
 ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span);
 
-// Share of the compartment's footprint (inset from the rails) whose cells hold points above the
-// rails: near 0 for an open compartment, near 1 where a roof or cab lies inside the box.
-double coveredAboveTop(const PointList& points, const CompartmentSpan& span);
+// The longest stretch inside the span (metres along) whose width is covered above the rails:
+// about 0 for an open compartment, even with cargo standing above the rails here and there; a
+// cab's or a van's length where a roof lies inside the box.
+double longestClosedStretch(const PointList& points, const CompartmentSpan& span);
 
 }  // namespace wltcl::core
