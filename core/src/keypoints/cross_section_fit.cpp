@@ -290,28 +290,50 @@ void extendToEdges(const std::vector<Edge>& edges, double height, Box& box) {
 }
 
 // The points along one top edge (a fence's top rail), as positions along the box.
-std::vector<double> topBand(const PointList& points, const Frame& frame, double side, double height) {
+// The points along one top edge (a fence's top rail), as positions along the box; `above`
+// gets the positions of points standing over the rail at its side (a cab's side wall, a
+// headboard taller than the fences): the top rail is the top of its fence, so where something
+// rises over it the fence, and the compartment, have ended.
+struct RailBand {
+    std::vector<double> alongs, above;
+};
+
+RailBand topBand(const PointList& points, const Frame& frame, double side, double height) {
     constexpr double kHalfBand = 0.06;
-    std::vector<double> alongs;
+    constexpr double kClearance = 0.15;
+    RailBand band;
     for (const auto& point : points) {
         const Eigen::Vector3d p = point.cast<double>();
-        if (std::abs(frame.side(p) - side) < kHalfBand && std::abs(p.z() - height) < kHalfBand)
-            alongs.push_back(frame.along(p));
+        if (std::abs(frame.side(p) - side) >= kHalfBand) continue;
+        if (std::abs(p.z() - height) < kHalfBand) band.alongs.push_back(frame.along(p));
+        else if (p.z() > height + kClearance) band.above.push_back(frame.along(p));
     }
-    return alongs;
+    return band;
 }
 
 // A rail is continuous; a gap this long in its points is the end of it, and what lies beyond at
 // the rail's height and side (a cab's rear wall, a pole) is something else.
 constexpr double kRailGap = 0.5;
+// Points over the rail in a stretch this long (at least this many) end it.
+constexpr double kRiseBin = 0.2;
+constexpr std::size_t kMinimumRisePoints = 2;
 
-// The first and last point of the rail's run through its middle, with no gap over kRailGap.
-std::pair<double, double> contiguousReach(std::vector<double>& alongs) {
+// The first and last point of the rail's run through its middle, with no gap over kRailGap and
+// nothing rising over it.
+std::pair<double, double> contiguousReach(RailBand& band) {
+    auto& alongs = band.alongs;
     std::sort(alongs.begin(), alongs.end());
+    std::sort(band.above.begin(), band.above.end());
+    auto risesAt = [&](double a) {
+        const auto low = std::lower_bound(band.above.begin(), band.above.end(), a - 0.5 * kRiseBin);
+        const auto high = std::upper_bound(low, band.above.end(), a + 0.5 * kRiseBin);
+        return static_cast<std::size_t>(high - low) >= kMinimumRisePoints;
+    };
     const std::size_t middle = alongs.size() / 2;
     std::size_t last = middle, first = middle;
-    while (last + 1 < alongs.size() && alongs[last + 1] - alongs[last] <= kRailGap) ++last;
-    while (first > 0 && alongs[first] - alongs[first - 1] <= kRailGap) --first;
+    while (last + 1 < alongs.size() && alongs[last + 1] - alongs[last] <= kRailGap && !risesAt(alongs[last + 1]))
+        ++last;
+    while (first > 0 && alongs[first] - alongs[first - 1] <= kRailGap && !risesAt(alongs[first - 1])) --first;
     return {alongs[first], alongs[last]};
 }
 
@@ -326,7 +348,7 @@ RailReach railReach(const PointList& points, const Frame& frame, const Box& box)
     auto left = topBand(points, frame, box.left, box.topLeft);
     auto right = topBand(points, frame, box.right, box.topRight);
     RailReach reach;
-    if (left.size() < kMinimumSurfacePoints || right.size() < kMinimumSurfacePoints) return reach;
+    if (left.alongs.size() < kMinimumSurfacePoints || right.alongs.size() < kMinimumSurfacePoints) return reach;
     const auto [leftRear, leftFront] = contiguousReach(left);
     const auto [rightRear, rightFront] = contiguousReach(right);
     reach.valid = true;
@@ -343,8 +365,10 @@ RailReach railReach(const PointList& points, const Frame& frame, const Box& box)
 void extendToTopBands(const PointList& points, const Frame& frame, Box& box) {
     const RailReach reach = railReach(points, frame, box);
     if (!reach.valid) return;
-    box.front = std::max(box.front, reach.frontBoth);
-    box.rear = std::min(box.rear, reach.rearBoth);
+    // The edges' extents may run on past the rails along a cab's side wall: no farther than
+    // a rail itself still reaches.
+    box.front = std::max(reach.frontBoth, std::min(box.front, reach.frontEither));
+    box.rear = std::min(reach.rearBoth, std::max(box.rear, reach.rearEither));
 }
 
 // The side walls' normals fix the vehicle's heading far better than any one line, whose
