@@ -359,16 +359,15 @@ RailReach railReach(const PointList& points, const Frame& frame, const Box& box)
     return reach;
 }
 
-// Far from the scanner the top edges break up before the rails' points end. Each end moves out
-// to where the rail points of both sides still reach: one rail alone may run on beside a cab
-// or a headboard; the closed-end profile then decides.
-void extendToTopBands(const PointList& points, const Frame& frame, Box& box) {
+// The ends of the rails: far from the scanner the top edges break up before the rails' points
+// end, and the far rail thins out before the near one, so each end goes to where either rail's
+// points still run (continuously, with nothing rising over them); the edges' extents may run on
+// past that along a cab's side wall. The closed-end profile then decides.
+void endAtRails(const PointList& points, const Frame& frame, Box& box) {
     const RailReach reach = railReach(points, frame, box);
     if (!reach.valid) return;
-    // The edges' extents may run on past the rails along a cab's side wall: no farther than
-    // a rail itself still reaches.
-    box.front = std::max(reach.frontBoth, std::min(box.front, reach.frontEither));
-    box.rear = std::min(reach.rearBoth, std::max(box.rear, reach.rearEither));
+    box.front = reach.frontEither;
+    box.rear = reach.rearEither;
 }
 
 // The side walls' normals fix the vehicle's heading far better than any one line, whose
@@ -516,7 +515,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
             faces.set(f, "plane", "the roof's outline", roofCover);
     } else if (findTopPair(edges, settings, box, leftTop, rightTop)) {
         const Box before = box;
-        extendToTopBands(points, frame, box);
+        endAtRails(points, frame, box);
         fit.evidence.push_back(describe("front end to the top rails", before.front, box.front));
         fit.evidence.push_back(describe("rear end to the top rails", before.rear, box.rear));
         // A rail's side and height are measured well by any long piece of it; its end is not.
