@@ -24,6 +24,7 @@ add_library(wltcl_core
   src/keypoints/plane_labels.cpp
   src/keypoints/locator_parameters.cpp
   src/keypoints/end_profile.cpp
+  src/keypoints/side_wall_body.cpp
   src/keypoints/cross_section_fit.cpp
   src/keypoints/result_confidence.cpp
   src/keypoints/compartment_locator.cpp

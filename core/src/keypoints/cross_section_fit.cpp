@@ -1,6 +1,7 @@
 #include "wltcl/core/keypoints/cross_section_fit.h"
 
 #include "wltcl/core/keypoints/end_profile.h"
+#include "wltcl/core/keypoints/side_wall_body.h"
 
 #include <algorithm>
 #include <array>
@@ -403,6 +404,9 @@ constexpr double kRailBase = 0.5;
 constexpr double kRailEndSupport = 0.7;
 constexpr double kRailEndDisagreeSupport = 0.55;
 constexpr double kRailEndAgreement = 0.3;
+// A van's side wall measures its edges well; the width from an end face is one face's extent.
+constexpr double kWallEdgeSupport = 0.8;
+constexpr double kEndFaceWidthSupport = 0.7;
 // An end found where the top closes is refined onto a plane no farther than this.
 constexpr double kClosedEndTolerance = 0.3;
 // A fence box with a stretch this long covered across its width above the rails holds a roof
@@ -479,6 +483,44 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, Box& box, Face
     }
 }
 
+
+// A closed body whose roof is out of sight (algorithm.md): the near side wall and an end face.
+CrossSectionFit fitFromSideWall(const std::vector<DetectedPlane>& planes, const PointList& points,
+                                const Frame& frame) {
+    CrossSectionFit fit;
+    std::string why;
+    const auto body = fitSideWallBody(planes, points, frame.forward, frame.left, why);
+    if (!body) {
+        fit.failure = "fewer than 4 longitudinal edges found (" + why + ")";
+        return fit;
+    }
+    fit.bodyType = "box";
+    Box box;
+    box.left = std::max(body->nearSide, body->farSide);
+    box.right = std::min(body->nearSide, body->farSide);
+    box.bottom = body->bottom;
+    box.topLeft = box.topRight = body->top;
+    box.rear = body->rear;
+    box.front = body->front;
+    FaceLog faces;
+    const bool nearIsLeft = body->nearSide > body->farSide;
+    faces.set(nearIsLeft ? Face::Left : Face::Right, "plane", "the near side wall", 1.0);
+    faces.set(nearIsLeft ? Face::Right : Face::Left, "plane", body->widthEvidence, kEndFaceWidthSupport);
+    faces.set(Face::Top, "edge", "the near side wall's top edge", kWallEdgeSupport);
+    faces.set(Face::Bottom, "edge", "the near side wall's lower edge", kWallEdgeSupport);
+    faces.set(Face::Front, "edge", "the near side wall's end", kWallEdgeSupport);
+    faces.set(Face::Rear, "edge", "the near side wall's end", kWallEdgeSupport);
+    fit.evidence.push_back("closed body, roof not seen: near side, top, bottom and ends from the side wall, "
+                           "the far side from " + body->widthEvidence);
+    auto edge = [&](double side, double height) {
+        return LineSegment{frame.point(box.rear, side, height), frame.point(box.front, side, height)};
+    };
+    fit.edges = EdgeQuad{edge(box.left, box.topLeft), edge(box.left, box.bottom),
+                         edge(box.right, box.bottom), edge(box.right, box.topRight)};
+    fit.faces = faces.list(frame.forward);
+    return fit;
+}
+
 }  // namespace
 
 CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
@@ -533,8 +575,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         faces.set(Face::Rear, "edge", rearAgrees ? "where both top rails end" : "where the top rails end, which disagree",
                   rearAgrees ? kRailEndSupport : kRailEndDisagreeSupport);
     } else {
-        fit.failure = "fewer than 4 longitudinal edges found (no pair of top edges)";
-        return fit;
+        return fitFromSideWall(planes, points, frame);
     }
     if (isBox) extendToEdges(edges, box.topLeft, box);
     const double top = std::min(box.topLeft, box.topRight);
