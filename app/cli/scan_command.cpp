@@ -38,6 +38,7 @@ const char* statusName(hardware::ResultStatus status) {
         case hardware::ResultStatus::ParkingAreaNotFound: return "parking_area_not_found";
         case hardware::ResultStatus::KeyPointsFailed: return "key_points_failed";
         case hardware::ResultStatus::Degraded: return "degraded";
+        case hardware::ResultStatus::Uncertain: return "uncertain";
     }
     return "unknown";
 }

@@ -36,6 +36,7 @@ ResultBlock encodeNoResult(ResultStatus status, std::uint16_t sequence, std::uin
 
 ResultBlock encodeResultBlock(const core::LocatorResult& result, std::uint16_t sequence, std::uint32_t unixSeconds,
                               std::uint16_t scanId) {
+    if (result.uncertain()) return encodeNoResult(ResultStatus::Uncertain, sequence, unixSeconds, scanId);
     if (!result.located()) return encodeNoResult(ResultStatus::KeyPointsFailed, sequence, unixSeconds, scanId);
     ResultBlock block{};
     putHeader(block, ResultStatus::Ok, sequence, unixSeconds, scanId);

@@ -42,6 +42,11 @@ LocateTruckOutcome locateTruck(PlcClient& plc, SweepOrchestrator& orchestrator, 
         outcome.summary = "Locating cancelled";
         return outcome;
     }
+    if (outcome.result->uncertain()) {
+        publishNoResult(publisher, ResultStatus::Uncertain, scanId, outcome);
+        outcome.summary = "Uncertain, not sent to the robot: " + outcome.result->reason;
+        return outcome;
+    }
     if (!outcome.result->located()) {
         publishNoResult(publisher, ResultStatus::KeyPointsFailed, scanId, outcome);
         outcome.summary = "No compartment found: " + outcome.result->reason;

@@ -396,11 +396,12 @@ void MainWindow::showLocatorResult(const core::LocatorResult& result, const QStr
     historyDock_->refresh();
     resultDock_->showResult(result);
     view_->showResult(result);
-    const QString message = result.located()
-                                ? tr("Located in %1 ms").arg(result.timingMs.at("total"), 0, 'f', 0)
-                                : tr("No compartment found: %1").arg(QString::fromStdString(result.reason));
+    const QString message =
+        result.located()    ? tr("Located in %1 ms").arg(result.timingMs.at("total"), 0, 'f', 0)
+        : result.uncertain() ? tr("Uncertain, not sent to the robot: %1").arg(QString::fromStdString(result.reason))
+                             : tr("No compartment found: %1").arg(QString::fromStdString(result.reason));
     statusBar()->showMessage(message);
-    log(message);
+    log(message, result.located() ? LogDock::Level::Info : LogDock::Level::Warning);
 }
 
 void MainWindow::reportError(const QString& title, const QString& message) {

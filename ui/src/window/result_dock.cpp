@@ -1,6 +1,7 @@
 #include "wltcl/ui/window/result_dock.h"
 
 #include <QApplication>
+#include <QColor>
 #include <QClipboard>
 #include <QFileDialog>
 #include <QHeaderView>
@@ -62,29 +63,53 @@ void ResultDock::clear() {
     exportCsv_->setEnabled(false);
 }
 
+void ResultDock::fillCorners(const core::LocatorResult& result, bool candidate) {
+    for (int i = 0; i < 8; ++i) {
+        auto item = [&](const QString& text) {
+            auto* cell = new QTableWidgetItem(text);
+            if (candidate) cell->setForeground(QColor(0x80, 0x80, 0x80));
+            return cell;
+        };
+        const auto& corner = result.keyPoints[static_cast<std::size_t>(i)];
+        table_->setItem(i, 0, item(QString::fromLatin1(core::kKeyPointLabels[static_cast<std::size_t>(i)])));
+        for (int axis = 0; axis < 3; ++axis)
+            table_->setItem(i, axis + 1, item(metres_ ? QString::number(corner[axis], 'f', 3)
+                                                      : QString::number(corner[axis] * 1000.0, 'f', 0)));
+    }
+}
+
 void ResultDock::showResult(const core::LocatorResult& result) {
     last_ = result;
     hasResult_ = true;
     table_->clearContents();
     export_->setEnabled(true);
+    if (result.uncertain()) {
+        // The candidate is shown so the operator can see what was found, but in grey and
+        // without copy or CSV export: the robot was told "uncertain", and so is the operator.
+        status_->setStyleSheet(QStringLiteral("color: #b36b00; font-weight: bold;"));
+        status_->setText(tr("Uncertain, not sent to the robot (confidence %1): %2")
+                             .arg(result.confidence, 0, 'f', 2)
+                             .arg(QString::fromStdString(result.reason)));
+        fillCorners(result, true);
+        region_->clear();
+        copy_->setEnabled(false);
+        exportCsv_->setEnabled(false);
+        return;
+    }
     if (!result.located()) {
+        status_->setStyleSheet(QStringLiteral("color: #b00020;"));
         status_->setText(tr("No compartment found: %1").arg(QString::fromStdString(result.reason)));
         region_->clear();
         copy_->setEnabled(false);
         exportCsv_->setEnabled(false);
         return;
     }
-    status_->setText(tr("Located a %1 truck in %2 ms (quality %3).")
+    status_->setStyleSheet(QStringLiteral("color: #1b7a1b;"));
+    status_->setText(tr("Located a %1 truck in %2 ms (confidence %3).")
                          .arg(QString::fromStdString(result.bodyType))
                          .arg(result.timingMs.at("total"), 0, 'f', 0)
-                         .arg(result.quality, 0, 'f', 2));
-    for (int i = 0; i < 8; ++i) {
-        table_->setItem(i, 0, new QTableWidgetItem(QString::fromLatin1(core::kKeyPointLabels[static_cast<std::size_t>(i)])));
-        for (int axis = 0; axis < 3; ++axis)
-            table_->setItem(i, axis + 1,
-                            new QTableWidgetItem(metres_ ? QString::number(result.keyPoints[static_cast<std::size_t>(i)][axis], 'f', 3)
-                                                         : QString::number(result.keyPoints[static_cast<std::size_t>(i)][axis] * 1000.0, 'f', 0)));
-    }
+                         .arg(result.confidence, 0, 'f', 2));
+    fillCorners(result, false);
     const auto& box = result.loadableRegion;
     region_->setText(tr("Loadable region %1 x %2 x %3 m, %4 m³, yaw %5°")
                          .arg(box.length, 0, 'f', 2)

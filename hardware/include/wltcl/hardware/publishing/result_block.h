@@ -19,6 +19,9 @@ enum class ResultStatus : std::uint16_t {
     ParkingAreaNotFound = 3,
     KeyPointsFailed = 4,
     Degraded = 5,
+    // A box was found but the evidence is too thin to load by (confidence below the threshold):
+    // the corners are zero, like every status but Ok; the GUI shows the candidate and the reason.
+    Uncertain = 6,
 };
 
 using ResultBlock = std::array<std::uint16_t, kResultBlockRegisters>;

@@ -34,6 +34,7 @@ public:
     QString statusText() const;
 
 private:
+    void fillCorners(const core::LocatorResult& result, bool candidate);
     QLabel* status_ = nullptr;
     QLabel* region_ = nullptr;
     QTableWidget* table_ = nullptr;
