@@ -81,13 +81,29 @@ int runDataset(const QStringList& arguments) {
     parser.addOption({QStringLiteral("seed"), QStringLiteral("Seed (default 1)."), QStringLiteral("s")});
     parser.addOption({QStringLiteral("variant"),
                       QStringLiteral("standard (default), no-ends (no front/rear faces, uneven "
-                                     "density) or box (vans)."),
+                                     "density), box (vans), flatbed or empty-bay (a car and a "
+                                     "machine; these two must give \"no compartment\")."),
                       QStringLiteral("name")});
     parser.addOption({QStringLiteral("scenes"),
                       QStringLiteral("Also write the raw sweeps in the platform frame to <out>/scenes: "
                                      "yard_empty.pcd for the site set-up, one scene per truck, yard.json.")});
+    parser.addOption({QStringLiteral("population"),
+                      QStringLiteral("classic (default: the trucks the locator was designed on) or "
+                                     "wide (tall fences and headboards, cabs as high and wide as the "
+                                     "fences, up to 8 cargo items, 3-4 m vans, yaw up to 15 deg, "
+                                     "sloped bays, a vehicle beside, the scanner anywhere 1-4 m "
+                                     "beside either long side)."),
+                      QStringLiteral("name")});
     if (!parseArguments(parser, arguments, {QStringLiteral("out")})) return kBadInput;
     core::DatasetSettings settings;
+    if (parser.isSet(QStringLiteral("population"))) {
+        const QString name = parser.value(QStringLiteral("population"));
+        if (name != QLatin1String("classic") && name != QLatin1String("wide")) {
+            printError("--population must be classic or wide, not '" + name.toStdString() + "'");
+            return kBadInput;
+        }
+        if (name == QLatin1String("wide")) settings.yard.population = core::TruckPopulation::Wide;
+    }
     settings.writeScenes = parser.isSet(QStringLiteral("scenes"));
     std::uint64_t count = settings.count;
     if (!readUnsigned(parser, QStringLiteral("count"), count) ||

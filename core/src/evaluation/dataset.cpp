@@ -43,6 +43,10 @@ Json truthDocument(const std::string& id, const TruckScene& scene, ScanVariant v
     Json keyPoints = Json::array();
     for (const auto& p : scene.truth.keyPoints) keyPoints.push_back(toJson(p));
     const auto& s = scene.spec;
+    if (!hasCompartment(variant))
+        return Json{{"id", id}, {"cloud", id + ".pcd"}, {"size_class", toString(scene.size)},
+                    {"variant", toString(variant)}, {"seed", seed}, {"points", points}, {"frame", "world"},
+                    {"expected", "no_compartment"}};
     return Json{{"id", id},
                 {"cloud", id + ".pcd"},
                 {"size_class", toString(scene.size)},
@@ -64,7 +68,9 @@ Json truthDocument(const std::string& id, const TruckScene& scene, ScanVariant v
                 {"truck", {{"floor_height", s.floorHeight}, {"wall_thickness", s.wallThickness},
                            {"slatted", s.slatted}, {"rear_gate", s.rearGate},
                            {"headboard_extra", s.headboardExtra}, {"cargo_items", s.cargoItems},
-                           {"cab_length", s.cabLength}, {"cab_height", s.cabHeight}}}};
+                           {"cab_length", s.cabLength}, {"cab_height", s.cabHeight},
+                           {"cab_width", s.cabWidth}, {"cab_gap", s.cabGap},
+                           {"right_fence_drop", s.rightFenceDrop}, {"cargo_against_rear", s.cargoAgainstRear}}}};
 }
 
 Eigen::Vector3d readVector(const Json& value, const std::string& where) {
@@ -92,6 +98,13 @@ DatasetEntry readEntry(const std::filesystem::path& path) {
     if (entry.sizeClass != "small" && entry.sizeClass != "medium" && entry.sizeClass != "large")
         throw InputError(file + ": field 'size_class' must be small, medium or large");
     entry.bodyType = document.value("body_type", "fence");
+    if (document.contains("expected")) {
+        if (document["expected"] != "no_compartment")
+            throw InputError(file + ": field 'expected' must be \"no_compartment\" when present");
+        entry.expectsCompartment = false;
+        entry.sizeClass = "none";  // reported as their own group
+        return entry;
+    }
     if (!document.contains("keypoints") || !document["keypoints"].is_array() ||
         document["keypoints"].size() != 8)
         throw InputError(file + ": field 'keypoints' must hold 8 points");
@@ -192,12 +205,22 @@ void writeDataset(const std::filesystem::path& folder, const DatasetSettings& se
         progress.report(static_cast<double>(i) / static_cast<double>(settings.count), "scanning trucks");
         const std::uint64_t sceneSeed = settings.seed * 1'000'003ull + i;
         std::mt19937_64 random(sceneSeed);
-        const TruckScene scene = makeTruckScene(sizeClassForIndex(i, settings), body, settings.yard, random);
-        const Cloud cloud = scanVehicle(scene, settings.variant, settings.yard, settings.scanner, sceneSeed);
+        // The wider population draws its bay and scanner place per scene, from its own stream so
+        // that the classic population's scenes stay as they were.
+        std::mt19937_64 placeRandom(sceneSeed ^ 0x9E3779B97F4A7C15ull);
+        const YardSettings yard = sceneYard(settings.yard, placeRandom);
+        double heading = settings.scanner.headingDegrees;
+        const ScannerSettings scanner = sceneScanner(yard, settings.scanner, placeRandom, heading);
+        const TruckScene scene =
+            settings.variant == ScanVariant::EmptyBay
+                ? makeBayWithoutTruck(yard, random)
+                : makeTruckScene(sizeClassForIndex(i, settings), body, yard, random,
+                                 settings.variant == ScanVariant::Flatbed);
+        const Cloud cloud = scanVehicle(scene, settings.variant, yard, scanner, sceneSeed);
         const std::string id = sceneId(i);
         saveCloud(cloud, folder / (id + ".pcd"));
         if (settings.writeScenes)
-            saveCloud(scanScene(scene, settings.scanner, platformFromWorld, sceneSeed),
+            saveCloud(scanScene(scene, scanner, platformFromWorld, sceneSeed),
                       folder / "scenes" / (id + "_scene.pcd"));
         writeTextAtomically(folder / (id + ".json"),
                             truthDocument(id, scene, settings.variant, sceneSeed, cloud.size()).dump(2) + "\n");
@@ -243,6 +266,7 @@ std::vector<TruckEvaluation> evaluateDataset(const std::vector<DatasetEntry>& en
         evaluation.id = entry.id;
         evaluation.sizeClass = entry.sizeClass;
         evaluation.points = loaded.cloud->size();
+        evaluation.expectsCompartment = entry.expectsCompartment;
         const auto start = std::chrono::steady_clock::now();
         LocatorResult result;
         try {
@@ -256,7 +280,7 @@ std::vector<TruckEvaluation> evaluateDataset(const std::vector<DatasetEntry>& en
         evaluation.uncertain = result.uncertain();
         evaluation.reason = result.reason;
         evaluation.confidence = result.confidence;
-        if (evaluation.located || evaluation.uncertain) {
+        if (entry.expectsCompartment && (evaluation.located || evaluation.uncertain)) {
             const AddScore score = scoreKeyPoints(result.keyPoints, entry.keyPoints, entry.forward,
                                                   entry.length, entry.width, entry.height);
             (evaluation.located ? evaluation.score : evaluation.uncertainScore) = score;

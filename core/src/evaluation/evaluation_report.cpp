@@ -70,7 +70,7 @@ std::map<std::string, ClassSummary> summarise(const std::vector<TruckEvaluation>
     std::map<std::string, std::vector<const TruckEvaluation*>> groups;
     for (const auto& truck : trucks) {
         groups[truck.sizeClass].push_back(&truck);
-        groups["all"].push_back(&truck);
+        if (truck.expectsCompartment) groups["all"].push_back(&truck);
     }
     std::map<std::string, ClassSummary> summary;
     for (const auto& [name, group] : groups) summary[name] = summariseGroup(group);
@@ -82,7 +82,8 @@ std::string formatReport(const std::map<std::string, ClassSummary>& summary) {
     char line[512];
     out << "| size | trucks | ADD 5 % | ADD 7 % | ADD 10 % | failures | mean e % | SD | min | median | max | runtime ms (mean / max) | points (mean) |\n"
            "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    static const char* const kGroups[] = {"large", "medium", "small", "van", "all"};
+    // "none": flatbeds and empty bays, where every result but "no compartment" is false.
+    static const char* const kGroups[] = {"large", "medium", "small", "van", "none", "all"};
     for (const char* name : kGroups) {
         const auto found = summary.find(name);
         if (found == summary.end()) continue;

@@ -25,7 +25,8 @@ void addSpan(TriangleMesh& mesh, const Eigen::Isometry3d& pose, const Eigen::Vec
 void addSideFence(TriangleMesh& mesh, const TruckSpec& s, const Eigen::Isometry3d& pose, double side) {
     const double x0 = -0.5 * s.length - s.wallThickness, x1 = 0.5 * s.length + s.wallThickness;
     const double y0 = side * 0.5 * s.width, y1 = y0 + side * s.wallThickness;
-    const double bottom = s.floorHeight - s.floorThickness, top = s.floorHeight + s.height;
+    const double bottom = s.floorHeight - s.floorThickness;
+    const double top = s.floorHeight + s.height - (side < 0 ? s.rightFenceDrop : 0.0);
     const Material material = s.body == BodyType::Box ? Material::Paint : Material::Metal;
     if (!s.slatted) {
         addSpan(mesh, pose, {x0, std::min(y0, y1), bottom}, {x1, std::max(y0, y1), top}, material,
@@ -46,8 +47,10 @@ void addCargo(TriangleMesh& mesh, const TruckSpec& s, const Eigen::Isometry3d& p
     for (int i = 0; i < s.cargoItems; ++i) {
         const double length = uniform(random, 0.4, std::min(1.6, 0.4 * s.length));
         const double width = uniform(random, 0.4, 0.8 * s.width);
-        const double height = uniform(random, 0.2, s.height * 1.1);
-        const double x = uniform(random, -0.5 * s.length + 0.5 * length, 0.5 * s.length - 0.5 * length);
+        const double height = uniform(random, 0.2, s.height * s.cargoHeightFactor);
+        const bool againstRear = i == 0 && s.cargoAgainstRear;
+        const double x = againstRear ? -0.5 * s.length + 0.5 * length
+                                     : uniform(random, -0.5 * s.length + 0.5 * length, 0.5 * s.length - 0.5 * length);
         const double y = uniform(random, -0.5 * s.width + 0.5 * width, 0.5 * s.width - 0.5 * width);
         addSpan(mesh, pose, {x - 0.5 * length, y - 0.5 * width, s.floorHeight},
                 {x + 0.5 * length, y + 0.5 * width, s.floorHeight + height}, Material::Cargo,
@@ -58,7 +61,7 @@ void addCargo(TriangleMesh& mesh, const TruckSpec& s, const Eigen::Isometry3d& p
 void addCabAndChassis(TriangleMesh& mesh, const TruckSpec& s, const Eigen::Isometry3d& pose) {
     const double outerWidth = s.width + 2 * s.wallThickness;
     const double cabStart = 0.5 * s.length + s.wallThickness + s.cabGap;
-    const double cabWidth = std::min(2.5, outerWidth);
+    const double cabWidth = s.cabWidth > 0.0 ? s.cabWidth : std::min(2.5, outerWidth);
     addSpan(mesh, pose, {cabStart, -0.5 * cabWidth, 0.55}, {cabStart + s.cabLength, 0.5 * cabWidth, s.cabHeight},
             Material::Paint, kPartCab);
     const double frameLength = cabStart + s.cabLength + 0.5 * s.length;
@@ -88,7 +91,47 @@ SizeClass sizeClassOf(double length) {
     return length < 6.0 ? SizeClass::Small : length < 9.0 ? SizeClass::Medium : SizeClass::Large;
 }
 
-TruckSpec randomTruck(SizeClass size, BodyType body, std::mt19937_64& random) {
+// The classic population, as the locator was designed on it.
+TruckSpec randomClassicTruck(SizeClass size, BodyType body, std::mt19937_64& random);
+
+namespace {
+
+// The wider population's draws on top of a classic truck (docs/simulation.md, issue 11).
+void widen(TruckSpec& s, SizeClass size, std::mt19937_64& random) {
+    auto chance = [&](double p) { return uniform(random, 0, 1) < p; };
+    s.floorHeight = uniform(random, 0.9, 1.45);
+    if (s.body == BodyType::Fence) {
+        s.height = chance(0.35) ? uniform(random, 1.2, 1.8) : uniform(random, 0.4, 1.3);
+        s.rearGate = chance(0.6);
+        s.headboardExtra = chance(0.35) ? uniform(random, 0.1, 0.7) : 0.0;
+        s.cargoItems = static_cast<int>(uniform(random, 0, 9));
+        s.cargoHeightFactor = chance(0.3) ? 1.4 : 1.0;
+        s.cargoAgainstRear = s.cargoItems > 0 && chance(0.3);
+        s.rightFenceDrop = chance(0.2) ? uniform(random, -0.12, 0.12) : 0.0;
+        s.cabGap = uniform(random, 0.01, 0.3);
+        const double fenceTop = s.floorHeight + s.height;
+        // Cabs as high as the fence tops, and as wide as the body, are common.
+        s.cabHeight = chance(0.3) ? fenceTop + uniform(random, -0.05, 0.05) : uniform(random, 2.3, 3.1);
+        s.cabWidth = chance(0.4) ? s.width + 2 * s.wallThickness : 0.0;
+    } else {
+        // Box vans of 3.0-4.0 m: the roof is often at or above the scanner.
+        const double top = uniform(random, 3.0, 4.0);
+        s.height = top - s.floorHeight;
+        s.cabHeight = std::min(uniform(random, 2.3, 3.0), top - 0.2);
+        s.cabWidth = chance(0.4) ? s.width + 2 * s.wallThickness : 0.0;
+    }
+    (void)size;
+}
+
+}  // namespace
+
+TruckSpec randomTruck(SizeClass size, BodyType body, std::mt19937_64& random, TruckPopulation population) {
+    TruckSpec s = randomClassicTruck(size, body, random);
+    if (population == TruckPopulation::Wide) widen(s, size, random);
+    return s;
+}
+
+TruckSpec randomClassicTruck(SizeClass size, BodyType body, std::mt19937_64& random) {
     TruckSpec s;
     s.body = body;
     switch (size) {
@@ -141,12 +184,14 @@ TriangleMesh buildTruckMesh(const TruckSpec& s, const Eigen::Isometry3d& pose) {
     const double top = s.floorHeight + s.height;
     addSpan(mesh, pose, {-halfLength - t, -halfWidth - t, s.floorHeight - s.floorThickness},
             {halfLength + t, halfWidth + t, s.floorHeight}, Material::Wood, kPartFloor);
-    addSideFence(mesh, s, pose, 1.0);
-    addSideFence(mesh, s, pose, -1.0);
+    if (!s.flatbed) {
+        addSideFence(mesh, s, pose, 1.0);
+        addSideFence(mesh, s, pose, -1.0);
+    }
     const Material wall = s.body == BodyType::Box ? Material::Paint : Material::Metal;
     addSpan(mesh, pose, {halfLength, -halfWidth - t, s.floorHeight},
             {halfLength + t, halfWidth + t, top + s.headboardExtra}, wall, kPartHeadboard);
-    if (s.rearGate)
+    if (s.rearGate && !s.flatbed)
         addSpan(mesh, pose, {-halfLength - t, -halfWidth - t, s.floorHeight - s.floorThickness},
                 {-halfLength, halfWidth + t, top}, wall, kPartRearGate);
     if (s.body == BodyType::Box)
@@ -164,12 +209,15 @@ TruckTruth truckTruth(const TruckSpec& s, const Eigen::Isometry3d& pose) {
     const double halfWidth = 0.5 * s.width + (box ? s.wallThickness : 0.0);
     const double bottom = box ? s.floorHeight - s.floorThickness : s.floorHeight;
     const double top = s.floorHeight + s.height + (box ? s.wallThickness : 0.0);
-    // K1..K8: front-left-bottom, front-right-bottom, rear-right-bottom, rear-left-bottom, then top.
+    // K1..K8: front-left-bottom, front-right-bottom, rear-right-bottom, rear-left-bottom, then top
+    // (each top corner at its own fence's top).
     const double xs[4] = {halfLength, halfLength, -halfLength, -halfLength};
     const double ys[4] = {halfWidth, -halfWidth, -halfWidth, halfWidth};
-    for (int i = 0; i < 8; ++i)
+    for (int i = 0; i < 8; ++i) {
+        const double cornerTop = ys[i % 4] < 0 ? top - s.rightFenceDrop : top;
         truth.keyPoints[static_cast<std::size_t>(i)] =
-            pose * Eigen::Vector3d(xs[i % 4], ys[i % 4], i < 4 ? bottom : top);
+            pose * Eigen::Vector3d(xs[i % 4], ys[i % 4], i < 4 ? bottom : cornerTop);
+    }
     truth.length = 2 * halfLength;
     truth.width = 2 * halfWidth;
     truth.height = top - bottom;

@@ -24,6 +24,7 @@ struct DatasetEntry {
     KeyPointSet keyPoints;
     Eigen::Vector3d forward = Eigen::Vector3d::UnitX();
     double length = 0.0, width = 0.0, height = 0.0;
+    bool expectsCompartment = true;  // false: a flatbed or an empty bay, "no compartment" is right
 };
 
 struct DatasetSettings {
@@ -33,7 +34,7 @@ struct DatasetSettings {
     // Class shares as in the paper's split (37 large, 40 medium, 29 small of 106).
     double largeShare = 37.0 / 106.0;
     double mediumShare = 40.0 / 106.0;
-    YardSettings yard;
+    YardSettings yard;  // yard.population Wide: the wider bay and trucks of issue 11
     ScannerSettings scanner;
     // Also write the raw sweeps in the platform frame: yard_empty.pcd (a high-resolution sweep
     // of the empty bay, for the site set-up), truck_NNNN_scene.pcd, and yard.json (the boards'

@@ -16,13 +16,16 @@ struct TruckEvaluation {
     bool uncertain = false;  // a box was found but withheld as uncertain
     std::string reason;      // why locating failed or was withheld
     double confidence = 0.0;
+    bool expectsCompartment = true;  // false: only "no compartment" is right
     AddScore uncertainScore; // what the withheld box would have scored
     AddScore score;          // meaningful when located
     double runtimeMs = 0.0;  // loaded cloud to result
     std::size_t points = 0;
 
     // Handed to the robot but more than 10 % off by label: it would load into the wrong place.
-    bool falseLocalisation() const { return located && !score.correctByLabelAt(0.10); }
+    bool falseLocalisation() const {
+        return located && (!expectsCompartment || !score.correctByLabelAt(0.10));
+    }
 };
 
 struct ClassSummary {

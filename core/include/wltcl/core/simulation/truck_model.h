@@ -49,7 +49,19 @@ struct TruckSpec {
     double cabGap = 0.15;
     int cargoItems = 0;
     std::uint32_t cargoSeed = 0;
+    // The wider population (TruckPopulation::Wide) also draws these.
+    double cargoHeightFactor = 1.1;  // cargo stands up to this times the fence height
+    bool cargoAgainstRear = false;   // one cargo row stands against the rear gate
+    double rightFenceDrop = 0.0;     // the right fence is this much lower than the left
+    double cabWidth = 0.0;           // 0: min(2.5 m, the body's outer width)
+    bool flatbed = false;            // no side fences and no gate: not a compartment
 };
+
+// Which trucks are drawn: the classic population the locator was designed on, or the wider one
+// of issue 11 (tall fences and headboards, cabs as high and as wide as the fences, up to 8 cargo
+// items standing above the fences or against the gate, fences of different heights, vans of
+// 3.3-4 m whose roof the scanner does not see).
+enum class TruckPopulation { Classic, Wide };
 
 // Ground truth of one truck placed in the world.
 struct TruckTruth {
@@ -61,7 +73,8 @@ struct TruckTruth {
 };
 
 // Draws a plausible truck of the given class and body type.
-TruckSpec randomTruck(SizeClass size, BodyType body, std::mt19937_64& random);
+TruckSpec randomTruck(SizeClass size, BodyType body, std::mt19937_64& random,
+                      TruckPopulation population = TruckPopulation::Classic);
 
 // The truck's triangles, placed in the world by pose (truck frame -> world).
 TriangleMesh buildTruckMesh(const TruckSpec& spec, const Eigen::Isometry3d& pose);
