@@ -299,15 +299,19 @@ struct RailBand {
     std::vector<double> alongs, above;
 };
 
-RailBand topBand(const PointList& points, const Frame& frame, double side, double height) {
+RailBand topBand(const PointList& points, const Frame& frame, double side, double outward, double height) {
     constexpr double kHalfBand = 0.06;
     constexpr double kClearance = 0.15;
+    // Over the rail means in the fence's plane or outside it: cargo standing above the fences
+    // inside the compartment, against a fence, does not end the rail.
+    constexpr double kInsideTolerance = 0.02;
     RailBand band;
     for (const auto& point : points) {
         const Eigen::Vector3d p = point.cast<double>();
-        if (std::abs(frame.side(p) - side) >= kHalfBand) continue;
+        const double offset = frame.side(p) - side;
+        if (std::abs(offset) >= kHalfBand) continue;
         if (std::abs(p.z() - height) < kHalfBand) band.alongs.push_back(frame.along(p));
-        else if (p.z() > height + kClearance) band.above.push_back(frame.along(p));
+        else if (p.z() > height + kClearance && offset * outward > -kInsideTolerance) band.above.push_back(frame.along(p));
     }
     return band;
 }
@@ -346,8 +350,8 @@ struct RailReach {
 };
 
 RailReach railReach(const PointList& points, const Frame& frame, const Box& box) {
-    auto left = topBand(points, frame, box.left, box.topLeft);
-    auto right = topBand(points, frame, box.right, box.topRight);
+    auto left = topBand(points, frame, box.left, 1.0, box.topLeft);
+    auto right = topBand(points, frame, box.right, -1.0, box.topRight);
     RailReach reach;
     if (left.alongs.size() < kMinimumSurfacePoints || right.alongs.size() < kMinimumSurfacePoints) return reach;
     const auto [leftRear, leftFront] = contiguousReach(left);
@@ -367,8 +371,8 @@ RailReach railReach(const PointList& points, const Frame& frame, const Box& box)
 void endAtRails(const PointList& points, const Frame& frame, Box& box) {
     const RailReach reach = railReach(points, frame, box);
     if (!reach.valid) return;
-    box.front = reach.frontEither;
-    box.rear = reach.rearEither;
+    box.front = std::max(box.front, reach.frontEither);
+    box.rear = std::min(box.rear, reach.rearEither);
 }
 
 // The side walls' normals fix the vehicle's heading far better than any one line, whose
@@ -404,6 +408,9 @@ constexpr double kRailBase = 0.5;
 constexpr double kRailEndSupport = 0.7;
 constexpr double kRailEndDisagreeSupport = 0.55;
 constexpr double kRailEndAgreement = 0.3;
+// A closed end with a rail's points running on this much past it; what that end is worth.
+constexpr double kRailPastClosedEnd = 0.5;
+constexpr double kClosedEndRailBeyondSupport = 0.4;
 // A van's side wall measures its edges well; the width from an end face is one face's extent.
 constexpr double kWallEdgeSupport = 0.8;
 constexpr double kEndFaceWidthSupport = 0.7;
@@ -422,8 +429,8 @@ public:
         entry.support = std::clamp(support, 0.0, 1.0);
         closed_[static_cast<std::size_t>(face)] = false;
     }
-    void setClosed(Face face, std::string detail) {
-        set(face, "points", std::move(detail), 1.0);
+    void setClosed(Face face, std::string detail, double support) {
+        set(face, "points", std::move(detail), support);
         closed_[static_cast<std::size_t>(face)] = true;
     }
     bool closed(Face face) const { return closed_[static_cast<std::size_t>(face)]; }
@@ -471,15 +478,23 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, Box& box, Face
         span.bothRailsRear = reach.rearBoth;
     }
     const ClosedEnds ends = findClosedEnds(points, span);
+    // A rail running on well past a closing stretch leaves open whether it was the end or
+    // cargo standing across the compartment.
+    const bool frontRailBeyond = reach.valid && ends.front && reach.frontEither > *ends.front + kRailPastClosedEnd;
+    const bool rearRailBeyond = reach.valid && ends.rear && reach.rearEither < *ends.rear - kRailPastClosedEnd;
     if (ends.front) {
         evidence.push_back(describe("front end to where the top closes", box.front, *ends.front));
         box.front = *ends.front;
-        faces.setClosed(Face::Front, "where the open top closes (headboard, gate or cab)");
+        faces.setClosed(Face::Front, frontRailBeyond ? "where the open top closes, with a rail running on past it"
+                                                     : "where the open top closes (headboard, gate or cab)",
+                        frontRailBeyond ? kClosedEndRailBeyondSupport : 1.0);
     }
     if (ends.rear) {
         evidence.push_back(describe("rear end to where the top closes", box.rear, *ends.rear));
         box.rear = *ends.rear;
-        faces.setClosed(Face::Rear, "where the open top closes (headboard, gate or cab)");
+        faces.setClosed(Face::Rear, rearRailBeyond ? "where the open top closes, with a rail running on past it"
+                                                   : "where the open top closes (headboard, gate or cab)",
+                        rearRailBeyond ? kClosedEndRailBeyondSupport : 1.0);
     }
 }
 
