@@ -15,8 +15,11 @@ constexpr double kAxisCosine = 0.95;
 constexpr std::size_t kMinimumWallPoints = 200;
 // Points this close to a wall's plane belong to it.
 constexpr double kWallThickness = 0.04;
-// An end face stands within this of the wall's end.
-constexpr double kEndFaceReach = 0.3;
+// An end face's points lie within this of the wall's end, at least this many of them.
+constexpr double kEndFaceDepth = 0.15;
+constexpr std::size_t kMinimumEndFacePoints = 20;
+// The far side's face, if in sight, lies within this of the width found.
+constexpr double kFarFaceMargin = 0.15;
 constexpr double kMinimumBodyWidth = 1.4;
 // Bands and cells for the wall's long edges.
 constexpr double kHeightBand = 0.05;
@@ -123,37 +126,48 @@ bool measureWall(const PointList& points, const Eigen::Vector3d& forward, const 
     return true;
 }
 
-// The far side from an end face's extent across: the face above the cab or the rear doors.
-bool widthFromEndFace(const std::vector<DetectedPlane>& planes, const PointList& points,
-                      const Eigen::Vector3d& forward, const Eigen::Vector3d& left, SideWallBody& body) {
+// The far side from an end face's extent across: the face above the cab or the rear doors,
+// from its points directly (seen at a grazing angle from beside the body it forms no plane).
+bool widthFromEndFace(const PointList& points, const Eigen::Vector3d& forward, const Eigen::Vector3d& left,
+                      SideWallBody& body) {
     // The body lies on the side of the wall where the cloud is.
     double sideSum = 0.0;
     for (const auto& point : points) sideSum += point.cast<double>().dot(left);
     const double towardFar = sideSum / static_cast<double>(points.size()) > body.nearSide ? 1.0 : -1.0;
-    double bestFar = body.nearSide;
-    for (const auto& plane : planes) {
-        if (std::abs(plane.normal.z()) > kVerticalSine || std::abs(plane.normal.dot(forward)) < kAxisCosine) continue;
-        const double at = plane.centroid.dot(forward);
-        const bool atFront = std::abs(at - body.front) < kEndFaceReach;
-        const bool atRear = std::abs(at - body.rear) < kEndFaceReach;
-        if (!atFront && !atRear) continue;
-        std::vector<double> sides;
-        for (const auto& point : points) {
-            const Eigen::Vector3d p = point.cast<double>();
-            if (std::abs(p.dot(forward) - at) > kWallThickness || p.z() < body.bottom || p.z() > body.top) continue;
-            sides.push_back(p.dot(left));
-        }
-        if (sides.size() < kMinimumWallPoints / 4) continue;
-        const double far = quantile(sides, towardFar > 0 ? 0.998 : 0.002);
-        const double width = std::abs(far - body.nearSide);
-        if (width < kMinimumBodyWidth || width > kMaximumBodyWidth) continue;
-        if (std::abs(far - body.nearSide) > std::abs(bestFar - body.nearSide)) {
-            bestFar = far;
-            body.widthEvidence = atFront ? "the front face's width" : "the rear face's width";
-        }
+    std::vector<double> front, rear;
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        if (p.z() < body.bottom || p.z() > body.top) continue;
+        const double along = p.dot(forward), away = (p.dot(left) - body.nearSide) * towardFar;
+        if (away < kWallThickness) continue;
+        if (std::abs(along - body.front) < kEndFaceDepth) front.push_back(away);
+        if (std::abs(along - body.rear) < kEndFaceDepth) rear.push_back(away);
     }
-    body.farSide = bestFar;
-    return bestFar != body.nearSide;
+    double best = 0.0;
+    for (auto* face : {&front, &rear}) {
+        if (face->size() < kMinimumEndFacePoints) continue;
+        const double width = quantile(*face, 0.98);
+        if (width < kMinimumBodyWidth || width > kMaximumBodyWidth || width <= best) continue;
+        best = width;
+        body.widthEvidence = face == &front ? "the front face's width" : "the rear face's width";
+    }
+    body.farSide = body.nearSide + towardFar * best;
+    return best > 0.0;
+}
+
+// A closed van hides its far side from a scanner beside it; an open body with tall sides shows
+// the far side's inner face over most of its length.
+bool farSideSeen(const PointList& points, const Eigen::Vector3d& forward, const Eigen::Vector3d& left,
+                 const SideWallBody& body) {
+    std::size_t seen = 0;
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        const double along = p.dot(forward);
+        if (along < body.rear + kEndFaceDepth * 2 || along > body.front - kEndFaceDepth * 2) continue;
+        if (p.z() < body.bottom + kFarFaceMargin || p.z() > body.top - kFarFaceMargin) continue;
+        if (std::abs(p.dot(left) - body.farSide) < kFarFaceMargin) ++seen;
+    }
+    return seen >= kMinimumWallPoints / 2;
 }
 
 }  // namespace
@@ -175,8 +189,13 @@ std::optional<SideWallBody> fitSideWallBody(const std::vector<DetectedPlane>& pl
         failure = "no pair of top edges, and the side wall is too low for a closed body";
         return std::nullopt;
     }
-    if (!widthFromEndFace(planes, points, forward, left, body)) {
+    if (!widthFromEndFace(points, forward, left, body)) {
         failure = "closed body seen from one side only: no end face shows its width";
+        return std::nullopt;
+    }
+    if (farSideSeen(points, forward, left, body)) {
+        failure = "no pair of top edges, and the far side's inner face is in sight: an open body with "
+                  "tall sides, not a closed van";
         return std::nullopt;
     }
     return body;
