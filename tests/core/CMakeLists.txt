@@ -16,7 +16,8 @@ wltcl_add_gtest(wltcl_core_line_detection_test LABELS unit
 wltcl_add_gtest(wltcl_core_keypoints_test LABELS unit
   SOURCES keypoints/line_fusion_test.cpp keypoints/edge_selection_test.cpp
           keypoints/locator_parameters_test.cpp keypoints/compartment_locator_test.cpp
-          keypoints/plane_labels_test.cpp
+          keypoints/plane_labels_test.cpp keypoints/end_profile_test.cpp
+          keypoints/result_confidence_test.cpp
   LIBRARIES wltcl_test_support)
 wltcl_add_gtest(wltcl_core_evaluation_test LABELS unit
   SOURCES evaluation/add_metric_test.cpp simulation/scanner_test.cpp
@@ -24,6 +25,9 @@ wltcl_add_gtest(wltcl_core_evaluation_test LABELS unit
   LIBRARIES wltcl_test_support)
 wltcl_add_gtest(wltcl_core_synthetic_benchmark_test LABELS integration
   SOURCES evaluation/synthetic_benchmark_test.cpp
+  LIBRARIES wltcl_test_support)
+wltcl_add_gtest(wltcl_core_independent_scenes_test LABELS integration
+  SOURCES evaluation/independent_scenes_test.cpp
   LIBRARIES wltcl_test_support)
 wltcl_add_gtest(wltcl_core_world_frame_test LABELS unit
   SOURCES world_frame/world_frame_test.cpp world_frame/vehicle_presence_test.cpp

@@ -118,6 +118,12 @@ const std::map<std::string, Field>& fields() {
         {"typical_floor_thickness_m",
          nestedNumber(&LocatorParameters::crossSectionSettings, &CrossSectionSettings::typicalFloorThickness,
                       0.0, 0.5)},
+        {"confidence_threshold",
+         nestedNumber(&LocatorParameters::confidence, &ConfidenceSettings::threshold, 0.0, 1.0)},
+        {"confidence_cab_guess_cap",
+         nestedNumber(&LocatorParameters::confidence, &ConfidenceSettings::frontGuessCap, 0.0, 1.0)},
+        {"confidence_doubt_cap",
+         nestedNumber(&LocatorParameters::confidence, &ConfidenceSettings::doubtCap, 0.0, 1.0)},
         {"cab_direction",
          {[](const Json& value, LocatorParameters& p, const std::string& where) {
               const std::string text = value.is_string() ? value.get<std::string>() : "";
@@ -133,6 +139,21 @@ const std::map<std::string, Field>& fields() {
           }}},
     };
     return all;
+}
+
+// A minimum above its maximum can never be met: every truck would be refused.
+void checkConsistency(const LocatorParameters& p, const std::string& source) {
+    auto ordered = [&](double low, double high, const char* lowKey, const char* highKey) {
+        if (low > high)
+            throw InputError(source + ": parameter '" + lowKey + "' (" + Json(low).dump() + ") is above '" +
+                             highKey + "' (" + Json(high).dump() + ")");
+    };
+    ordered(p.limits.minimumLength, p.limits.maximumLength, "min_length_m", "max_length_m");
+    ordered(p.limits.minimumWidth, p.limits.maximumWidth, "min_width_m", "max_width_m");
+    ordered(p.limits.minimumHeight, p.limits.maximumHeight, "min_height_m", "max_height_m");
+    // A cap above the threshold would let a guessed cab end or a failed check through.
+    ordered(p.confidence.frontGuessCap, p.confidence.threshold, "confidence_cab_guess_cap", "confidence_threshold");
+    ordered(p.confidence.doubtCap, p.confidence.threshold, "confidence_doubt_cap", "confidence_threshold");
 }
 
 }  // namespace
@@ -152,6 +173,7 @@ LocatorParameters parseLocatorParameters(const std::string& jsonText, const std:
             throw InputError(source + ": unknown parameter '" + key + "'");
         field->second.read(value, parameters, source + ": parameter '" + key + "'");
     }
+    checkConsistency(parameters, source);
     return parameters;
 }
 

@@ -20,11 +20,13 @@ protected:
     }
     void TearDown() override { std::filesystem::remove_all(folder_); }
 
-    std::map<std::string, ClassSummary> run(ScanVariant variant, std::size_t count, std::uint64_t seed) {
+    std::map<std::string, ClassSummary> run(ScanVariant variant, std::size_t count, std::uint64_t seed,
+                                            TruckPopulation population = TruckPopulation::Classic) {
         DatasetSettings settings;
         settings.count = count;
         settings.seed = seed;
         settings.variant = variant;
+        settings.yard.population = population;
         NullProgress progress;
         writeDataset(folder_, settings, progress);
         const auto entries = readDataset(folder_);
@@ -50,6 +52,17 @@ TEST_F(SyntheticBenchmarkTest, TrucksWithoutFrontAndRearFacesAreLocatedWithinFiv
 TEST_F(SyntheticBenchmarkTest, VansAreLocatedWithinFivePercent) {
     const auto summary = run(ScanVariant::Box, 8, 5007);
     EXPECT_GE(summary.at("all").correct5, 0.87);
+}
+
+TEST_F(SyntheticBenchmarkTest, FlatbedsAndBaysWithACarAndAMachineGiveNoCompartment) {
+    for (const ScanVariant variant : {ScanVariant::Flatbed, ScanVariant::EmptyBay}) {
+        const auto summary = run(variant, 4, 5009, TruckPopulation::Wide);
+        ASSERT_EQ(summary.count("none"), 1u) << toString(variant);
+        EXPECT_EQ(summary.at("none").trucks, 4u);
+        EXPECT_EQ(summary.at("none").falseLocalisations, 0u) << toString(variant);
+        EXPECT_EQ(summary.count("all"), 0u) << "no-compartment scenes are not counted as trucks";
+        std::filesystem::remove_all(folder_);
+    }
 }
 
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {

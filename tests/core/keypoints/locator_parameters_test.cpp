@@ -57,6 +57,22 @@ TEST(LocatorParametersTest, WrittenParametersReadBackTheSame) {
     EXPECT_EQ(back.cabDirection, CabDirection::PlusX);
 }
 
+TEST(LocatorParametersTest, AMinimumAboveItsMaximumIsRefusedWithBothKeys) {
+    try {
+        parseLocatorParameters(R"({"min_length_m": 9, "max_length_m": 8})", "p.json");
+        FAIL() << "crossed limits were accepted";
+    } catch (const InputError& error) {
+        const std::string what = error.what();
+        EXPECT_NE(what.find("'min_length_m'"), std::string::npos) << what;
+        EXPECT_NE(what.find("'max_length_m'"), std::string::npos) << what;
+    }
+    // A cap above the threshold would let a guessed cab end through.
+    EXPECT_THROW(parseLocatorParameters(R"({"confidence_threshold": 0.2})", "p.json"), InputError);
+    const auto lowered = parseLocatorParameters(
+        R"({"confidence_threshold": 0.2, "confidence_cab_guess_cap": 0.1, "confidence_doubt_cap": 0.1})", "p.json");
+    EXPECT_DOUBLE_EQ(lowered.confidence.threshold, 0.2);
+}
+
 TEST(LocatorParametersTest, MissingFileIsNamed) {
     try {
         loadLocatorParameters("/nonexistent/params.json");

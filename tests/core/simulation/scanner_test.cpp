@@ -82,5 +82,52 @@ TEST(TruckSceneTest, VariantNamesRoundTripAndUnknownOnesAreRefused) {
     EXPECT_THROW(scanVariantFromString("bus"), std::exception);
 }
 
+TEST(TruckSceneTest, TheWidePopulationDrawsWhatRealBaysHave) {
+    std::mt19937_64 random(17);
+    double tallestFence = 0, highestVan = 0;
+    int unequalFences = 0, wideCabs = 0, mostCargo = 0, withoutGate = 0;
+    for (int i = 0; i < 300; ++i) {
+        const TruckSpec fence = randomTruck(SizeClass::Medium, BodyType::Fence, random, TruckPopulation::Wide);
+        tallestFence = std::max(tallestFence, fence.height);
+        unequalFences += fence.rightFenceDrop != 0.0;
+        wideCabs += fence.cabWidth > 0.0;
+        mostCargo = std::max(mostCargo, fence.cargoItems);
+        withoutGate += !fence.rearGate;
+        const TruckSpec van = randomTruck(SizeClass::Medium, BodyType::Box, random, TruckPopulation::Wide);
+        highestVan = std::max(highestVan, van.floorHeight + van.height);
+    }
+    EXPECT_GT(tallestFence, 1.6);
+    EXPECT_GT(highestVan, 3.6) << "vans whose roof is above the 3.3 m scanner";
+    EXPECT_GT(unequalFences, 20);
+    EXPECT_GT(wideCabs, 60);
+    EXPECT_EQ(mostCargo, 8);
+    EXPECT_GT(withoutGate, 60);
+    // The classic population is unchanged by the wider one's existence.
+    std::mt19937_64 a(5), b(5);
+    EXPECT_EQ(randomTruck(SizeClass::Small, BodyType::Fence, a).length,
+              randomTruck(SizeClass::Small, BodyType::Fence, b, TruckPopulation::Classic).length);
+}
+
+TEST(TruckSceneTest, TheWideBayPutsTheScannerBesideEitherLongSide) {
+    YardSettings yard;
+    yard.population = TruckPopulation::Wide;
+    std::mt19937_64 random(3);
+    int beyondLeft = 0;
+    for (int i = 0; i < 100; ++i) {
+        const YardSettings bay = sceneYard(yard, random);
+        EXPECT_GE(bay.parkingLength, 15.0);
+        EXPECT_LE(bay.parkingWidth, 5.0);
+        double heading = 0;
+        const ScannerSettings scanner = sceneScanner(bay, ScannerSettings{}, random, heading);
+        const double y = scanner.position.y();
+        const double distance = y > bay.parkingWidth ? y - bay.parkingWidth : -y;
+        EXPECT_GE(distance, 1.0);
+        EXPECT_LE(distance, 4.0);
+        beyondLeft += y > bay.parkingWidth;
+    }
+    EXPECT_GT(beyondLeft, 20);
+    EXPECT_LT(beyondLeft, 80);
+}
+
 }  // namespace
 }  // namespace wltcl::core

@@ -56,6 +56,15 @@ TEST(ResultBlockTest, LayoutFollowsTheRegisterMap) {
     for (int i = 6; i < kResultBlockRegisters; ++i) EXPECT_EQ(none[static_cast<std::size_t>(i)], 0);
 }
 
+TEST(ResultBlockTest, AnUncertainResultReachesTheRobotAsStatusSixWithoutCorners) {
+    core::LocatorResult uncertain = sampleResult();
+    uncertain.status = core::LocateStatus::Uncertain;
+    const ResultBlock block = encodeResultBlock(uncertain, 9, 1700000000u, 44);
+    EXPECT_EQ(block[1], static_cast<std::uint16_t>(ResultStatus::Uncertain));
+    EXPECT_EQ(block[1], 6);
+    for (int i = 6; i < kResultBlockRegisters; ++i) EXPECT_EQ(block[static_cast<std::size_t>(i)], 0) << i;
+}
+
 TEST(ResultServerTest, ARobotReadsTheLatestResultAndCannotWriteIt) {
     ResultServer server;
     ASSERT_TRUE(server.start("127.0.0.1", 0)) << server.error();

@@ -22,7 +22,7 @@ enum class EdgeMethod { CrossSection, Paper };
 struct PlausibilityLimits {
     double minimumLength = 3.0, maximumLength = 14.0;
     double minimumWidth = 1.4, maximumWidth = 2.8;
-    double minimumHeight = 0.2, maximumHeight = 3.0;
+    double minimumHeight = 0.2, maximumHeight = 3.5;  // box vans stand up to 4 m
     double minimumFloorHeight = 0.4;  // compartment bottom above the ground (world z = 0)
 };
 

@@ -1,0 +1,78 @@
+// The closed-end profile: where a compartment's open top closes, seen from above.
+#include <gtest/gtest.h>
+
+#include "wltcl/core/keypoints/end_profile.h"
+
+namespace wltcl::core {
+namespace {
+
+constexpr double kStep = 0.04;
+constexpr double kLength = 6.0, kWidth = 2.2, kTop = 2.2;
+
+// Points on an axis-aligned rectangle of x in [x0, x1], y in [y0, y1] at height z.
+void addLevel(PointList& points, double x0, double x1, double y0, double y1, double z) {
+    for (double x = x0; x <= x1 + 1e-9; x += kStep)
+        for (double y = y0; y <= y1 + 1e-9; y += kStep)
+            points.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+}
+
+// A compartment from x = 0 to kLength between y = 0 and kWidth, rails at kTop: its floor, its
+// two rails running from x0 to x1.
+PointList compartment(double railsFrom, double railsTo) {
+    PointList points;
+    addLevel(points, 0.0, kLength, 0.1, kWidth - 0.1, 1.2);
+    addLevel(points, railsFrom, railsTo, 0.0, 0.04, kTop);
+    addLevel(points, railsFrom, railsTo, kWidth - 0.04, kWidth, kTop);
+    return points;
+}
+
+CompartmentSpan spanOf(double front, double bothRailsFront) {
+    CompartmentSpan span;
+    span.forward = Eigen::Vector3d::UnitX();
+    span.left = Eigen::Vector3d::UnitY();
+    span.rear = 0.0;
+    span.front = front;
+    span.right = 0.0;
+    span.left_ = kWidth;
+    span.top = kTop;
+    span.bothRailsFront = bothRailsFront;
+    span.bothRailsRear = 0.0;
+    return span;
+}
+
+TEST(EndProfileTest, ACabAsHighAndWideAsTheFencesEndsTheCompartmentWhereItsRoofStarts) {
+    // The rails run on 2 m along the cab's side walls, so their extent alone is 2 m too long.
+    PointList points = compartment(0.0, kLength + 2.0);
+    addLevel(points, kLength + 0.05, kLength + 2.0, 0.0, kWidth, kTop);  // the cab roof
+    const ClosedEnds ends = findClosedEnds(points, spanOf(kLength + 2.0, kLength - 3.0));
+    ASSERT_TRUE(ends.front.has_value());
+    EXPECT_NEAR(*ends.front, kLength, 0.1);
+    EXPECT_TRUE(ends.middleOpen);
+}
+
+TEST(EndProfileTest, CargoStandingAboveTheFencesWithBothRailsRunningOnIsNotAnEnd) {
+    PointList points = compartment(0.0, kLength);
+    addLevel(points, 4.0, 5.0, 0.2, kWidth - 0.2, kTop + 0.2);  // a crate over the rails
+    const ClosedEnds ends = findClosedEnds(points, spanOf(kLength, kLength));
+    EXPECT_FALSE(ends.front.has_value()) << "front at " << ends.front.value_or(0.0);
+}
+
+TEST(EndProfileTest, AnOpenTopWithNothingAcrossItHasNoClosedEnd) {
+    const ClosedEnds ends = findClosedEnds(compartment(0.0, kLength), spanOf(kLength, kLength));
+    EXPECT_FALSE(ends.front.has_value());
+    EXPECT_FALSE(ends.rear.has_value());
+}
+
+TEST(EndProfileTest, ARoofOverTheWholeBoxIsACoveredStretchAndNotAnOpenCompartment) {
+    PointList points = compartment(0.0, kLength);
+    addLevel(points, 0.0, kLength, 0.0, kWidth, kTop + 0.05);
+    EXPECT_GT(longestClosedStretch(points, spanOf(kLength, kLength)), 5.0);
+    EXPECT_FALSE(findClosedEnds(points, spanOf(kLength, kLength)).middleOpen);
+    // Cargo above the rails here and there leaves gaps across the width.
+    PointList cargo = compartment(0.0, kLength);
+    addLevel(cargo, 2.0, 3.0, 0.3, 1.2, kTop + 0.2);
+    EXPECT_LT(longestClosedStretch(cargo, spanOf(kLength, kLength)), 0.5);
+}
+
+}  // namespace
+}  // namespace wltcl::core

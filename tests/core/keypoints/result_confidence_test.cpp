@@ -1,0 +1,77 @@
+// The confidence: what a result rests on decides whether it reaches the robot.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "wltcl/core/keypoints/locator_result_json.h"
+#include "wltcl/core/keypoints/result_confidence.h"
+
+namespace wltcl::core {
+namespace {
+
+LocatorResult locatedWith(std::vector<FaceEvidence> faces, bool cabSeen) {
+    LocatorResult result;
+    result.status = LocateStatus::Located;
+    result.quality = 0.95;
+    result.faces = std::move(faces);
+    result.frontFromEvidence = cabSeen;
+    return result;
+}
+
+std::vector<FaceEvidence> wellSupported() {
+    return {{"left", "plane", "the left wall's plane", 1.0}, {"right", "plane", "the right wall's plane", 1.0},
+            {"bottom", "plane", "the floor plane", 0.9},     {"top", "edge", "both top rails", 1.0},
+            {"front", "points", "where the open top closes", 1.0}, {"rear", "plane", "the rear end's plane", 1.0}};
+}
+
+TEST(ResultConfidenceTest, ABoxOnMeasuredFacesWithTheCabSeenIsHandedOn) {
+    LocatorResult result = locatedWith(wellSupported(), true);
+    assessConfidence(result, true, ConfidenceSettings{});
+    EXPECT_TRUE(result.located()) << result.reason;
+    EXPECT_NEAR(result.confidence, 0.9, 1e-9);
+}
+
+TEST(ResultConfidenceTest, AGuessedCabEndIsUncertainAndSaysSo) {
+    LocatorResult result = locatedWith(wellSupported(), false);
+    assessConfidence(result, true, ConfidenceSettings{});
+    EXPECT_TRUE(result.uncertain());
+    EXPECT_NE(result.reason.find("cab end cannot be told"), std::string::npos) << result.reason;
+}
+
+TEST(ResultConfidenceTest, TheWeakestFaceIsTheReason) {
+    auto faces = wellSupported();
+    faces[5] = {"rear", "points", "where the open top closes, with a rail running on past it", 0.4};
+    LocatorResult result = locatedWith(faces, true);
+    assessConfidence(result, true, ConfidenceSettings{});
+    ASSERT_TRUE(result.uncertain());
+    EXPECT_NE(result.reason.find("the rear rests on where the open top closes"), std::string::npos) << result.reason;
+}
+
+TEST(ResultConfidenceTest, FacesAreNamedInTheVehicleFrameWhenTheCabIsAtTheFitsRear) {
+    LocatorResult result = locatedWith(wellSupported(), true);
+    assessConfidence(result, false, ConfidenceSettings{});
+    EXPECT_EQ(result.faces[4].face, "rear");   // the fit's front is the vehicle's rear
+    EXPECT_EQ(result.faces[0].face, "right");
+}
+
+TEST(ResultConfidenceTest, AFailedConsistencyCheckIsUncertain) {
+    LocatorResult result = locatedWith(wellSupported(), true);
+    result.doubts.push_back("a 1.5 m stretch of the box is covered across its width above the rails");
+    assessConfidence(result, true, ConfidenceSettings{});
+    ASSERT_TRUE(result.uncertain());
+    EXPECT_NE(result.reason.find("1.5 m stretch"), std::string::npos);
+}
+
+TEST(ResultConfidenceTest, AnUncertainResultShowsItsCornersOnlyAsACandidate) {
+    LocatorResult result = locatedWith(wellSupported(), false);
+    assessConfidence(result, true, ConfidenceSettings{});
+    const auto document = nlohmann::json::parse(locatorResultToJson(result));
+    EXPECT_EQ(document["status"], "uncertain");
+    EXPECT_TRUE(document["keypoints"].empty());
+    EXPECT_EQ(document["candidate_keypoints"].size(), 8u);
+    EXPECT_EQ(document["faces"].size(), 6u);
+    EXPECT_LT(document["confidence"].get<double>(), 0.5);
+}
+
+}  // namespace
+}  // namespace wltcl::core
