@@ -86,6 +86,12 @@ void RegisterServer::serveClient(std::uint8_t* query) {
             return;  // the client went away
         }
         if (size == 0 || dropRequested()) continue;
+        const int function = query[modbus_get_header_length(context_)];
+        if (hooks_.readOnly && function != MODBUS_FC_READ_HOLDING_REGISTERS &&
+            function != MODBUS_FC_READ_INPUT_REGISTERS) {
+            modbus_reply_exception(context_, query, MODBUS_EXCEPTION_ILLEGAL_FUNCTION);
+            continue;
+        }
         if (refused(query)) {
             modbus_reply_exception(context_, query, MODBUS_EXCEPTION_ILLEGAL_DATA_ADDRESS);
             continue;
@@ -102,9 +108,14 @@ bool RegisterServer::refused(const std::uint8_t* query) const {
     const int function = query[offset];
     const int address = (query[offset + 1] << 8) | query[offset + 2];
     int count = 0;
-    if (function == MODBUS_FC_WRITE_SINGLE_REGISTER) count = 1;
+    int target = address;
+    if (function == MODBUS_FC_WRITE_SINGLE_REGISTER || function == MODBUS_FC_MASK_WRITE_REGISTER) count = 1;
     if (function == MODBUS_FC_WRITE_MULTIPLE_REGISTERS) count = (query[offset + 3] << 8) | query[offset + 4];
-    return count > 0 && hooks_.refuseWrite(address, count);
+    if (function == MODBUS_FC_WRITE_AND_READ_REGISTERS) {  // its write part follows the read part
+        target = (query[offset + 5] << 8) | query[offset + 6];
+        count = (query[offset + 7] << 8) | query[offset + 8];
+    }
+    return count > 0 && hooks_.refuseWrite(target, count);
 }
 
 }  // namespace wltcl::hardware

@@ -21,6 +21,7 @@ bool ResultServer::start(const std::string& address, int port) {
     publishNoResult(ResultStatus::None, 0);  // never a stale result at start-up
     RegisterServer::Hooks hooks;
     hooks.refuseWrite = touchesResultBlock;  // only the locator may change the result
+    hooks.readOnly = true;                   // robots read; nothing else reaches a register
     server_.start(std::move(hooks));
     return true;
 }

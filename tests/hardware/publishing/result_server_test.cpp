@@ -89,8 +89,43 @@ TEST(ResultServerTest, ARobotReadsTheLatestResultAndCannotWriteIt) {
     EXPECT_FLOAT_EQ(floatAt(block, 106), 0.0f);
 
     EXPECT_EQ(robot.write(101, 1), -1);
-    EXPECT_EQ(errno, EMBXILADD);
-    EXPECT_EQ(robot.write(10, 1234), 1);  // outside block R: allowed
+    EXPECT_EQ(errno, EMBXILFUN);
+    EXPECT_EQ(robot.write(10, 1234), -1);  // outside block R too: robots only read
+}
+
+// Every function code but the two reads is answered with ILLEGAL FUNCTION, and none of them
+// changes a register: a mask write (FC22) or a read/write (FC23) once forged STATUS = 1.
+TEST(ResultServerTest, NoFunctionCodeButTheReadsIsServed) {
+    ResultServer server;
+    ASSERT_TRUE(server.start("127.0.0.1", 0)) << server.error();
+    server.publishNoResult(ResultStatus::KeyPointsFailed, 3);
+    std::uint16_t before[kResultBlockRegisters];
+    {
+        Client robot(server.port());
+        ASSERT_TRUE(robot.read(kResultBlockAddress, kResultBlockRegisters, before));
+    }
+    for (int function = 1; function <= 127; ++function) {
+        if (function == MODBUS_FC_READ_HOLDING_REGISTERS || function == MODBUS_FC_READ_INPUT_REGISTERS) continue;
+        // A connection of its own per code: the server sizes a request by its function code, so
+        // one payload cannot suit every code on one connection.
+        modbus_t* attacker = modbus_new_tcp("127.0.0.1", server.port());
+        ASSERT_EQ(modbus_connect(attacker), 0) << function;
+        modbus_set_response_timeout(attacker, 1, 0);
+        // Unit id, function, then a payload that would write STATUS = 1 for the write codes.
+        std::uint8_t request[] = {1, static_cast<std::uint8_t>(function), 0, 101, 0, 1, 2, 0, 1, 0, 1, 2, 0, 1};
+        ASSERT_GT(modbus_send_raw_request(attacker, request, sizeof request), 0) << function;
+        std::uint8_t reply[MODBUS_TCP_MAX_ADU_LENGTH];
+        const int size = modbus_receive_confirmation(attacker, reply);
+        ASSERT_GT(size, 8) << "no reply to function " << function;
+        EXPECT_EQ(reply[7], function | 0x80) << function;
+        EXPECT_EQ(reply[8], MODBUS_EXCEPTION_ILLEGAL_FUNCTION) << function;
+        modbus_close(attacker);
+        modbus_free(attacker);
+    }
+    std::uint16_t after[kResultBlockRegisters];
+    Client robot(server.port());
+    ASSERT_TRUE(robot.read(kResultBlockAddress, kResultBlockRegisters, after));
+    for (int i = 0; i < kResultBlockRegisters; ++i) EXPECT_EQ(after[i], before[i]) << "register " << 100 + i;
 }
 
 TEST(ResultServerTest, ABusyPortIsReported) {

@@ -23,6 +23,9 @@ public:
     struct Hooks {
         // True refuses a write of `count` registers at `address` with an illegal-address exception.
         std::function<bool(int address, int count)> refuseWrite;
+        // Serves only the read functions (FC03, FC04); every other function code is answered
+        // with ILLEGAL FUNCTION, so no write path (FC05/06/15/16/22/23 ...) can reach a register.
+        bool readOnly = false;
         // Runs before each reply, outside the lock (fault injection: late replies).
         std::function<void()> beforeReply;
         // True closes the current connection (fault injection: a dropped link).
@@ -37,7 +40,8 @@ public:
     // Allocates the registers and listens; false with the reason in error().
     bool open(const std::string& address, int port);
     // Starts serving on the thread; call after open() once the registers are initialised.
-    void start(Hooks hooks = {});
+    void start() { start(Hooks()); }
+    void start(Hooks hooks);
     void close();
     int port() const { return port_; }
     const std::string& error() const { return error_; }
