@@ -5,6 +5,7 @@
 #include <QRadioButton>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QFile>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -45,6 +46,30 @@ private slots:
         QVERIFY(dialog.problemText().contains(QStringLiteral("sweep")));
     }
 
+    void aParametersFileIsCheckedAndUsed() {
+        QTemporaryDir folder;
+        const QString bad = folder.filePath(QStringLiteral("bad.json")), good = folder.filePath(QStringLiteral("good.json"));
+        {
+            QFile file(bad);
+            QVERIFY(file.open(QIODevice::WriteOnly));
+            file.write(R"({"confidence_threshold": 2})");
+        }
+        {
+            QFile file(good);
+            QVERIFY(file.open(QIODevice::WriteOnly));
+            file.write(R"({"cab_direction": "+x"})");
+        }
+        AppSettings settings;
+        settings.parametersFile = bad;
+        QVERIFY(settings.problem().contains(QStringLiteral("confidence_threshold")));
+        QVERIFY(settings.problem().contains(bad));
+        settings.parametersFile = good;
+        QVERIFY(settings.problem().isEmpty());
+        QCOMPARE(settings.locatorParameters().cabDirection, wltcl::core::CabDirection::PlusX);
+        wltcl::ui::SettingsDialog dialog(settings);
+        QCOMPARE(dialog.settings().parametersFile, good);
+    }
+
     void settingsSurviveARestart() {
         QTemporaryDir folder;
         const QString file = folder.filePath(QStringLiteral("wltcl.ini"));
@@ -52,6 +77,7 @@ private slots:
         chosen.devices = AppSettings::Devices::Real;
         chosen.plcAddress = QStringLiteral("192.168.5.20:502");
         chosen.siteFile = QStringLiteral("/srv/bay3/site.json");
+        chosen.parametersFile = QStringLiteral("/srv/bay3/locator.json");
         chosen.sweepSpeedDegreesPerSecond = 10.0;
         chosen.resultTarget = AppSettings::ResultTarget::OwnServer;
         chosen.language = QStringLiteral("zh_CN");
@@ -64,6 +90,7 @@ private slots:
         QCOMPARE(loaded.devices, AppSettings::Devices::Real);
         QCOMPARE(loaded.plcAddress, chosen.plcAddress);
         QCOMPARE(loaded.siteFile, chosen.siteFile);
+        QCOMPARE(loaded.parametersFile, chosen.parametersFile);
         QCOMPARE(loaded.sweepSpeedDegreesPerSecond, 10.0);
         QCOMPARE(loaded.resultTarget, AppSettings::ResultTarget::OwnServer);
         QCOMPARE(loaded.language, QStringLiteral("zh_CN"));

@@ -3,6 +3,8 @@
 #include <QCoreApplication>
 #include <QSettings>
 
+#include "wltcl/core/common/input_error.h"
+
 namespace wltcl::ui {
 namespace {
 
@@ -30,6 +32,7 @@ AppSettings AppSettings::load(const QSettings& store) {
     s.lidarPort = static_cast<quint16>(store.value(QStringLiteral("devices/lidar_port"), s.lidarPort).toUInt());
     s.siteFile = store.value(QStringLiteral("devices/site_file"), s.siteFile).toString();
     s.calibrationFile = store.value(QStringLiteral("devices/calibration_file"), s.calibrationFile).toString();
+    s.parametersFile = store.value(QStringLiteral("locator/parameters_file"), s.parametersFile).toString();
     s.simulatedSeed = store.value(QStringLiteral("devices/simulated_seed"), QVariant::fromValue(s.simulatedSeed)).toULongLong();
     s.sweepStartDegrees = store.value(QStringLiteral("sweep/start_deg"), s.sweepStartDegrees).toDouble();
     s.sweepEndDegrees = store.value(QStringLiteral("sweep/end_deg"), s.sweepEndDegrees).toDouble();
@@ -49,6 +52,7 @@ void AppSettings::save(QSettings& store) const {
     store.setValue(QStringLiteral("devices/lidar_port"), lidarPort);
     store.setValue(QStringLiteral("devices/site_file"), siteFile);
     store.setValue(QStringLiteral("devices/calibration_file"), calibrationFile);
+    store.setValue(QStringLiteral("locator/parameters_file"), parametersFile);
     store.setValue(QStringLiteral("devices/simulated_seed"), QVariant::fromValue(simulatedSeed));
     store.setValue(QStringLiteral("sweep/start_deg"), sweepStartDegrees);
     store.setValue(QStringLiteral("sweep/end_deg"), sweepEndDegrees);
@@ -65,7 +69,19 @@ std::optional<hardware::PlcClient::Settings> AppSettings::plc() const {
     return hardware::parsePlcAddress(plcAddress.toStdString());
 }
 
+core::LocatorParameters AppSettings::locatorParameters() const {
+    if (parametersFile.isEmpty()) return {};
+    return core::loadLocatorParameters(parametersFile.toStdString());
+}
+
 QString AppSettings::problem() const {
+    if (!parametersFile.isEmpty()) {
+        try {
+            locatorParameters();
+        } catch (const core::InputError& error) {
+            return QString::fromStdString(error.what());
+        }
+    }
     if (devices == Devices::Real && !plc())
         return QCoreApplication::translate("wltcl::ui::AppSettings", "The PLC address must be an IPv4 address with an optional port, e.g. 192.168.0.10:502");
     if (!(sweepEndDegrees > sweepStartDegrees))

@@ -158,9 +158,10 @@ bool DeviceSession::start(bool locate, QtProgress* progress) {
     emit readinessChanged();
     const auto settings = scanSettings_;
     const auto site = site_;
+    const auto parameters = locatorParameters_;
     hardware::LakibeamReceiver* lidar = lidar_.get();
     hardware::ResultServer* server = resultServer_.get();
-    link_->post([this, locate, settings, site, lidar, server, progress](hardware::PlcClient& plc) {
+    link_->post([this, locate, settings, site, parameters, lidar, server, progress](hardware::PlcClient& plc) {
         auto result = std::make_shared<DeviceJobResult>();
         result->locate = locate;
         hardware::SweepOrchestrator orchestrator(*lidar, settings, [this](hardware::SweepState state, const std::string& detail) {
@@ -171,7 +172,7 @@ bool DeviceSession::start(bool locate, QtProgress* progress) {
             hardware::PlcResultPublisher plcPublisher(plc);
             const bool publish = server || plcPublisher.begin();
             hardware::ResultPublisher* publisher = server ? static_cast<hardware::ResultPublisher*>(server) : &plcPublisher;
-            result->outcome = hardware::locateTruck(plc, orchestrator, *site, core::CompartmentLocator(), publish ? publisher : nullptr,
+            result->outcome = hardware::locateTruck(plc, orchestrator, *site, core::CompartmentLocator(parameters), publish ? publisher : nullptr,
                                                     *progress);
             if (!publish) result->outcome.publishFailed = true;
         } else {

@@ -350,10 +350,11 @@ void MainWindow::locateInCloud() {
     log(tr("Locating the compartment in %n points", nullptr, static_cast<int>(cloud_->size())));
     const core::Cloud::ConstPtr cloud = cloud_;
     QtProgress* progress = progress_;
-    watcher_.setFuture(QtConcurrent::run([cloud, progress]() {
+    const core::LocatorParameters parameters = locatorParameters_;
+    watcher_.setFuture(QtConcurrent::run([cloud, progress, parameters]() {
         LocateOutcome outcome;
         try {
-            outcome.result = core::CompartmentLocator().locate(*cloud, *progress);
+            outcome.result = core::CompartmentLocator(parameters).locate(*cloud, *progress);
         } catch (const core::Cancelled&) {
             outcome.error = QStringLiteral("cancelled");
         } catch (const core::InputError& error) {

@@ -89,6 +89,17 @@ bool MainWindow::applySettings(const AppSettings& settings) {
     settings_ = settings;
     resultDock_->setMetres(settings.metres);
     bool ok = true;
+    try {
+        locatorParameters_ = settings.locatorParameters();
+        if (!settings.parametersFile.isEmpty()) log(tr("Locator parameters from %1").arg(settings.parametersFile));
+    } catch (const core::InputError& error) {
+        // The defaults rather than no locating at all; the operator is told which file is wrong.
+        locatorParameters_ = {};
+        log(tr("Locator parameters: %1; the defaults are used").arg(QString::fromStdString(error.what())),
+            LogDock::Level::Error);
+        ok = false;
+    }
+    devices_->setLocatorParameters(locatorParameters_);
     switch (settings.devices) {
         case AppSettings::Devices::Real: connectPlc(*settings.plc(), settings.lidarPort); break;
         case AppSettings::Devices::Simulated: ok = connectSimulatedDevices(settings.simulatedSeed); break;

@@ -64,6 +64,7 @@ SettingsDialog::SettingsDialog(const AppSettings& s, QWidget* parent) : QDialog(
     layout->addWidget(buttons_);
     for (QRadioButton* button : {simulated_, real_, none_}) connect(button, &QRadioButton::toggled, this, &SettingsDialog::validate);
     connect(plcAddress_, &QLineEdit::textChanged, this, &SettingsDialog::validate);
+    connect(parametersFile_, &QLineEdit::textChanged, this, &SettingsDialog::validate);
     for (QDoubleSpinBox* box : {sweepStart_, sweepEnd_, sweepSpeed_})
         connect(box, &QDoubleSpinBox::valueChanged, this, &SettingsDialog::validate);
     connect(resultTarget_, &QComboBox::currentIndexChanged, this, &SettingsDialog::validate);
@@ -96,6 +97,14 @@ QWidget* SettingsDialog::devicesGroup(const AppSettings& s) {
     site->addWidget(siteFile_);
     site->addWidget(browse);
     form->addRow(tr("Site file"), site);
+    auto* parameters = new QHBoxLayout;
+    parametersFile_ = new QLineEdit(s.parametersFile);
+    parametersFile_->setPlaceholderText(tr("defaults"));
+    auto* browseParameters = new QPushButton(tr("Browse..."));
+    connect(browseParameters, &QPushButton::clicked, this, &SettingsDialog::chooseParametersFile);
+    parameters->addWidget(parametersFile_);
+    parameters->addWidget(browseParameters);
+    form->addRow(tr("Locator parameters"), parameters);
     return group;
 }
 
@@ -131,6 +140,12 @@ void SettingsDialog::chooseSiteFile() {
     if (!path.isEmpty()) siteFile_->setText(path);
 }
 
+void SettingsDialog::chooseParametersFile() {
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Locator parameters"), parametersFile_->text(), tr("Parameter files (*.json)"));
+    if (!path.isEmpty()) parametersFile_->setText(path);
+}
+
 AppSettings SettingsDialog::settings() const {
     AppSettings s;
     s.devices = real_->isChecked() ? AppSettings::Devices::Real : none_->isChecked() ? AppSettings::Devices::None : AppSettings::Devices::Simulated;
@@ -138,6 +153,7 @@ AppSettings SettingsDialog::settings() const {
     s.lidarPort = static_cast<quint16>(lidarPort_->value());
     s.simulatedSeed = static_cast<std::uint64_t>(seed_->value());
     s.siteFile = siteFile_->text().trimmed();
+    s.parametersFile = parametersFile_->text().trimmed();
     s.sweepStartDegrees = sweepStart_->value();
     s.sweepEndDegrees = sweepEnd_->value();
     s.sweepSpeedDegreesPerSecond = sweepSpeed_->value();

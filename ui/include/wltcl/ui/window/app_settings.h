@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "wltcl/core/keypoints/locator_parameters.h"
 #include "wltcl/hardware/plc/plc_client.h"
 
 class QSettings;
@@ -22,6 +23,7 @@ struct AppSettings {
     quint16 lidarPort = 2368;
     QString siteFile;                       // empty: none (the simulated bay brings its own)
     QString calibrationFile;                // empty: the nominal mounting
+    QString parametersFile;                 // empty: the locator's defaults (docs/parameters.md)
     std::uint64_t simulatedSeed = 1;
     double sweepStartDegrees = 0.0, sweepEndDegrees = 180.0, sweepSpeedDegreesPerSecond = 7.5;
     ResultTarget resultTarget = ResultTarget::Plc;
@@ -36,6 +38,9 @@ struct AppSettings {
     // Why these settings cannot be used, in words; empty when they can.
     QString problem() const;
     std::optional<hardware::PlcClient::Settings> plc() const;
+    // The locator parameters of parametersFile, or the defaults; throws core::InputError naming
+    // the file and the key.
+    core::LocatorParameters locatorParameters() const;
 };
 
 }  // namespace wltcl::ui

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 
+#include "wltcl/core/keypoints/locator_parameters.h"
 #include "wltcl/core/world_frame/site_file.h"
 #include "wltcl/hardware/plc/plc_client.h"
 #include "wltcl/hardware/sweep/truck_locating.h"
@@ -62,6 +63,7 @@ public:
     hardware::SimulatedDevices* simulatedDevices() const { return simulated_.get(); }
     const std::optional<core::Site>& site() const { return site_; }
     hardware::ScanSettings& scanSettings() { return scanSettings_; }
+    void setLocatorParameters(const core::LocatorParameters& parameters) { locatorParameters_ = parameters; }
     bool busy() const { return busy_; }
     bool linkUp() const { return linkUp_; }
 
@@ -90,6 +92,7 @@ private:
     std::unique_ptr<hardware::ResultServer> resultServer_;  // used from the PLC worker during jobs
     std::optional<core::Site> site_;
     hardware::ScanSettings scanSettings_;
+    core::LocatorParameters locatorParameters_;
     QString description_, lidarProblem_;
     std::atomic<bool> busy_{false};
     bool linkUp_ = false;

@@ -124,6 +124,7 @@ private:
     HistoryDock* historyDock_ = nullptr;
     DeviceStatusDock* deviceDock_ = nullptr;
     DeviceSession* devices_ = nullptr;
+    core::LocatorParameters locatorParameters_;  // from the settings' parameters file
     std::shared_ptr<RunHistory> history_;
     QString cloudPath_;
     LogDock* logDock_ = nullptr;

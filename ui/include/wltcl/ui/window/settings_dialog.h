@@ -35,6 +35,7 @@ private:
     QWidget* sweepGroup(const AppSettings& s);
     QWidget* resultsGroup(const AppSettings& s);
     void chooseSiteFile();
+    void chooseParametersFile();
     void validate();
 
     QRadioButton *simulated_ = nullptr, *real_ = nullptr, *none_ = nullptr;
@@ -42,6 +43,7 @@ private:
     QSpinBox* lidarPort_ = nullptr;
     QSpinBox* seed_ = nullptr;
     QLineEdit* siteFile_ = nullptr;
+    QLineEdit* parametersFile_ = nullptr;
     QDoubleSpinBox *sweepStart_ = nullptr, *sweepEnd_ = nullptr, *sweepSpeed_ = nullptr;
     QComboBox* resultTarget_ = nullptr;
     QLineEdit* serverAddress_ = nullptr;
