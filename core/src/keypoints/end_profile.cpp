@@ -24,7 +24,7 @@ constexpr double kRoofShare = 0.9;
 constexpr double kBeyondRails = 0.5;
 // Both rails reach at most this far past a real end (a headboard's or gate's thickness, the
 // scatter of the rails' last points); cargo has the compartment, and both rails, beyond it.
-constexpr double kBothRailsPastEnd = 0.4;
+constexpr double kBothRailsPastEnd = 0.2;
 
 struct Grid {
     double alongStart = 0, sideStart = 0;
