@@ -24,7 +24,7 @@ double degreesOption(const QCommandLineParser& parser, const QString& name, doub
     if (!parser.isSet(name)) return fallback;
     bool ok = false;
     const double value = parser.value(name).toDouble(&ok);
-    if (!ok || value < low || value > high)
+    if (!ok || !(value >= low && value <= high))  // NaN fails both
         throw core::InputError("--" + name.toStdString() + " expects degrees in [" + std::to_string(low) + ", " +
                                std::to_string(high) + "], not '" + parser.value(name).toStdString() + "'");
     return value;

@@ -1,6 +1,8 @@
 // wltcl-cli site: commission a loading bay from a scene sweep and the four reflector boxes.
 #include <iostream>
 
+#include <cmath>
+
 #include "cli_command.h"
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/io/cloud_io.h"
@@ -13,7 +15,10 @@ std::array<double, 6> parseBox(const QString& text, int board) {
     const QStringList parts = text.split(QLatin1Char(','));
     std::array<double, 6> box{};
     bool ok = parts.size() == 6;
-    for (int i = 0; ok && i < 6; ++i) box[static_cast<std::size_t>(i)] = parts[i].trimmed().toDouble(&ok);
+    for (int i = 0; ok && i < 6; ++i) {
+        box[static_cast<std::size_t>(i)] = parts[i].trimmed().toDouble(&ok);
+        ok = ok && std::isfinite(box[static_cast<std::size_t>(i)]);
+    }
     if (!ok)
         throw core::InputError("--reflector-box " + std::to_string(board) + " ('" + text.toStdString() +
                                "'): expected six numbers x0,y0,z0,x1,y1,z1 in metres");
@@ -24,7 +29,8 @@ double readNumber(const QCommandLineParser& parser, const QString& name, double 
     if (!parser.isSet(name)) return fallback;
     bool ok = false;
     const double value = parser.value(name).toDouble(&ok);
-    if (!ok) throw core::InputError("--" + name.toStdString() + " must be a number");
+    // Qt reads "nan" and "inf" as numbers; no option of ours means them.
+    if (!ok || !std::isfinite(value)) throw core::InputError("--" + name.toStdString() + " must be a finite number");
     return value;
 }
 

@@ -4,6 +4,7 @@
 #include "wltcl/core/line_detection/point_set_pca.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 
@@ -39,7 +40,8 @@ PointFeatures computePointFeatures(const PointList& points, int k, const Progres
     const NearestNeighbourSearch search(points, k);
     const std::int64_t total = static_cast<std::int64_t>(count);
     const std::int64_t chunks = (total + kChunk - 1) / kChunk;
-    bool cancelled = false;
+    // Read and written by every OpenMP thread: atomic, or the compiler may keep it in a register.
+    std::atomic<bool> cancelled{false};
     const auto keep = [&](const NeighbourRow& found) {
         const std::size_t i = found.point;
         std::uint32_t* row = features.neighbours.data() + i * static_cast<std::size_t>(k);
@@ -53,8 +55,8 @@ PointFeatures computePointFeatures(const PointList& points, int k, const Progres
     };
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::int64_t chunk = 0; chunk < chunks; ++chunk) {
-        if (cancelled) continue;
-        if (progress.cancelRequested()) cancelled = true;
+        if (cancelled.load(std::memory_order_relaxed)) continue;
+        if (progress.cancelRequested()) cancelled.store(true, std::memory_order_relaxed);
         const std::int64_t chunkStart = chunk * kChunk;
         search.searchRange(static_cast<std::size_t>(chunkStart),
                            static_cast<std::size_t>(std::min(total, chunkStart + kChunk)), keep);

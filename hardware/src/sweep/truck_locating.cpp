@@ -41,6 +41,13 @@ LocateTruckOutcome locateTruck(PlcClient& plc, SweepOrchestrator& orchestrator, 
         publishNoResult(publisher, ResultStatus::None, scanId, outcome);
         outcome.summary = "Locating cancelled";
         return outcome;
+    } catch (const std::exception& error) {
+        // Too few usable points (InputError) or anything else the locator throws: the robot is
+        // told "no result" and the operator why, instead of the program ending.
+        outcome.result.reset();
+        publishNoResult(publisher, ResultStatus::KeyPointsFailed, scanId, outcome);
+        outcome.summary = std::string("No compartment found: ") + error.what();
+        return outcome;
     }
     if (outcome.result->uncertain()) {
         publishNoResult(publisher, ResultStatus::Uncertain, scanId, outcome);
