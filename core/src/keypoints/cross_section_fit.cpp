@@ -1,3 +1,4 @@
+#include "wltcl/core/common/quantile.h"
 #include "wltcl/core/keypoints/cross_section_fit.h"
 
 #include "wltcl/core/keypoints/end_profile.h"
@@ -130,12 +131,6 @@ const DetectedPlane* findRoof(const std::vector<DetectedPlane>& planes, const st
 
 // Points this close to the roof's height belong to the roof.
 constexpr double kRoofThickness = 0.04;
-
-double quantile(std::vector<double>& values, double q) {
-    const auto rank = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1));
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(rank), values.end());
-    return values[rank];
-}
 
 // The roof's outline from every point at its height within its plane's footprint (plus a
 // margin for the far edge, which the plane region misses at grazing incidence).
@@ -499,6 +494,15 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, Box& box, Face
 }
 
 
+// The four longitudinal edges of the box: top-left, bottom-left, bottom-right, top-right.
+EdgeQuad edgesOf(const Box& box, const Frame& frame) {
+    auto edge = [&](double side, double height) {
+        return LineSegment{frame.point(box.rear, side, height), frame.point(box.front, side, height)};
+    };
+    return EdgeQuad{edge(box.left, box.topLeft), edge(box.left, box.bottom), edge(box.right, box.bottom),
+                    edge(box.right, box.topRight)};
+}
+
 // A closed body whose roof is out of sight (algorithm.md): the near side wall and an end face.
 CrossSectionFit fitFromSideWall(const std::vector<DetectedPlane>& planes, const PointList& points,
                                 const Frame& frame) {
@@ -527,11 +531,7 @@ CrossSectionFit fitFromSideWall(const std::vector<DetectedPlane>& planes, const 
     faces.set(Face::Rear, "edge", "the near side wall's end", kWallEdgeSupport);
     fit.evidence.push_back("closed body, roof not seen: near side, top, bottom and ends from the side wall, "
                            "the far side from " + body->widthEvidence);
-    auto edge = [&](double side, double height) {
-        return LineSegment{frame.point(box.rear, side, height), frame.point(box.front, side, height)};
-    };
-    fit.edges = EdgeQuad{edge(box.left, box.topLeft), edge(box.left, box.bottom),
-                         edge(box.right, box.bottom), edge(box.right, box.topRight)};
+    fit.edges = edgesOf(box, frame);
     fit.faces = faces.list(frame.forward);
     return fit;
 }
@@ -656,11 +656,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
             fit.doubts.push_back(text);
         }
     }
-    auto edge = [&](double side, double height) {
-        return LineSegment{frame.point(box.rear, side, height), frame.point(box.front, side, height)};
-    };
-    fit.edges = EdgeQuad{edge(box.left, box.topLeft), edge(box.left, box.bottom),
-                         edge(box.right, box.bottom), edge(box.right, box.topRight)};
+    fit.edges = edgesOf(box, frame);
     fit.faces = faces.list(frame.forward);
     return fit;
 }

@@ -1,3 +1,4 @@
+#include "wltcl/core/common/quantile.h"
 #include "wltcl/core/keypoints/side_wall_body.h"
 
 #include <algorithm>
@@ -30,12 +31,6 @@ constexpr double kTopBand = 0.3;
 // The top band covers less of the wall's run than the bottom: a cab continues the wall lower down.
 constexpr double kTopCover = 0.4;
 constexpr double kMaximumBodyWidth = 2.8;
-
-double quantile(std::vector<double> values, double q) {
-    const auto rank = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1));
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(rank), values.end());
-    return values[rank];
-}
 
 double topOf(const DetectedPlane& plane) {
     const Eigen::Vector3d across = plane.normal.cross(plane.principalAxis);
@@ -109,7 +104,8 @@ bool measureWall(const PointList& points, const Eigen::Vector3d& forward, const 
     }
     if (alongs.size() < kMinimumWallPoints) return false;
     body.nearSide = side;
-    const CoverGrid all(alongs, heights, quantile(alongs, 0.002), quantile(alongs, 0.998));
+    std::vector<double> order = alongs;  // quantile reorders; alongs stays paired with heights
+    const CoverGrid all(alongs, heights, quantile(order, 0.002), quantile(order, 0.998));
     const int highBand = all.highestCovered(kTopCover);
     if (highBand < 0) return false;
     body.top = all.bandTop(highBand);

@@ -7,6 +7,7 @@
 #include <functional>
 #include <thread>
 
+#include "wltcl/hardware/modbus/register_server.h"
 #include "wltcl/hardware/plc/plc_client.h"
 #include "wltcl/hardware/plc/plc_emulator.h"
 #include "wltcl/hardware/publishing/result_server.h"
@@ -150,9 +151,11 @@ TEST(PlcClientTest, RepliesLaterThanTheResponseTimeoutAreALinkErrorAndDropped) {
 }
 
 TEST(PlcClientTest, AServerThatNeverAcknowledgesTimesOut) {
-    // Our robot-side result server holds registers but runs no PLC program: nothing acknowledges.
-    ResultServer server;
-    ASSERT_TRUE(server.start());
+    // A plain Modbus register server takes the writes but runs no PLC program: nothing
+    // acknowledges. (Our robot-side result server no longer takes writes at all.)
+    RegisterServer server;
+    ASSERT_TRUE(server.open("127.0.0.1", 0)) << server.error();
+    server.start();
     PlcClient::Settings settings = settingsFor(server.port());
     settings.acknowledgeTimeout = std::chrono::milliseconds(200);
     PlcClient client(settings);
