@@ -5,6 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <signal.h>
+
+#include <atomic>
+
 #include "cli_command.h"
 #include "wltcl/core/calibration/platform_calibration.h"
 #include "wltcl/core/common/input_error.h"
@@ -19,6 +23,40 @@ namespace wltcl::cli {
 namespace {
 
 using Json = nlohmann::json;
+
+// Ctrl+C or SIGTERM during a scan: the platform must not finish its move unattended. The
+// handler only raises a flag; the sweep sees it as a cancel at its next poll, sends STOP and
+// waits for it to be acknowledged, and the scan ends as "cancelled" (exit 1).
+std::atomic<bool> stopRequested{false};
+
+extern "C" void requestStop(int) { stopRequested.store(true); }
+
+class StopOnSignals {
+public:
+    StopOnSignals() {
+        stopRequested.store(false);
+        struct sigaction action {};
+        action.sa_handler = requestStop;
+        sigemptyset(&action.sa_mask);
+        sigaction(SIGINT, &action, &previousInterrupt_);
+        sigaction(SIGTERM, &action, &previousTerminate_);
+    }
+    ~StopOnSignals() {
+        sigaction(SIGINT, &previousInterrupt_, nullptr);
+        sigaction(SIGTERM, &previousTerminate_, nullptr);
+    }
+    StopOnSignals(const StopOnSignals&) = delete;
+    StopOnSignals& operator=(const StopOnSignals&) = delete;
+
+private:
+    struct sigaction previousInterrupt_ {}, previousTerminate_ {};
+};
+
+class SignalProgress final : public core::Progress {
+public:
+    void report(double, std::string_view) override {}
+    bool cancelRequested() const override { return stopRequested.load(); }
+};
 
 double degreesOption(const QCommandLineParser& parser, const QString& name, double fallback, double low, double high) {
     if (!parser.isSet(name)) return fallback;
@@ -174,7 +212,8 @@ int runScan(const QStringList& arguments) {
         hardware::SweepOrchestrator orchestrator(receiver, settings, [](hardware::SweepState state, const std::string& detail) {
             std::cerr << "wltcl-cli: " << hardware::toString(state) << (detail.empty() ? "" : ": " + detail) << '\n';
         });
-        core::NullProgress progress;
+        const StopOnSignals stopOnSignals;
+        SignalProgress progress;
         Json document;
         int exitCode = kSuccess;
         hardware::ScanOutcome scan;

@@ -2,7 +2,10 @@
 // script gets for bad arguments or absent devices.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -46,6 +49,38 @@ TEST(CliScanTest, ScansTheDevicesOfASeparateSimulatorProcess) {
     EXPECT_EQ(document["scan"]["lidar"]["lost_packets"], 0);
     EXPECT_EQ(simulator.stop(), 0) << "SIGTERM stops the simulator cleanly";
     std::filesystem::remove(site);
+}
+
+// Ctrl+C or SIGTERM mid-sweep: the CLI stops the platform before it exits, instead of leaving
+// it to finish its move unattended until the PLC's watchdog trips. Whether the signal lands while
+// homing or sweeping, both paths send STOP; the PLC is asked once the scan has let go of it (the
+// emulator serves one client at a time).
+TEST(CliScanTest, ATerminatedScanStopsThePlatform) {
+    BackgroundProgram simulator("wltcl-sim", {"--plc-port", "0", "--lidar-destination", "127.0.0.1:23873", "--seed", "6",
+                                              "--lidar-http-port", "0"});
+    const std::string ready = simulator.firstLine(30'000);
+    ASSERT_FALSE(ready.empty()) << "wltcl-sim did not report its ports";
+    const std::string plc = Json::parse(ready)["plc"].get<std::string>();
+    const auto output = std::filesystem::temp_directory_path() / "wltcl_cancelled_scan.json";
+    std::filesystem::remove(output);
+    BackgroundProgram scan("wltcl-cli", {"scan", "--plc", plc, "--lidar-port", "23873", "--speed", "7.5",
+                                         "--output", output.string()});
+    std::this_thread::sleep_for(std::chrono::seconds(2));  // into homing or the sweep (24 s long)
+    EXPECT_EQ(scan.stop(), 1) << "a cancelled scan is a failed scan";
+    std::ifstream in(output);
+    ASSERT_TRUE(in) << "the scan wrote no result";
+    const Json document = Json::parse(in);
+    EXPECT_EQ(document["scan"]["state"], "cancelled") << document.dump();
+    bool still = false;
+    for (int attempt = 0; attempt < 20 && !still; ++attempt) {
+        const CliRun status = runCli({"plc", "--plc", plc});
+        ASSERT_EQ(status.exitCode, 0) << status.standardError;
+        still = Json::parse(status.standardOutput)["speed_deg_per_s"].get<double>() == 0.0;
+        if (!still) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    EXPECT_TRUE(still) << "the platform kept moving after the scan was terminated";
+    EXPECT_EQ(simulator.stop(), 0);
+    std::filesystem::remove(output);
 }
 
 TEST(CliScanTest, NeedsExactlyOneSourceOfDevices) {
