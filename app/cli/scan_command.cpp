@@ -230,6 +230,8 @@ int runScan(const QStringList& arguments) {
             if (devices && devices->bay().hasTruck) document["simulation"] = simulationJson(devices->bay(), outcome);
             exitCode = scan.state != hardware::SweepState::Done ? kFailure : outcome.located() ? kSuccess : kNotFound;
         } else {
+            // A plain scan makes any corners in block R stale (hardware-interface.md 3.4).
+            if (!parser.isSet(QStringLiteral("no-publish"))) hardware::PlcResultPublisher(plc).begin();
             scan = orchestrator.run(plc, progress);
             exitCode = scan.state == hardware::SweepState::Done ? kSuccess : kFailure;
         }

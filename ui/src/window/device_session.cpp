@@ -64,6 +64,9 @@ void DeviceSession::attachLink(const hardware::PlcClient::Settings& plc) {
     description_ = QStringLiteral("%1:%2").arg(QString::fromStdString(plc.address)).arg(plc.port);
     connect(link_.get(), &hardware::PlcLink::linkRestored, this, [this] {
         linkUp_ = true;
+        // At start-up and after every reconnect the PLC's block R may still hold an earlier
+        // truck's corners (hardware-interface.md 3.4): invalidate it before anything else runs.
+        if (link_) link_->post([](hardware::PlcClient& plc) { hardware::PlcResultPublisher(plc).begin(); });
         emit readinessChanged();
     }, Qt::QueuedConnection);
     connect(link_.get(), &hardware::PlcLink::linkLost, this, [this] {
@@ -176,6 +179,9 @@ bool DeviceSession::start(bool locate, QtProgress* progress) {
                                                     *progress);
             if (!publish) result->outcome.publishFailed = true;
         } else {
+            // A plain scan makes the corners in block R stale too.
+            if (server) server->publishNoResult(hardware::ResultStatus::None, 0);
+            else hardware::PlcResultPublisher(plc).begin();
             result->outcome.scan = orchestrator.run(plc, *progress);
         }
         QMetaObject::invokeMethod(this, [this, result] {
@@ -198,7 +204,11 @@ bool DeviceSession::recordCalibrationSweep(QtProgress* progress) {
     settings.plan.speedMdps = simulated_ ? 30'000 : 7'500;  // the simulated bay: a quick turn
     settings.plan.accelerationMdps2 = simulated_ ? 120'000 : 30'000;
     hardware::LakibeamReceiver* lidar = lidar_.get();
-    link_->post([this, settings, lidar, progress](hardware::PlcClient& plc) {
+    hardware::ResultServer* server = resultServer_.get();
+    link_->post([this, settings, lidar, server, progress](hardware::PlcClient& plc) {
+        // The calibration sweep moves the platform under the truck's old corners: invalidate them.
+        if (server) server->publishNoResult(hardware::ResultStatus::None, 0);
+        else hardware::PlcResultPublisher(plc).begin();
         hardware::SweepOrchestrator orchestrator(*lidar, settings);
         hardware::ScanOutcome outcome = orchestrator.run(plc, *progress);
         auto sweep = std::make_shared<core::RawSweep>(std::move(outcome.raw));
