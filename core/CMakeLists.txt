@@ -2,6 +2,7 @@
 add_library(wltcl_core
   src/common/point_array.cpp
   src/io/atomic_file.cpp
+  src/io/json_document.cpp
   src/io/cloud_io.cpp
   src/io/pcd_header_check.cpp
   src/line_detection/input_preparation.cpp

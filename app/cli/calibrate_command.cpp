@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli_command.h"
+#include "wltcl/core/io/json_document.h"
 #include "wltcl/core/calibration/board_finder.h"
 #include "wltcl/core/calibration/platform_calibration.h"
 #include "wltcl/core/common/input_error.h"
@@ -17,15 +18,8 @@ namespace wltcl::cli {
 namespace {
 
 std::vector<core::SelectionRegion> readBoxes(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw core::InputError(path + ": cannot open the board boxes");
-    nlohmann::json document;
-    try {
-        document = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& error) {
-        throw core::InputError(path + ": not valid JSON (" + error.what() + ")");
-    }
-    if (!document.contains("boxes") || !document["boxes"].is_array())
+    const nlohmann::json document = core::readJsonFile(path, "board boxes file");
+    if (!document.is_object() || !document.contains("boxes") || !document["boxes"].is_array())
         throw core::InputError(path + ": field 'boxes' must be a list of [x0, y0, z0, x1, y1, z1]");
     std::vector<core::SelectionRegion> regions;
     for (std::size_t i = 0; i < document["boxes"].size(); ++i) {

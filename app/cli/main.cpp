@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli_command.h"
+#include "wltcl/core/common/input_error.h"
 #include "wltcl/hardware/publishing/register_codec.h"
 
 namespace {
@@ -62,7 +63,17 @@ int main(int argc, char** argv) {
         if (name == QLatin1String(command.name)) {
             QStringList rest = arguments.mid(1);
             rest[0] = QStringLiteral("wltcl-cli ") + name;
-            return command.run(rest);
+            // Every command catches the errors it expects; this catches the rest, so that no
+            // input ends the program with an abort and a core dump.
+            try {
+                return command.run(rest);
+            } catch (const wltcl::core::InputError& error) {
+                wltcl::cli::printError(error.what());
+                return wltcl::cli::kBadInput;
+            } catch (const std::exception& error) {
+                wltcl::cli::printError(std::string("unexpected error: ") + error.what());
+                return wltcl::cli::kFailure;
+            }
         }
     }
     wltcl::cli::printError("unknown command '" + name.toStdString() + "' (see wltcl-cli --help)");

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "wltcl/core/common/input_error.h"
+#include "wltcl/core/io/json_document.h"
 
 namespace wltcl::core {
 namespace {
@@ -366,15 +367,8 @@ namespace wltcl::core {
 CalibrationFile loadCalibration(const std::filesystem::path& path) {
     using Json = nlohmann::json;
     const std::string file = path.string();
-    std::ifstream in(path);
-    if (!in) throw InputError(file + ": cannot open the calibration file");
-    Json document;
-    try {
-        document = Json::parse(in);
-    } catch (const Json::exception& error) {
-        throw InputError(file + ": not valid JSON (" + error.what() + ")");
-    }
-    if (!document.is_object() || document.value("format", "") != "wltcl-calibration")
+    const Json document = readJsonFile(path, "calibration file");
+    if (!document.is_object() || optionalText(document, "format", "", file) != "wltcl-calibration")
         throw InputError(file + ": not a WLTCL calibration file (field 'format' must be \"wltcl-calibration\")");
     // Returns a vector, not an Eigen expression: the expression would refer to a destroyed temporary.
     auto vector = [&](const char* key, double scale) -> Eigen::Vector3d {
@@ -384,7 +378,7 @@ CalibrationFile loadCalibration(const std::filesystem::path& path) {
         return Eigen::Vector3d(v[0].get<double>(), v[1].get<double>(), v[2].get<double>()) * scale;
     };
     CalibrationFile calibration;
-    calibration.id = document.value("id", "");
+    calibration.id = optionalText(document, "id", "", file);
     calibration.mounting.rotation = vector("w_deg", M_PI / 180.0);
     calibration.mounting.translation = vector("t_mm", 1e-3);
     return calibration;

@@ -12,6 +12,7 @@
 
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/io/atomic_file.h"
+#include "wltcl/core/io/json_document.h"
 #include "wltcl/core/io/cloud_io.h"
 #include "wltcl/core/keypoints/compartment_locator.h"
 
@@ -20,15 +21,7 @@ namespace {
 
 using Json = nlohmann::json;
 
-Json parseJsonFile(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path.string() + ": cannot be read");
-    try {
-        return Json::parse(in);
-    } catch (const Json::exception& error) {
-        throw InputError(path.string() + ": not valid JSON (" + error.what() + ")");
-    }
-}
+Json parseJsonFile(const std::filesystem::path& path) { return readJsonFile(path, "truth file"); }
 
 Json toJson(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
@@ -92,12 +85,12 @@ DatasetEntry readEntry(const std::filesystem::path& path) {
     if (!document.is_object()) throw InputError(file + ": expected a JSON object");
     DatasetEntry entry;
     entry.id = path.stem().string();
-    const std::string cloud = document.value("cloud", entry.id + ".pcd");
+    const std::string cloud = optionalText(document, "cloud", entry.id + ".pcd", file);
     entry.cloud = path.parent_path() / cloud;
-    entry.sizeClass = document.value("size_class", "");
+    entry.sizeClass = optionalText(document, "size_class", "", file);
     if (entry.sizeClass != "small" && entry.sizeClass != "medium" && entry.sizeClass != "large")
         throw InputError(file + ": field 'size_class' must be small, medium or large");
-    entry.bodyType = document.value("body_type", "fence");
+    entry.bodyType = optionalText(document, "body_type", "fence", file);
     if (document.contains("expected")) {
         if (document["expected"] != "no_compartment")
             throw InputError(file + ": field 'expected' must be \"no_compartment\" when present");
@@ -243,11 +236,13 @@ std::vector<DatasetEntry> readDataset(const std::filesystem::path& folder, Scene
     if (files.empty()) throw InputError(folder.string() + ": no truth files (*.json) in the folder");
     std::vector<DatasetEntry> entries;
     for (const auto& file : files) {
-        if (!independent) {
-            entries.push_back(readEntry(file));
-        } else if (auto entry = readIndependentScene(file, which)) {
-            entries.push_back(std::move(*entry));
-        }
+        guardJsonRead(file.string(), [&] {
+            if (!independent) {
+                entries.push_back(readEntry(file));
+            } else if (auto entry = readIndependentScene(file, which)) {
+                entries.push_back(std::move(*entry));
+            }
+        });
     }
     if (entries.empty()) throw InputError(folder.string() + ": no scene of the folder has that cloud");
     return entries;

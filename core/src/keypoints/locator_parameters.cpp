@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "wltcl/core/common/input_error.h"
+#include "wltcl/core/io/json_document.h"
 
 namespace wltcl::core {
 namespace {
@@ -159,12 +160,7 @@ void checkConsistency(const LocatorParameters& p, const std::string& source) {
 }  // namespace
 
 LocatorParameters parseLocatorParameters(const std::string& jsonText, const std::string& source) {
-    Json document;
-    try {
-        document = Json::parse(jsonText);
-    } catch (const Json::parse_error& error) {
-        throw InputError(source + ": not valid JSON (" + error.what() + ")");
-    }
+    const Json document = parseJsonText(jsonText, source);
     if (!document.is_object()) throw InputError(source + ": expected a JSON object of parameters");
     LocatorParameters parameters;
     for (const auto& [key, value] : document.items()) {

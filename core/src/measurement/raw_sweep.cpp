@@ -220,6 +220,8 @@ void saveRawSweep(const RawSweep& sweep, const std::filesystem::path& path) {
 
 RawSweep loadRawSweep(const std::filesystem::path& path) {
     const std::string file = path.string();
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error)) throw InputError(file + ": is a folder, not a raw sweep");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(file + ": cannot open the raw sweep");
     std::vector<unsigned char> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

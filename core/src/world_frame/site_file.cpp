@@ -9,6 +9,7 @@
 
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/io/atomic_file.h"
+#include "wltcl/core/io/json_document.h"
 
 namespace wltcl::core {
 namespace {
@@ -103,21 +104,21 @@ std::string siteToJson(const Site& site) {
     return document.dump(2);
 }
 
+static Site parseSiteDocument(const Json& document, const std::string& source);
+
 Site parseSite(const std::string& jsonText, const std::string& source) {
-    Json document;
-    try {
-        document = Json::parse(jsonText);
-    } catch (const Json::parse_error& error) {
-        throw InputError(source + ": not valid JSON (" + error.what() + ")");
-    }
-    if (!document.is_object() || document.value("format", "") != "wltcl-site")
+    return guardJsonRead(source, [&] { return parseSiteDocument(parseJsonText(jsonText, source), source); });
+}
+
+static Site parseSiteDocument(const Json& document, const std::string& source) {
+    if (!document.is_object() || optionalText(document, "format", "", source) != "wltcl-site")
         throw InputError(source + ": not a WLTCL site file (field 'format' must be \"wltcl-site\")");
     const SiteReader reader(document, source);
     if (reader.number(reader.field("version"), "version") != kSiteVersion)
         reader.fail("version", std::to_string(kSiteVersion));
     Site site;
-    site.created = document.value("created", "");
-    site.calibrationId = document.value("calibration_id", "uncalibrated");
+    site.created = optionalText(document, "created", "", source);
+    site.calibrationId = optionalText(document, "calibration_id", "uncalibrated", source);
     const Json& centres = reader.listOfFour("reflector_centres");
     for (std::size_t i = 0; i < 4; ++i)
         site.reflectorCentres[i] = reader.vector(centres[i], "reflector_centres");

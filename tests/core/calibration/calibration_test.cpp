@@ -272,5 +272,18 @@ TEST(CalibrationFileTest, RoundTripsTheMounting) {
     std::filesystem::remove(path);
 }
 
+TEST(CalibrationFileTest, AWrongFieldOrAFolderIsNamedNotACrash) {
+    const auto path = std::filesystem::temp_directory_path() / "wltcl_calibration_bad.json";
+    writeTextAtomically(path, R"({"format": "wltcl-calibration", "id": 5, "w_deg": [0, 0, 0], "t_mm": [0, 0, 0]})");
+    try {
+        loadCalibration(path);
+        FAIL() << "a numeric id was accepted";
+    } catch (const InputError& error) {
+        EXPECT_NE(std::string(error.what()).find("field 'id' must be text"), std::string::npos) << error.what();
+    }
+    std::filesystem::remove(path);
+    EXPECT_THROW(loadCalibration(std::filesystem::temp_directory_path()), InputError);
+}
+
 }  // namespace
 }  // namespace wltcl::core

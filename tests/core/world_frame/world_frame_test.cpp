@@ -223,6 +223,16 @@ TEST(SiteFileTest, BrokenSiteFilesNameTheField) {
               "site.json: field 'T_world_from_platform': expected a rigid transform (orthonormal rotation, last row 0 0 0 1)");
     EXPECT_NE(errorOf("{\"format\": \"wltcl-site\", \"version\": 1}").find("missing field 'reflector_centres'"),
               std::string::npos);
+    // Fields of the wrong kind and numbers that do not fit once aborted the CLI and the GUI.
+    EXPECT_EQ(errorOf("{\"format\": 5}"), "site.json: field 'format' must be text, not 5");
+    auto replaced = [&](const std::string& from, const std::string& to) {
+        std::string document = text;
+        return document.replace(document.find(from), from.size(), to);
+    };
+    EXPECT_NE(errorOf(replaced("\"created\": \"", "\"created\": 5, \"x\": \"")).find("field 'created' must be text"),
+              std::string::npos);
+    EXPECT_NE(errorOf(replaced("\"length\": 16", "\"length\": 1e999")).find("site.json: not valid JSON"),
+              std::string::npos);
 }
 
 }  // namespace
