@@ -5,6 +5,7 @@ add_library(wltcl_core
   src/io/json_document.cpp
   src/io/cloud_io.cpp
   src/io/pcd_header_check.cpp
+  src/io/ply_header_check.cpp
   src/line_detection/input_preparation.cpp
   src/line_detection/point_set_pca.cpp
   src/line_detection/box_hierarchy.cpp

@@ -13,6 +13,7 @@
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/io/atomic_file.h"
 #include "wltcl/core/io/pcd_header_check.h"
+#include "wltcl/core/io/ply_header_check.h"
 
 namespace wltcl::core {
 namespace {
@@ -53,6 +54,7 @@ pcl::PCLPointCloud2 readBlob(const std::filesystem::path& path) {
             pcl::PCDReader reader;
             status = reader.read(path.string(), blob);
         } else if (extension == ".ply") {
+            checkPlyHeader(path);
             pcl::PLYReader reader;
             status = reader.read(path.string(), blob);
         } else {

@@ -131,7 +131,16 @@ void checkPcdHeader(const std::filesystem::path& path) {
                                                                      : header.entries.at("DATA")[0];
     const std::uint64_t fileSize = std::filesystem::file_size(path);
     const std::uint64_t available = fileSize - header.dataOffset;
-    if (encoding == "ascii") return;
+    if (encoding == "ascii") {
+        // Every value takes at least a digit and a separator: a header that declares more points
+        // than the file can hold would have the reader reserve memory for all of them (a 160-byte
+        // file declaring 10^8 points took 1.2 GB).
+        const std::uint64_t values = header.entries.at("FIELDS").size();
+        if (available + 1 < points * values * 2)
+            checker.fail("ascii data is truncated: " + std::to_string(available) + " bytes cannot hold " +
+                         std::to_string(points) + " points of " + std::to_string(values) + " values");
+        return;
+    }
     if (encoding == "binary") {
         if (available < points * step)
             checker.fail("binary data is truncated: " + std::to_string(available) + " bytes for " +

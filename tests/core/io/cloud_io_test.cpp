@@ -151,8 +151,14 @@ INSTANTIATE_TEST_SUITE_P(
         std::make_pair("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\n", "no DATA line"),
         std::make_pair("ply\nformat binary_little_endian 1.0\nelement vertex 1000\n"
                        "property float x\nproperty float y\nproperty float z\nend_header\nabc",
-                       "corrupt or truncated"),
-        std::make_pair("ply\ngarbage here\n", "ply")));
+                       "PLY data is truncated"),
+        std::make_pair("ply\ngarbage here\n", "ply"),
+        // Headers that declare far more than the file holds once took 1.2 GB and 11.5 GB.
+        std::make_pair("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 100000000\nPOINTS 100000000\nDATA ascii\n1 2 3\n",
+                       "ascii data is truncated"),
+        std::make_pair("ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
+                       "property float z\nend_header\n1 2 3\n",
+                       "PLY data is truncated")));
 
 }  // namespace
 }  // namespace wltcl::core
