@@ -1,6 +1,7 @@
 // "Locate truck" end to end on the real wire protocols: simulated PLC and LiDAR -> sweep ->
 // assembled cloud -> world frame and crop from the commissioned site -> key points -> block R
 // written into the PLC -> read back by the integrator's own tools, mbpoll and pymodbus.
+#include <chrono>
 #include <gtest/gtest.h>
 
 #include <QCoreApplication>
@@ -39,6 +40,10 @@ protected:
         // sometimes loses too many lines for the locator.
         settings_.plan.speedMdps = 15'000;
         settings_.plan.accelerationMdps2 = 60'000;
+        // The 500 ms silence rule is SweepOrchestratorTest's; here a machine busy enough to
+        // starve the in-process LiDAR for half a second (a build beside the tests) must not turn
+        // a locate test into a silence test.
+        settings_.lidarSilenceLimit = std::chrono::milliseconds(3000);
     }
 
     LocateTruckOutcome locate(core::Progress& progress) {
