@@ -477,20 +477,15 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, Box& box, Face
     // cargo standing across the compartment.
     const bool frontRailBeyond = reach.valid && ends.front && reach.frontEither > *ends.front + kRailPastClosedEnd;
     const bool rearRailBeyond = reach.valid && ends.rear && reach.rearEither < *ends.rear - kRailPastClosedEnd;
-    if (ends.front) {
-        evidence.push_back(describe("front end to where the top closes", box.front, *ends.front));
-        box.front = *ends.front;
-        faces.setClosed(Face::Front, frontRailBeyond ? "where the open top closes, with a rail running on past it"
-                                                     : "where the open top closes (headboard, gate or cab)",
-                        frontRailBeyond ? kClosedEndRailBeyondSupport : 1.0);
-    }
-    if (ends.rear) {
-        evidence.push_back(describe("rear end to where the top closes", box.rear, *ends.rear));
-        box.rear = *ends.rear;
-        faces.setClosed(Face::Rear, rearRailBeyond ? "where the open top closes, with a rail running on past it"
-                                                   : "where the open top closes (headboard, gate or cab)",
-                        rearRailBeyond ? kClosedEndRailBeyondSupport : 1.0);
-    }
+    auto closeAt = [&](Face face, const char* name, double& end, double at, bool railBeyond) {
+        evidence.push_back(describe(name, end, at));
+        end = at;
+        faces.setClosed(face, railBeyond ? "where the open top closes, with a rail running on past it"
+                                         : "where the open top closes (headboard, gate or cab)",
+                        railBeyond ? kClosedEndRailBeyondSupport : 1.0);
+    };
+    if (ends.front) closeAt(Face::Front, "front end to where the top closes", box.front, *ends.front, frontRailBeyond);
+    if (ends.rear) closeAt(Face::Rear, "rear end to where the top closes", box.rear, *ends.rear, rearRailBeyond);
 }
 
 
