@@ -95,9 +95,19 @@ public:
     }
 
     bool stopAnd(PlcErrorKind kind, const std::string& message) {
-        if (plc_.connected()) plc_.send(Command::Stop);
-        return fail(kind, message);
+        const bool stopped = plc_.connected() && plc_.send(Command::Stop);
+        return fail(kind, stopped ? message : message + kStopUnconfirmed);
     }
+
+    // A motion command that was refused or not acknowledged may still have started a move: STOP
+    // it, and say so when even the STOP is not confirmed.
+    bool stopAfterFailedCommand() {
+        const PlcError error = plc_.lastError();
+        return stopAnd(error.kind, error.message);
+    }
+
+    static constexpr const char* kStopUnconfirmed =
+        "; STOP was not acknowledged either: the platform state is unknown, check it before the next sweep";
 
     static std::string timeoutMessage(std::chrono::milliseconds timeout) {
         return "the platform did not finish within " + std::to_string(timeout.count()) + " ms; stopped";
@@ -129,7 +139,7 @@ PlatformSweepResult runPlatformSweep(PlcClient& plc, const SweepPlan& plan, core
     progress.report(0.0, "Moving the platform to the start angle");
     const std::int32_t positioningSpeed = std::max(plan.speedMdps, kMinimumPositioningSpeedMdps);
     if (!plc.send(Command::MoveAbs, {plan.startMdeg, positioningSpeed, plan.accelerationMdps2}))
-        return run.failFromClient(), run.result;
+        return run.stopAfterFailedCommand(), run.result;
     const auto inPosition = [&](const PlcStatus& s) {
         return s.has(kInPosition) && std::abs(s.angleMdeg - plan.startMdeg) <= kPositionToleranceMdeg;
     };
@@ -144,7 +154,7 @@ PlatformSweepResult runPlatformSweep(PlcClient& plc, const SweepPlan& plan, core
     recorder.record(*atStart, pcClockMicroseconds(), run.result.angles);
     if (beforeStart) beforeStart();
     if (!plc.send(Command::StartSweep, {0, plan.speedMdps, plan.accelerationMdps2, plan.startMdeg, plan.endMdeg}))
-        return run.failFromClient(), run.result;
+        return run.stopAfterFailedCommand(), run.result;
     run.result.sweepId = initial->sweepId + 1;
 
     const double span = static_cast<double>(plan.endMdeg - plan.startMdeg);

@@ -124,6 +124,19 @@ TEST_F(PlatformSweepTest, CancelStopsThePlatformMidSweep) {
     EXPECT_LT(status->angleMdeg, 40'000);
 }
 
+// A PLC task that hangs before acknowledging the move: the sweep sends STOP, which is not
+// acknowledged either, and says that the platform's state is unknown instead of "failed".
+TEST_F(PlatformSweepTest, AnUnacknowledgedMoveSaysThePlatformStateIsUnknown) {
+    enableAndHome();
+    plc_.freezeProgram(true);
+    core::NullProgress progress;
+    const PlatformSweepResult result = runPlatformSweep(*client_, quickPlan(), progress);
+    EXPECT_FALSE(result.completed);
+    EXPECT_EQ(result.error.kind, PlcErrorKind::AcknowledgeTimeout) << result.error.message;
+    EXPECT_NE(result.error.message.find("the platform state is unknown"), std::string::npos) << result.error.message;
+    plc_.freezeProgram(false);
+}
+
 TEST_F(PlatformSweepTest, ADriveFaultAbortsTheSweepWithItsCode) {
     enableAndHome();
     std::thread fault([&] {
