@@ -102,12 +102,17 @@ std::string plcFailure(const PlcError& error, const std::string& during = {}) {
 bool standStill(PlcClient& plc, const SweepPlan& plan, std::string& problem) {
     auto status = plc.poll();
     for (int polls = 0; status && (status->has(plc::kMoving) || status->has(plc::kSweepActive)); ++polls) {
-        if (polls == 0 && !plc.send(plc::Command::Stop)) break;
+        // A refused STOP leaves the platform moving: that is a fault, never a platform at rest.
+        if (polls == 0 && !plc.send(plc::Command::Stop))
+            return problem = plcFailure(plc.lastError(), "stopping the moving platform") +
+                             "; the platform state is unknown",
+                   false;
         if (polls > 200) return problem = "the platform does not stop", false;
         std::this_thread::sleep_for(plan.pollInterval);
         status = plc.poll();
     }
-    if (!status) return problem = plcFailure(plc.lastError()), false;
+    // Without a reading nobody knows whether the platform is at rest.
+    if (!status) return problem = plcFailure(plc.lastError()) + "; the platform state is unknown", false;
     return true;
 }
 

@@ -86,6 +86,27 @@ protected:
     std::vector<std::string> details_;
 };
 
+// A platform found moving when a scan starts is stopped first; when the PLC takes no command (its
+// command block refused, so neither the heartbeat nor STOP), the scan is a fault that says the
+// platform state is unknown, never a sweep from a moving start.
+TEST_F(SweepOrchestratorTest, AMovingPlatformThatTakesNoCommandsIsAFaultWithItsStateUnknown) {
+    ASSERT_TRUE(plc_->send(plc::Command::Enable));
+    ASSERT_TRUE(plc_->send(plc::Command::Home));
+    bool moving = false;
+    for (int i = 0; i < 100 && !moving; ++i) {
+        const auto status = plc_->poll();
+        moving = status && status->has(plc::kMoving);
+        if (!moving) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_TRUE(moving) << "homing did not start";
+    devices_.plc().refuseCommandWrites(true);
+    core::NullProgress progress;
+    const ScanOutcome outcome = scan(progress);
+    devices_.plc().refuseCommandWrites(false);
+    EXPECT_EQ(outcome.state, SweepState::Fault);
+    EXPECT_NE(outcome.reason.find("the platform state is unknown"), std::string::npos) << outcome.reason;
+}
+
 TEST_F(SweepOrchestratorTest, AFullScanHomesSweepsAndLocatesTheParkedTruck) {
     core::NullProgress progress;
     const ScanOutcome outcome = scan(progress);
