@@ -21,8 +21,6 @@ namespace {
 
 using Json = nlohmann::json;
 
-Json parseJsonFile(const std::filesystem::path& path) { return readJsonFile(path, "truth file"); }
-
 Json toJson(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
 std::string sceneId(std::size_t index) {
@@ -81,7 +79,7 @@ double readNumber(const Json& document, const std::string& key, const std::strin
 
 DatasetEntry readEntry(const std::filesystem::path& path) {
     const std::string file = path.string();
-    const Json document = parseJsonFile(path);
+    const Json document = readJsonFile(path, "truth file");
     if (!document.is_object()) throw InputError(file + ": expected a JSON object");
     DatasetEntry entry;
     entry.id = path.stem().string();
@@ -121,7 +119,7 @@ bool isIndependentFolder(const std::filesystem::path& folder) {
 // scene_XXX.json of the independent generator: corners in K1..K8 order, front = cab end.
 std::optional<DatasetEntry> readIndependentScene(const std::filesystem::path& path, SceneCloud which) {
     const std::string file = path.string();
-    const Json document = parseJsonFile(path);
+    const Json document = readJsonFile(path, "truth file");
     if (!document.is_object()) throw InputError(file + ": expected a JSON object");
     const std::string number = path.stem().string().substr(6);
     DatasetEntry entry;
@@ -202,8 +200,7 @@ void writeDataset(const std::filesystem::path& folder, const DatasetSettings& se
         // that the classic population's scenes stay as they were.
         std::mt19937_64 placeRandom(sceneSeed ^ 0x9E3779B97F4A7C15ull);
         const YardSettings yard = sceneYard(settings.yard, placeRandom);
-        double heading = settings.scanner.headingDegrees;
-        const ScannerSettings scanner = sceneScanner(yard, settings.scanner, placeRandom, heading);
+        const ScannerSettings scanner = sceneScanner(yard, settings.scanner, placeRandom);
         const TruckScene scene =
             settings.variant == ScanVariant::EmptyBay
                 ? makeBayWithoutTruck(yard, random)

@@ -363,8 +363,7 @@ RailReach railReach(const PointList& points, const Frame& frame, const Box& box)
 // end, and the far rail thins out before the near one, so each end goes to where either rail's
 // points still run (continuously, with nothing rising over them); the edges' extents may run on
 // past that along a cab's side wall. The closed-end profile then decides.
-void endAtRails(const PointList& points, const Frame& frame, Box& box) {
-    const RailReach reach = railReach(points, frame, box);
+void endAtRails(const RailReach& reach, Box& box) {
     if (!reach.valid) return;
     box.front = std::max(box.front, reach.frontEither);
     box.rear = std::min(box.rear, reach.rearEither);
@@ -429,9 +428,9 @@ public:
         closed_[static_cast<std::size_t>(face)] = true;
     }
     bool closed(Face face) const { return closed_[static_cast<std::size_t>(face)]; }
-    // The frame's forward is only a guess of the cab end; front and rear are named in it and
-    // swapped by the labelling when the cab is found at the other end.
-    std::vector<FaceEvidence> list(const Eigen::Vector3d&) const {
+    // Front and rear are named along the fit's forward, only a guess of the cab end;
+    // assessConfidence renames them once the cab end is known.
+    std::vector<FaceEvidence> list() const {
         static const char* const kNames[] = {"left", "right", "bottom", "top", "front", "rear"};
         std::vector<FaceEvidence> out;
         for (std::size_t i = 0; i < faces_.size(); ++i) {
@@ -462,10 +461,9 @@ CompartmentSpan spanOf(const Box& box, const Frame& frame) {
 // Each end goes to where the compartment's open top closes (a headboard, a gate, a cab): in,
 // where the rails or the floor run on under or beside it, or out, where one rail still reaches
 // it and the other thinned out before it (far from the scanner, or in an unevenly thinned cloud).
-void cutAtClosedEnds(const PointList& points, const Frame& frame, Box& box, FaceLog& faces,
-                     std::vector<std::string>& evidence) {
+void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReach& reach, Box& box,
+                     FaceLog& faces, std::vector<std::string>& evidence) {
     CompartmentSpan span = spanOf(box, frame);
-    const RailReach reach = railReach(points, frame, box);
     if (reach.valid) {
         span.front = std::max(span.front, reach.frontEither);
         span.rear = std::min(span.rear, reach.rearEither);
@@ -527,7 +525,7 @@ CrossSectionFit fitFromSideWall(const std::vector<DetectedPlane>& planes, const 
     fit.evidence.push_back("closed body, roof not seen: near side, top, bottom and ends from the side wall, "
                            "the far side from " + body->widthEvidence);
     fit.edges = edgesOf(box, frame);
-    fit.faces = faces.list(frame.forward);
+    fit.faces = faces.list();
     return fit;
 }
 
@@ -554,6 +552,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     const auto edges = candidateEdges(lines, *longest, frame, settings);
     Box box;
     FaceLog faces;
+    RailReach rails;
     const DetectedPlane* roof = findRoof(planes, edges, frame, settings);
     const bool isBox = roof != nullptr;
     fit.bodyType = isBox ? "box" : "fence";
@@ -567,7 +566,10 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
             faces.set(f, "plane", "the roof's outline", roofCover);
     } else if (findTopPair(edges, settings, box, leftTop, rightTop)) {
         const Box before = box;
-        endAtRails(points, frame, box);
+        // The rails' reach depends on their sides and heights only, which stay fixed until the
+        // wall planes refine the sides: measured once, for the ends, their support and the cut.
+        rails = railReach(points, frame, box);
+        endAtRails(rails, box);
         fit.evidence.push_back(describe("front end to the top rails", before.front, box.front));
         fit.evidence.push_back(describe("rear end to the top rails", before.rear, box.rear));
         // A rail's side and height are measured well by any long piece of it; its end is not.
@@ -577,9 +579,8 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         faces.set(Face::Left, "edge", "the left top rail", kRailBase + leftCover);
         faces.set(Face::Right, "edge", "the right top rail", kRailBase + rightCover);
         faces.set(Face::Top, "edge", "both top rails", kRailBase + std::min(leftCover, rightCover));
-        const RailReach reach = railReach(points, frame, box);
-        const bool frontAgrees = reach.valid && reach.frontEither - reach.frontBoth < kRailEndAgreement;
-        const bool rearAgrees = reach.valid && reach.rearBoth - reach.rearEither < kRailEndAgreement;
+        const bool frontAgrees = rails.valid && rails.frontEither - rails.frontBoth < kRailEndAgreement;
+        const bool rearAgrees = rails.valid && rails.rearBoth - rails.rearEither < kRailEndAgreement;
         faces.set(Face::Front, "edge", frontAgrees ? "where both top rails end" : "where the top rails end, which disagree",
                   frontAgrees ? kRailEndSupport : kRailEndDisagreeSupport);
         faces.set(Face::Rear, "edge", rearAgrees ? "where both top rails end" : "where the top rails end, which disagree",
@@ -616,7 +617,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         fit.failure = "fewer than 4 longitudinal edges found (no floor and no bottom edge)";
         return fit;
     }
-    if (!isBox) cutAtClosedEnds(points, frame, box, faces, fit.evidence);
+    if (!isBox) cutAtClosedEnds(points, frame, rails, box, faces, fit.evidence);
     const double endCentre = 0.5 * (box.front + box.rear);
     const bool inner = !isBox;
     const Span alongBox{frame.forward, box.rear, box.front};
@@ -652,7 +653,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         }
     }
     fit.edges = edgesOf(box, frame);
-    fit.faces = faces.list(frame.forward);
+    fit.faces = faces.list();
     return fit;
 }
 

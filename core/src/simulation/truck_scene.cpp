@@ -83,16 +83,14 @@ YardSettings sceneYard(const YardSettings& yard, std::mt19937_64& random) {
     return wide;
 }
 
-ScannerSettings sceneScanner(const YardSettings& yard, const ScannerSettings& scanner, std::mt19937_64& random,
-                             double& headingDegrees) {
+ScannerSettings sceneScanner(const YardSettings& yard, const ScannerSettings& scanner, std::mt19937_64& random) {
     if (yard.population != TruckPopulation::Wide) return scanner;
     ScannerSettings placed = scanner;
     const double distance = uniform(random, 1.0, 4.0);
     const bool beyondLeft = uniform(random, 0, 1) < 0.5;
     placed.position = Eigen::Vector3d(uniform(random, 0.0, yard.parkingLength),
                                       beyondLeft ? yard.parkingWidth + distance : -distance, 3.3);
-    headingDegrees = uniform(random, 0.0, 360.0);
-    placed.headingDegrees = headingDegrees;
+    placed.headingDegrees = uniform(random, 0.0, 360.0);
     return placed;
 }
 

@@ -117,8 +117,7 @@ TEST(TruckSceneTest, TheWideBayPutsTheScannerBesideEitherLongSide) {
         const YardSettings bay = sceneYard(yard, random);
         EXPECT_GE(bay.parkingLength, 15.0);
         EXPECT_LE(bay.parkingWidth, 5.0);
-        double heading = 0;
-        const ScannerSettings scanner = sceneScanner(bay, ScannerSettings{}, random, heading);
+        const ScannerSettings scanner = sceneScanner(bay, ScannerSettings{}, random);
         const double y = scanner.position.y();
         const double distance = y > bay.parkingWidth ? y - bay.parkingWidth : -y;
         EXPECT_GE(distance, 1.0);

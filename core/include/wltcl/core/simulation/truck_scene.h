@@ -43,8 +43,7 @@ struct YardSettings {
 // stand up to 4 m), with the scanner 1-4 m beside either long side anywhere along it, at any
 // platform heading. Classic settings are returned unchanged.
 YardSettings sceneYard(const YardSettings& yard, std::mt19937_64& random);
-ScannerSettings sceneScanner(const YardSettings& yard, const ScannerSettings& scanner, std::mt19937_64& random,
-                             double& headingDegrees);
+ScannerSettings sceneScanner(const YardSettings& yard, const ScannerSettings& scanner, std::mt19937_64& random);
 
 struct TruckScene {
     TruckSpec spec;
