@@ -28,6 +28,7 @@ add_library(wltcl_core
   src/keypoints/end_profile.cpp
   src/keypoints/side_wall_body.cpp
   src/keypoints/cross_section_fit.cpp
+  src/keypoints/vehicle_levelling.cpp
   src/keypoints/result_confidence.cpp
   src/keypoints/compartment_locator.cpp
   src/keypoints/locator_result_json.cpp

@@ -9,6 +9,7 @@
 #include "wltcl/core/keypoints/cross_section_fit.h"
 #include "wltcl/core/keypoints/edge_selection.h"
 #include "wltcl/core/keypoints/result_confidence.h"
+#include "wltcl/core/keypoints/vehicle_levelling.h"
 #include "wltcl/core/line_detection/input_preparation.h"
 #include "wltcl/core/line_detection/line_detector.h"
 
@@ -124,6 +125,20 @@ std::string implausibility(const LoadableRegion& box, const KeyPoints& points, c
     return {};
 }
 
+Eigen::Vector3d centroidOf(const PointList& points) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const auto& p : points) sum += p.cast<double>();
+    return points.empty() ? sum : Eigen::Vector3d(sum / static_cast<double>(points.size()));
+}
+
+// A result handed on beats one withheld, which beats a failure; among equals, the higher
+// confidence wins.
+bool betterSupported(const LocatorResult& candidate, const LocatorResult& current) {
+    auto rank = [](const LocatorResult& r) { return r.located() ? 2 : r.uncertain() ? 1 : 0; };
+    if (rank(candidate) != rank(current)) return rank(candidate) > rank(current);
+    return candidate.confidence >= current.confidence;
+}
+
 void describeForDisplay(const std::vector<PlaneLines>& planes, LocatorResult& result) {
     for (const auto& plane : planes)
         result.planes.push_back({plane.centroid, plane.normal, plane.axisX, plane.extentX,
@@ -135,13 +150,13 @@ void describeForDisplay(const std::vector<PlaneLines>& planes, LocatorResult& re
 CompartmentLocator::CompartmentLocator(LocatorParameters parameters)
     : parameters_(std::move(parameters)) {}
 
-std::optional<EdgeQuad> CompartmentLocator::findEdges(LocatorResult& result, const PointList& points,
+std::optional<EdgeQuad> CompartmentLocator::findEdges(LocatorResult& result, const FitInput& input,
                                                       double globalScale) const {
     if (parameters_.edgeMethod == EdgeMethod::CrossSection) {
         CrossSectionSettings settings = parameters_.crossSectionSettings;
         settings.angleDegrees = parameters_.edgeSettings.angleDegrees;
         settings.maximumDistance = parameters_.edgeSettings.maximumDistance;
-        const CrossSectionFit fit = fitCrossSection(result.segments, result.planes, points, settings);
+        const CrossSectionFit fit = fitCrossSection(input.segments, input.planes, input.points, settings);
         result.reason = fit.failure;
         result.bodyType = fit.bodyType;
         result.evidence = fit.evidence;
@@ -151,7 +166,7 @@ std::optional<EdgeQuad> CompartmentLocator::findEdges(LocatorResult& result, con
     }
     EdgeSelectionSettings settings = parameters_.edgeSettings;
     settings.duplicateDistance = std::max(settings.duplicateDistance, 10.0 * globalScale);
-    const EdgeSelection selection = selectLongitudinalEdges(result.segments, settings);
+    const EdgeSelection selection = selectLongitudinalEdges(input.segments, settings);
     if (!selection.edges) {
         result.reason = selection.failure;
         return std::nullopt;
@@ -195,8 +210,32 @@ LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud, Progress& pr
         return finish(result);
     }
 
-    std::optional<EdgeQuad> found = findEdges(result, input.points, detection.globalScale);
-    if (!found) return finish(result);
+    // The fit sees the vehicle standing level; the display keeps the world-frame geometry.
+    const Eigen::Vector3d pivot = centroidOf(input.points);
+    const VehicleLevelling levelling = parameters_.edgeMethod == EdgeMethod::CrossSection
+                                           ? levellingFrom(result.segments, pivot)
+                                           : VehicleLevelling{};
+    const LocatorResult before = result;
+    locateInLevelFrame(result, {input.points, result.segments, result.planes}, detection.globalScale);
+    if (levelling.applied) {
+        // The lines' slope can also be a shadow's outline on a level body: the levelled fit is
+        // kept only when its evidence is at least as good as the fit in the world frame.
+        LocatorResult levelled = before;
+        const PointList points = transformed(input.points, levelling.levelFromWorld);
+        const auto segments = transformed(result.segments, levelling.levelFromWorld);
+        const auto planes = transformed(result.planes, levelling.levelFromWorld);
+        locateInLevelFrame(levelled, {points, segments, planes}, detection.globalScale);
+        if (betterSupported(levelled, result)) {
+            returnToWorld(levelled, levelling);
+            result = std::move(levelled);
+        }
+    }
+    return finish(result);
+}
+
+void CompartmentLocator::locateInLevelFrame(LocatorResult& result, const FitInput& input, double globalScale) const {
+    std::optional<EdgeQuad> found = findEdges(result, input, globalScale);
+    if (!found) return;
     const EdgeQuad edges = *found;
     result.contourLines = edges;
     result.hasContourLines = true;
@@ -206,21 +245,20 @@ LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud, Progress& pr
     const LabelledKeyPoints labelled = labelKeyPoints(edges, result.vehicleAxes);
     if (!labelled.points) {
         result.reason = labelled.failure;
-        return finish(result);
+        return;
     }
     result.keyPoints = *labelled.points;
     const LoadableRegion box = loadableRegionOf(result.keyPoints, result.vehicleAxes, {});
     result.boxResidual = boxResidual(result.keyPoints, box, result.vehicleAxes);
     if (const std::string why = implausibility(box, result.keyPoints, parameters_.limits); !why.empty()) {
         result.reason = why;
-        return finish(result);
+        return;
     }
     result.quality = 1.0 / (1.0 + result.boxResidual / kQualityResidual);
     result.loadableRegion =
         loadableRegionOf(result.keyPoints, result.vehicleAxes, parameters_.regionSettings);
     result.status = LocateStatus::Located;
     assessConfidence(result, hint.dot(edges[0].direction()) > 0.0, parameters_.confidence);
-    return finish(result);
 }
 
 }  // namespace wltcl::core

@@ -58,7 +58,8 @@ std::string locatorResultToJson(const LocatorResult& result, bool includeSegment
         const auto& box = result.loadableRegion;
         document["loadable_region"] = {{"centre", toJson(box.centre)}, {"length", box.length},
                                        {"width", box.width},           {"height", box.height},
-                                       {"yaw_deg", box.yawDegrees},    {"volume", box.volume}};
+                                       {"yaw_deg", box.yawDegrees},    {"pitch_deg", box.pitchDegrees},
+                                       {"volume", box.volume}};
         document["front_evidence"] = result.frontEvidence;
         document["quality"] = result.quality;
         document["box_residual_m"] = result.boxResidual;

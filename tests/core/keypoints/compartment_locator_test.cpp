@@ -63,6 +63,30 @@ TEST(CompartmentLocatorTest, RigidMotionAndShuffledPointsGiveTheSameCompartment)
     for (std::size_t i = 0; i < 8; ++i) EXPECT_LT((reordered.keyPoints[i] - reference.keyPoints[i]).norm(), 1e-6);
 }
 
+// A bay sloping under the level world frame pitches the truck: fitted level, its ends would be
+// 8 cm off in height at each end of a 6 m box.
+TEST(CompartmentLocatorTest, APitchedTruckOnASlopedBayIsLocatedWithItsPitch) {
+    const testing::OpenBox box;
+    const auto truth = testing::openBoxKeyPoints(box);
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const auto& p : truth) centre += p / 8.0;
+    const double pitch = 1.5 * M_PI / 180.0;
+    const Eigen::Isometry3d slope =
+        Eigen::Translation3d(centre) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) * Eigen::Translation3d(-centre);
+    const LocatorResult result = CompartmentLocator().locate(testing::transformed(testing::sampleOpenBox(box), slope));
+    ASSERT_TRUE(result.located()) << result.reason;
+    std::array<Eigen::Vector3d, 8> pitched;
+    for (std::size_t i = 0; i < 8; ++i) pitched[i] = slope * truth[i];
+    EXPECT_LT(largestError(result.keyPoints, pitched), 0.03);
+    EXPECT_NEAR(std::abs(result.loadableRegion.pitchDegrees), 1.5, 0.2);
+    EXPECT_NEAR(result.loadableRegion.length, 6.0, 0.03);
+    EXPECT_NE(result.evidence.front().find("slope"), std::string::npos);
+
+    // A level truck is not tilted.
+    const LocatorResult level = CompartmentLocator().locate(testing::sampleOpenBox(box));
+    EXPECT_EQ(level.loadableRegion.pitchDegrees, 0.0);
+}
+
 TEST(CompartmentLocatorTest, ThePaperMethodLocatesTheIdealBoxToo) {
     LocatorParameters parameters;
     parameters.edgeMethod = EdgeMethod::Paper;

@@ -24,9 +24,17 @@ public:
     const LocatorParameters& parameters() const { return parameters_; }
 
 private:
+    // What the key-point stage works on: the vehicle's points and the lines and planes found
+    // in them, in a frame where the vehicle stands level.
+    struct FitInput {
+        const PointList& points;
+        const std::vector<LineSegment>& segments;
+        const std::vector<DetectedPlane>& planes;
+    };
+    // From the edges to a located (or uncertain) result, or a failure with its reason.
+    void locateInLevelFrame(LocatorResult& result, const FitInput& input, double globalScale) const;
     // The four edges by the configured method; on failure sets result.reason.
-    std::optional<EdgeQuad> findEdges(LocatorResult& result, const PointList& points,
-                                      double globalScale) const;
+    std::optional<EdgeQuad> findEdges(LocatorResult& result, const FitInput& input, double globalScale) const;
 
     LocatorParameters parameters_;
 };

@@ -13,6 +13,7 @@ struct LoadableRegion {
     double width = 0.0;
     double height = 0.0;
     double yawDegrees = 0.0;  // of the forward axis about world Z
+    double pitchDegrees = 0.0;  // of the forward axis above the horizontal (a sloped bay)
     double volume = 0.0;
 };
 
