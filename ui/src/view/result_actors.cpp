@@ -86,6 +86,8 @@ vtkSmartPointer<vtkActor> regionActor(const core::LocatorResult& result) {
     auto pose = vtkSmartPointer<vtkTransform>::New();
     pose->Translate(box.centre.data());
     pose->RotateZ(box.yawDegrees);
+    // About the box's own across axis: a positive pitch lifts its front (+x) end.
+    pose->RotateY(-box.pitchDegrees);
     actor->SetUserTransform(pose);
     actor->GetProperty()->SetOpacity(0.3);
     return actor;

@@ -111,12 +111,14 @@ void ResultDock::showResult(const core::LocatorResult& result) {
                          .arg(result.confidence, 0, 'f', 2));
     fillCorners(result, false);
     const auto& box = result.loadableRegion;
-    region_->setText(tr("Loadable region %1 x %2 x %3 m, %4 m³, yaw %5°")
-                         .arg(box.length, 0, 'f', 2)
-                         .arg(box.width, 0, 'f', 2)
-                         .arg(box.height, 0, 'f', 2)
-                         .arg(box.volume, 0, 'f', 1)
-                         .arg(box.yawDegrees, 0, 'f', 1));
+    QString text = tr("Loadable region %1 x %2 x %3 m, %4 m³, yaw %5°")
+                       .arg(box.length, 0, 'f', 2)
+                       .arg(box.width, 0, 'f', 2)
+                       .arg(box.height, 0, 'f', 2)
+                       .arg(box.volume, 0, 'f', 1)
+                       .arg(box.yawDegrees, 0, 'f', 1);
+    if (box.pitchDegrees != 0.0) text += tr(", on a slope of %1°").arg(box.pitchDegrees, 0, 'f', 1);
+    region_->setText(text);
     copy_->setEnabled(true);
     exportCsv_->setEnabled(true);
 }
