@@ -402,9 +402,17 @@ constexpr double kRailBase = 0.5;
 constexpr double kRailEndSupport = 0.7;
 constexpr double kRailEndDisagreeSupport = 0.55;
 constexpr double kRailEndAgreement = 0.3;
+// Where the rails' ends disagree the end lies somewhere between them. Four of the eight corners
+// move with it, so a spread beyond this share of the box's mean size (length, width, height)
+// could put the result more than 5 % off: the end is not known well enough to hand on.
+constexpr double kRailSpreadShare = 0.1;
+constexpr double kRailEndSpreadSupport = 0.4;
 // A closed end with a rail's points running on this much past it; what that end is worth.
 constexpr double kRailPastClosedEnd = 0.5;
 constexpr double kClosedEndRailBeyondSupport = 0.4;
+// An end at the rails' end, with the top closed from well inside up to it: either the closed
+// stretch's start or the rails' end is the end, which the points do not tell.
+constexpr double kUnresolvedEndSupport = 0.4;
 // A van's side wall measures its edges well; the width from an end face is one face's extent.
 constexpr double kWallEdgeSupport = 0.8;
 constexpr double kEndFaceWidthSupport = 0.7;
@@ -446,6 +454,18 @@ private:
     std::array<bool, 6> closed_{};
 };
 
+std::string railEndDetail(double spread) {
+    if (spread < kRailEndAgreement) return "where both top rails end";
+    char text[120];
+    std::snprintf(text, sizeof text, "where the top rails end, which disagree by %.2f m", spread);
+    return text;
+}
+
+double railEndSupport(double spread, double boxScale) {
+    if (spread < kRailEndAgreement) return kRailEndSupport;
+    return spread > kRailSpreadShare * boxScale ? kRailEndSpreadSupport : kRailEndDisagreeSupport;
+}
+
 CompartmentSpan spanOf(const Box& box, const Frame& frame) {
     CompartmentSpan span;
     span.forward = frame.forward;
@@ -484,6 +504,16 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
     };
     if (ends.front) closeAt(Face::Front, "front end to where the top closes", box.front, *ends.front, frontRailBeyond);
     if (ends.rear) closeAt(Face::Rear, "rear end to where the top closes", box.rear, *ends.rear, rearRailBeyond);
+    auto unresolved = [&](Face face, double end, double from) {
+        char text[200];
+        std::snprintf(text, sizeof text,
+                      "where the rails end, %.1f m past where the top closes without opening again "
+                      "(a cab roof as high as the fences, or cargo against the end)",
+                      std::abs(end - from));
+        faces.set(face, "edge", text, kUnresolvedEndSupport);
+    };
+    if (ends.frontUnresolved) unresolved(Face::Front, box.front, *ends.frontUnresolved);
+    if (ends.rearUnresolved) unresolved(Face::Rear, box.rear, *ends.rearUnresolved);
 }
 
 
@@ -579,12 +609,11 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         faces.set(Face::Left, "edge", "the left top rail", kRailBase + leftCover);
         faces.set(Face::Right, "edge", "the right top rail", kRailBase + rightCover);
         faces.set(Face::Top, "edge", "both top rails", kRailBase + std::min(leftCover, rightCover));
-        const bool frontAgrees = rails.valid && rails.frontEither - rails.frontBoth < kRailEndAgreement;
-        const bool rearAgrees = rails.valid && rails.rearBoth - rails.rearEither < kRailEndAgreement;
-        faces.set(Face::Front, "edge", frontAgrees ? "where both top rails end" : "where the top rails end, which disagree",
-                  frontAgrees ? kRailEndSupport : kRailEndDisagreeSupport);
-        faces.set(Face::Rear, "edge", rearAgrees ? "where both top rails end" : "where the top rails end, which disagree",
-                  rearAgrees ? kRailEndSupport : kRailEndDisagreeSupport);
+        const double frontSpread = rails.valid ? rails.frontEither - rails.frontBoth : 0.0;
+        const double rearSpread = rails.valid ? rails.rearBoth - rails.rearEither : 0.0;
+        const double scale = (length + (box.left - box.right) + std::min(box.topLeft, box.topRight)) / 3.0;
+        faces.set(Face::Front, "edge", railEndDetail(frontSpread), railEndSupport(frontSpread, scale));
+        faces.set(Face::Rear, "edge", railEndDetail(rearSpread), railEndSupport(rearSpread, scale));
     } else {
         return fitFromSideWall(planes, points, frame);
     }

@@ -22,6 +22,8 @@ constexpr double kClosedShare = 0.7;
 constexpr double kRoofShare = 0.9;
 // Beyond the rails' ends by this much the search goes on (a cab starts within a gap).
 constexpr double kBeyondRails = 0.5;
+// Below this share of the width covered the top is open again (cargo standing apart).
+constexpr double kOpenShare = 0.35;
 // Both rails reach at most this far past a real end (a headboard's or gate's thickness, the
 // scatter of the rails' last points); cargo has the compartment, and both rails, beyond it.
 constexpr double kBothRailsPastEnd = 0.2;
@@ -82,11 +84,23 @@ ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span) 
     const double frontLimit = span.bothRailsFront - kBothRailsPastEnd;
     const double rearLimit = span.bothRailsRear + kBothRailsPastEnd;
     auto along = [&](int a) { return grid.alongStart + a * kAlongBin; };
+    auto bin = [&](double at) { return static_cast<int>(std::floor((at - grid.alongStart) / kAlongBin)); };
+    // No open window between bins `from` and `to` (inclusive, either order).
+    auto closedBetween = [&](int from, int to) {
+        for (int a = std::min(from, to); a <= std::max(from, to) - kWindowBins + 1; ++a)
+            if (windowCover(grid, a) < kOpenShare) return false;
+        return true;
+    };
+    const int frontRails = std::min(grid.alongBins - 1, bin(span.front));
+    const int rearRails = std::max(0, bin(span.rear));
     for (int a = middle; a + kWindowBins <= grid.alongBins; ++a) {
         if (windowCover(grid, a) < kClosedShare) continue;
         int first = a;
         while (!anyHigh(first)) ++first;
-        if (along(first) < frontLimit) continue;
+        if (along(first) < frontLimit) {
+            if (!ends.frontUnresolved && closedBetween(first, frontRails)) ends.frontUnresolved = along(first);
+            continue;
+        }
         ends.front = along(first);
         break;
     }
@@ -94,10 +108,16 @@ ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span) 
         if (windowCover(grid, a - kWindowBins + 1) < kClosedShare) continue;
         int last = a;
         while (!anyHigh(last)) --last;
-        if (along(last + 1) > rearLimit) continue;
+        if (along(last + 1) > rearLimit) {
+            if (!ends.rearUnresolved && closedBetween(rearRails, last)) ends.rearUnresolved = along(last + 1);
+            continue;
+        }
         ends.rear = along(last + 1);
         break;
     }
+    // A closing stretch found nearer the rails' common end decides after all.
+    if (ends.front) ends.frontUnresolved.reset();
+    if (ends.rear) ends.rearUnresolved.reset();
     return ends;
 }
 

@@ -57,6 +57,24 @@ TEST(EndProfileTest, CargoStandingAboveTheFencesWithBothRailsRunningOnIsNotAnEnd
     EXPECT_FALSE(ends.front.has_value()) << "front at " << ends.front.value_or(0.0);
 }
 
+TEST(EndProfileTest, AClosedStretchRunningToTheRailsEndIsUnresolvedNotCargo) {
+    // Both rails run on 2 m along the sides of a cab as high as the fences: the closing stretch
+    // is taken for cargo, but the top never opens again before the rails end.
+    // The rails' common end lies a little past the roof's last points (the cab's front face).
+    PointList points = compartment(0.0, kLength + 2.0);
+    addLevel(points, kLength + 0.05, kLength + 2.0, 0.0, kWidth, kTop);
+    const ClosedEnds ends = findClosedEnds(points, spanOf(kLength + 2.0, kLength + 2.25));
+    EXPECT_FALSE(ends.front.has_value());
+    ASSERT_TRUE(ends.frontUnresolved.has_value());
+    EXPECT_NEAR(*ends.frontUnresolved, kLength, 0.1);
+
+    // A crate with open top beyond it is cargo and nothing else.
+    PointList cargo = compartment(0.0, kLength);
+    addLevel(cargo, 4.0, 5.0, 0.1, kWidth - 0.1, kTop + 0.2);
+    const ClosedEnds open = findClosedEnds(cargo, spanOf(kLength, kLength));
+    EXPECT_FALSE(open.frontUnresolved.has_value());
+}
+
 TEST(EndProfileTest, AnOpenTopWithNothingAcrossItHasNoClosedEnd) {
     const ClosedEnds ends = findClosedEnds(compartment(0.0, kLength), spanOf(kLength, kLength));
     EXPECT_FALSE(ends.front.has_value());

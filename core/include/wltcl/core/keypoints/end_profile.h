@@ -29,6 +29,11 @@ struct CompartmentSpan {
 struct ClosedEnds {
     std::optional<double> front, rear;  // along, the inner edge of the closing stretch
     bool middleOpen = false;            // the middle itself is open (else: not a fence body)
+    // A closing stretch taken for cargo (both rails run on past it) that stays closed up to
+    // where the rails end, with no open top after it: a cab roof as high as the fences, whose
+    // sides line up with them, looks like that, and so does cargo against the end. Where it
+    // starts (along), when no end was found on that side.
+    std::optional<double> frontUnresolved, rearUnresolved;
 };
 
 ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span);
