@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 #include "wltcl/core/common/stopwatch.h"
 #include "wltcl/core/keypoints/contour_completion.h"
@@ -18,7 +19,6 @@ namespace {
 
 // Points this far beyond a compartment end, within its width, belong to what stands there.
 constexpr double kBeyondEndMargin = 0.3;
-constexpr std::size_t kMinimumCabPoints = 100;
 // The quality figure halves at this box residual.
 constexpr double kQualityResidual = 0.05;
 
@@ -42,8 +42,51 @@ std::vector<LineSegment> fuseAllPlanes(const std::vector<PlaneLines>& planes,
     return all;
 }
 
-// The front is the cab side: the compartment end with clearly more vehicle points beyond it.
-// Returns +1 when the front is along +forward, -1 against it, 0 when it cannot be told.
+// What stands beyond one end of the compartment, seen from above in 10 cm cells: a cab is as
+// wide as most of the compartment and up to 3 m long; a post, a neighbour's corner or a tow bar
+// beyond the rear covers a narrow strip. Cells, not points: the point density falls with the
+// distance from the scanner, and a near, narrow object can outnumber a far cab.
+struct BeyondEnd {
+    std::size_t cells = 0;
+    double widthShare = 0.0;  // of the compartment's width, covered by the cells' sides
+    double length = 0.0;      // along, covered by the cells
+};
+
+constexpr double kCell = 0.1;
+constexpr double kCabReach = 3.0;
+// A cab covers at least this share of the compartment's width (the narrowest cabs are about
+// 1.5 m on 2.5 m bodies), or, seen from the side with its roof out of sight, this length
+// (the shortest cabs are about 1.4 m).
+constexpr double kCabWidthShare = 0.5;
+constexpr double kCabSeenLength = 1.0;
+constexpr std::size_t kMinimumCabCells = 20;
+
+BeyondEnd beyondEnd(const PointList& points, const Eigen::Vector3d& forward, const Eigen::Vector3d& left,
+                    double end, double direction, double sideLow, double sideHigh) {
+    std::set<std::pair<long, long>> cells;
+    std::set<long> sides, alongs;
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        const double side = p.dot(left);
+        if (side < sideLow - kBeyondEndMargin || side > sideHigh + kBeyondEndMargin) continue;
+        const double past = direction * (p.dot(forward) - end);
+        if (past < kBeyondEndMargin || past > kCabReach) continue;
+        const long s = std::lround(std::floor(side / kCell));
+        const long a = std::lround(std::floor(past / kCell));
+        cells.emplace(a, s);
+        sides.insert(s);
+        alongs.insert(a);
+    }
+    BeyondEnd beyond;
+    beyond.cells = cells.size();
+    beyond.widthShare = std::min(1.0, static_cast<double>(sides.size()) * kCell / std::max(kCell, sideHigh - sideLow));
+    beyond.length = static_cast<double>(alongs.size()) * kCell;
+    return beyond;
+}
+
+// The front is the cab side: the end with a cab-wide body beyond it, or, when both ends have
+// one, clearly more of it. Returns +1 when the front is along +forward, -1 against it, 0 when
+// it cannot be told.
 int cabSideFromPoints(const PointList& points, const EdgeQuad& edges, const Eigen::Vector3d& forward) {
     const Eigen::Vector3d left = Eigen::Vector3d::UnitZ().cross(forward);
     double low = 1e300, high = -1e300, sideLow = 1e300, sideHigh = -1e300;
@@ -54,18 +97,16 @@ int cabSideFromPoints(const PointList& points, const EdgeQuad& edges, const Eige
             sideLow = std::min(sideLow, p.dot(left));
             sideHigh = std::max(sideHigh, p.dot(left));
         }
-    std::size_t ahead = 0, behind = 0;
-    for (const auto& point : points) {
-        const Eigen::Vector3d p = point.cast<double>();
-        const double side = p.dot(left);
-        if (side < sideLow - kBeyondEndMargin || side > sideHigh + kBeyondEndMargin) continue;
-        const double along = p.dot(forward);
-        if (along > high + kBeyondEndMargin) ++ahead;
-        if (along < low - kBeyondEndMargin) ++behind;
-    }
-    if (std::max(ahead, behind) < kMinimumCabPoints) return 0;
-    if (ahead > 2 * behind) return 1;
-    if (behind > 2 * ahead) return -1;
+    const BeyondEnd ahead = beyondEnd(points, forward, left, high, 1.0, sideLow, sideHigh);
+    const BeyondEnd behind = beyondEnd(points, forward, left, low, -1.0, sideLow, sideHigh);
+    auto cabLike = [](const BeyondEnd& b) {
+        return b.cells >= kMinimumCabCells && (b.widthShare >= kCabWidthShare || b.length >= kCabSeenLength);
+    };
+    if (cabLike(ahead) && !cabLike(behind)) return 1;
+    if (cabLike(behind) && !cabLike(ahead)) return -1;
+    if (!cabLike(ahead)) return 0;
+    if (ahead.cells > 2 * behind.cells) return 1;
+    if (behind.cells > 2 * ahead.cells) return -1;
     return 0;
 }
 

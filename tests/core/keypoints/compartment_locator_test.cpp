@@ -87,6 +87,26 @@ TEST(CompartmentLocatorTest, APitchedTruckOnASlopedBayIsLocatedWithItsPitch) {
     EXPECT_EQ(level.loadableRegion.pitchDegrees, 0.0);
 }
 
+// Point counts favour what is near the scanner: a dense post close behind the rear must not
+// outvote a cab-wide body beyond the front.
+TEST(CompartmentLocatorTest, ANarrowDenseObjectBehindTheRearDoesNotTakeTheCabsPlace) {
+    const testing::OpenBox box;
+    Cloud cloud = testing::sampleOpenBox(box);
+    std::size_t cabPoints = 0;
+    for (const auto& p : cloud) cabPoints += p.x > box.length + 0.3;
+    for (double x = -1.8; x <= -1.5; x += 0.002)
+        for (double y = 0.3; y <= 0.6; y += 0.02)
+            for (double z = 0.2; z <= 1.0; z += 0.02) cloud.push_back(testing::pointAt(x, y, z));
+    std::size_t postPoints = 0;
+    for (const auto& p : cloud) postPoints += p.x < -0.3;
+    ASSERT_GT(postPoints, 2 * cabPoints) << "the post must outnumber the cab for this test to mean anything";
+    cloud.width = static_cast<std::uint32_t>(cloud.size());
+    const LocatorResult result = CompartmentLocator().locate(cloud);
+    ASSERT_TRUE(result.located()) << result.reason;
+    EXPECT_GT(result.vehicleAxes.forward.x(), 0.9) << "front must be the cab end (+x)";
+    EXPECT_LT(largestError(result.keyPoints, testing::openBoxKeyPoints(box)), 0.03);
+}
+
 TEST(CompartmentLocatorTest, ThePaperMethodLocatesTheIdealBoxToo) {
     LocatorParameters parameters;
     parameters.edgeMethod = EdgeMethod::Paper;
