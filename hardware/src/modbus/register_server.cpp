@@ -2,19 +2,40 @@
 
 #include <modbus.h>
 #include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <sys/select.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 
 namespace wltcl::hardware {
 namespace {
 
 // Both select() and modbus_receive() wake this often, so close() never waits longer.
 constexpr int kPollMicroseconds = 100'000;
+// Keepalive probes after 2 s of silence, every second, 3 of them: a dead peer is found in
+// about 5 s even where the idle timeout was set longer.
+constexpr int kKeepaliveIdleSeconds = 2, kKeepaliveIntervalSeconds = 1, kKeepaliveProbes = 3;
+
+using Clock = std::chrono::steady_clock;
+
+void keepAlive(int socket) {
+    const int on = 1;
+    setsockopt(socket, SOL_SOCKET, SO_KEEPALIVE, &on, sizeof on);
+    setsockopt(socket, IPPROTO_TCP, TCP_KEEPIDLE, &kKeepaliveIdleSeconds, sizeof kKeepaliveIdleSeconds);
+    setsockopt(socket, IPPROTO_TCP, TCP_KEEPINTVL, &kKeepaliveIntervalSeconds, sizeof kKeepaliveIntervalSeconds);
+    setsockopt(socket, IPPROTO_TCP, TCP_KEEPCNT, &kKeepaliveProbes, sizeof kKeepaliveProbes);
+}
 
 }  // namespace
+
+struct RegisterServer::Client {
+    int socket = -1;
+    Clock::time_point lastHeard;
+};
 
 RegisterServer::RegisterServer() = default;
 
@@ -29,7 +50,7 @@ bool RegisterServer::open(const std::string& address, int port) {
         close();
         return false;
     }
-    listenSocket_ = modbus_tcp_listen(context_, 1);
+    listenSocket_ = modbus_tcp_listen(context_, kMaximumClients);
     if (listenSocket_ < 0) {
         error_ = "cannot listen on " + address + ":" + std::to_string(port) + ": " + modbus_strerror(errno);
         close();
@@ -63,43 +84,80 @@ std::uint16_t* RegisterServer::registers() const { return mapping_ ? mapping_->t
 
 void RegisterServer::serve() {
     std::uint8_t query[MODBUS_TCP_MAX_ADU_LENGTH];
+    std::vector<Client> clients;
+    auto closeClient = [](Client& client) {
+        ::close(client.socket);
+        client.socket = -1;
+    };
+    auto forgetClosed = [&] {
+        clients.erase(std::remove_if(clients.begin(), clients.end(), [](const Client& c) { return c.socket < 0; }),
+                      clients.end());
+    };
+    modbus_set_indication_timeout(context_, 0, kPollMicroseconds);
     while (running_) {
+        if (hooks_.dropConnection && hooks_.dropConnection()) {
+            for (auto& client : clients) closeClient(client);
+            forgetClosed();
+        }
         fd_set readable;
         FD_ZERO(&readable);
         FD_SET(listenSocket_, &readable);
+        int highest = listenSocket_;
+        for (const auto& client : clients) {
+            FD_SET(client.socket, &readable);
+            highest = std::max(highest, client.socket);
+        }
         timeval wait{0, kPollMicroseconds};
-        if (select(listenSocket_ + 1, &readable, nullptr, nullptr, &wait) <= 0) continue;
-        if (modbus_tcp_accept(context_, &listenSocket_) < 0) continue;
-        modbus_set_indication_timeout(context_, 0, kPollMicroseconds);
-        serveClient(query);
-        ::close(modbus_get_socket(context_));
-        modbus_set_socket(context_, -1);
+        const int ready = select(highest + 1, &readable, nullptr, nullptr, &wait);
+        if (ready > 0) {
+            for (auto& client : clients)
+                if (FD_ISSET(client.socket, &readable) && !serveRequest(client, query)) closeClient(client);
+            if (FD_ISSET(listenSocket_, &readable)) acceptClient(clients);
+        }
+        const auto idleLimit = std::chrono::milliseconds(hooks_.idleTimeoutMs);
+        const auto now = Clock::now();
+        for (auto& client : clients)
+            if (client.socket >= 0 && now - client.lastHeard > idleLimit) closeClient(client);
+        forgetClosed();
     }
+    for (auto& client : clients) closeClient(client);
+    modbus_set_socket(context_, -1);
 }
 
-void RegisterServer::serveClient(std::uint8_t* query) {
-    const auto dropRequested = [this] { return hooks_.dropConnection && hooks_.dropConnection(); };
-    while (running_ && !dropRequested()) {
-        const int size = modbus_receive(context_, query);
-        if (size < 0) {
-            if (errno == ETIMEDOUT) continue;
-            return;  // the client went away
-        }
-        if (size == 0 || dropRequested()) continue;
-        const int function = query[modbus_get_header_length(context_)];
-        if (hooks_.readOnly && function != MODBUS_FC_READ_HOLDING_REGISTERS &&
-            function != MODBUS_FC_READ_INPUT_REGISTERS) {
-            modbus_reply_exception(context_, query, MODBUS_EXCEPTION_ILLEGAL_FUNCTION);
-            continue;
-        }
-        if (refused(query)) {
-            modbus_reply_exception(context_, query, MODBUS_EXCEPTION_ILLEGAL_DATA_ADDRESS);
-            continue;
-        }
-        if (hooks_.beforeReply) hooks_.beforeReply();
-        std::lock_guard<std::mutex> lock(mutex_);
-        modbus_reply(context_, query, size, mapping_);
+void RegisterServer::acceptClient(std::vector<Client>& clients) {
+    const int socket = modbus_tcp_accept(context_, &listenSocket_);
+    if (socket < 0) return;
+    keepAlive(socket);
+    if (static_cast<int>(clients.size()) >= kMaximumClients) {
+        // All places taken: the connection idle longest is most likely a dead peer.
+        auto oldest = std::min_element(clients.begin(), clients.end(), [](const Client& a, const Client& b) {
+            return a.lastHeard < b.lastHeard;
+        });
+        ::close(oldest->socket);
+        clients.erase(oldest);
     }
+    clients.push_back({socket, Clock::now()});
+}
+
+bool RegisterServer::serveRequest(Client& client, std::uint8_t* query) {
+    modbus_set_socket(context_, client.socket);
+    const int size = modbus_receive(context_, query);
+    if (size < 0) return errno == ETIMEDOUT;  // else the client went away or sent garbage
+    client.lastHeard = Clock::now();
+    if (size == 0) return true;  // a request for another unit
+    const int function = query[modbus_get_header_length(context_)];
+    if (hooks_.readOnly && function != MODBUS_FC_READ_HOLDING_REGISTERS &&
+        function != MODBUS_FC_READ_INPUT_REGISTERS) {
+        modbus_reply_exception(context_, query, MODBUS_EXCEPTION_ILLEGAL_FUNCTION);
+        return true;
+    }
+    if (refused(query)) {
+        modbus_reply_exception(context_, query, MODBUS_EXCEPTION_ILLEGAL_DATA_ADDRESS);
+        return true;
+    }
+    if (hooks_.beforeReply) hooks_.beforeReply();
+    std::lock_guard<std::mutex> lock(mutex_);
+    return modbus_reply(context_, query, size, mapping_) >= 0;
 }
 
 bool RegisterServer::refused(const std::uint8_t* query) const {

@@ -15,13 +15,14 @@ ResultServer::ResultServer() = default;
 
 ResultServer::~ResultServer() { stop(); }
 
-bool ResultServer::start(const std::string& address, int port) {
+bool ResultServer::start(const std::string& address, int port, int idleTimeoutMs) {
     stop();
     if (!server_.open(address, port)) return false;
     publishNoResult(ResultStatus::None, 0);  // never a stale result at start-up
     RegisterServer::Hooks hooks;
     hooks.refuseWrite = touchesResultBlock;  // only the locator may change the result
     hooks.readOnly = true;                   // robots read; nothing else reaches a register
+    hooks.idleTimeoutMs = idleTimeoutMs;
     server_.start(std::move(hooks));
     return true;
 }

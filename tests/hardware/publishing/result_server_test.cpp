@@ -4,7 +4,11 @@
 #include <modbus.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <memory>
+#include <thread>
+#include <vector>
 
 #include "sample_result.h"
 #include "wltcl/hardware/publishing/register_codec.h"
@@ -126,6 +130,50 @@ TEST(ResultServerTest, NoFunctionCodeButTheReadsIsServed) {
     Client robot(server.port());
     ASSERT_TRUE(robot.read(kResultBlockAddress, kResultBlockRegisters, after));
     for (int i = 0; i < kResultBlockRegisters; ++i) EXPECT_EQ(after[i], before[i]) << "register " << 100 + i;
+}
+
+// A robot that rebooted leaves its old connection open and silent: the new one must be
+// served at once, and the silent one closed after the idle timeout.
+TEST(ResultServerTest, ASilentClientLocksNobodyOutAndIsClosedWhenIdle) {
+    ResultServer server;
+    ASSERT_TRUE(server.start("127.0.0.1", 0, 300)) << server.error();
+    server.publish(sampleResult(), 5);
+    Client silent(server.port());
+    ASSERT_TRUE(silent.connected());
+    std::uint16_t block[kResultBlockRegisters];
+    {
+        Client robot(server.port());
+        ASSERT_TRUE(robot.connected());
+        ASSERT_TRUE(robot.read(kResultBlockAddress, kResultBlockRegisters, block)) << modbus_strerror(errno);
+        EXPECT_EQ(block[1], 1);
+    }
+    // Several robots (and a PLC) at once, with the silent one still connected.
+    std::vector<std::unique_ptr<Client>> robots;
+    for (int i = 0; i < 4; ++i) robots.push_back(std::make_unique<Client>(server.port()));
+    for (auto& robot : robots) EXPECT_TRUE(robot->read(kResultBlockAddress, kResultBlockRegisters, block));
+
+    // Well past the idle timeout the silent connection has been closed by the server.
+    std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+    EXPECT_FALSE(silent.read(kResultBlockAddress, kResultBlockRegisters, block));
+}
+
+// More connections than places: the newest is served, the one idle longest gives way.
+TEST(ResultServerTest, ANewConnectionTakesThePlaceOfTheOneIdleLongest) {
+    ResultServer server;
+    ASSERT_TRUE(server.start("127.0.0.1", 0)) << server.error();
+    std::vector<std::unique_ptr<Client>> stale;
+    for (int i = 0; i < RegisterServer::kMaximumClients; ++i) {
+        stale.push_back(std::make_unique<Client>(server.port()));
+        ASSERT_TRUE(stale.back()->connected());
+    }
+    std::uint16_t block[kResultBlockRegisters];
+    for (int i = 1; i < RegisterServer::kMaximumClients; ++i)  // all but the first speak
+        ASSERT_TRUE(stale[i]->read(kResultBlockAddress, 1, block));
+    Client robot(server.port());
+    ASSERT_TRUE(robot.connected());
+    EXPECT_TRUE(robot.read(kResultBlockAddress, kResultBlockRegisters, block)) << modbus_strerror(errno);
+    EXPECT_FALSE(stale[0]->read(kResultBlockAddress, 1, block)) << "the longest idle connection gave way";
+    EXPECT_TRUE(stale[1]->read(kResultBlockAddress, 1, block));
 }
 
 TEST(ResultServerTest, ABusyPortIsReported) {

@@ -6,19 +6,25 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 typedef struct _modbus modbus_t;
 typedef struct _modbus_mapping_t modbus_mapping_t;
 
 namespace wltcl::hardware {
 
-// A Modbus TCP server of 200 holding registers from address 0 on its own thread, serving one
-// client at a time (as one S7-1200 MB_SERVER instance does). Port 0 picks a free port. The
-// owners (our result server, the simulated PLC) shape its behaviour through hooks and share
-// the registers under its lock.
+// A Modbus TCP server of 200 holding registers from address 0 on its own thread. It serves up
+// to kMaximumClients connections at once, so that one silent or half-open client (a robot that
+// rebooted, a pulled cable) cannot lock the others out: a connection idle for longer than the
+// idle timeout is closed, TCP keepalive finds dead peers, and when all places are taken a new
+// connection takes the place of the one idle longest. Port 0 picks a free port. The owners
+// (our result server, the simulated PLC) shape its behaviour through hooks and share the
+// registers under its lock.
 class RegisterServer {
 public:
     static constexpr int kRegisterCount = 200;
+    static constexpr int kMaximumClients = 8;
+    static constexpr int kDefaultIdleTimeoutMs = 5000;
 
     struct Hooks {
         // True refuses a write of `count` registers at `address` with an illegal-address exception.
@@ -28,8 +34,10 @@ public:
         bool readOnly = false;
         // Runs before each reply, outside the lock (fault injection: late replies).
         std::function<void()> beforeReply;
-        // True closes the current connection (fault injection: a dropped link).
+        // True closes every connection (fault injection: a dropped link).
         std::function<bool()> dropConnection;
+        // A connection that sends nothing for this long is closed.
+        int idleTimeoutMs = kDefaultIdleTimeoutMs;
     };
 
     RegisterServer();
@@ -51,8 +59,11 @@ public:
     std::unique_lock<std::mutex> lock() const { return std::unique_lock<std::mutex>(mutex_); }
 
 private:
+    struct Client;
     void serve();
-    void serveClient(std::uint8_t* query);
+    void acceptClient(std::vector<Client>& clients);
+    // Reads and answers one request on the client's socket; false when the connection ended.
+    bool serveRequest(Client& client, std::uint8_t* query);
     bool refused(const std::uint8_t* query) const;
 
     Hooks hooks_;

@@ -13,7 +13,7 @@ namespace wltcl::hardware {
 // interface.md 1): 200 holding registers from address 0 with block R at 100-167. Clients may
 // read anything; a write into block R is refused with an illegal-address exception, because
 // only the locator may change the result. Bound to 127.0.0.1 unless configured; port 0 picks a
-// free port. Serves one client at a time on its own thread.
+// free port. Serves several robots at once on its own thread (RegisterServer).
 class ResultServer final : public ResultPublisher {
 public:
     ResultServer();
@@ -22,7 +22,10 @@ public:
     ResultServer& operator=(const ResultServer&) = delete;
 
     // Starts listening; false with the reason in error() when the address cannot be bound.
-    bool start(const std::string& address = "127.0.0.1", int port = 502);
+    // A robot connection silent for idleTimeoutMs is closed, so that a rebooted robot's dead
+    // connection never holds a place (up to RegisterServer::kMaximumClients at once).
+    bool start(const std::string& address = "127.0.0.1", int port = 502,
+               int idleTimeoutMs = RegisterServer::kDefaultIdleTimeoutMs);
     void stop();
     int port() const { return server_.port(); }
     const std::string& error() const { return server_.error(); }
