@@ -3,6 +3,8 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <random>
 #include <string>
@@ -18,9 +20,23 @@ std::filesystem::path temporaryNameFor(const std::filesystem::path& target) {
     return target.parent_path() / name;
 }
 
-// rename() alone is atomic but not durable; fsync makes the content reach the disk first.
-void flushToDisk(const std::filesystem::path& path) {
+// rename() alone is atomic but not durable; fsync makes the content reach the disk first, and
+// is where a full disk or an I/O error shows on file systems that allocate late. Empty when done,
+// else the system's reason.
+std::string flushToDisk(const std::filesystem::path& path) {
     const int descriptor = ::open(path.c_str(), O_RDONLY);
+    if (descriptor < 0) return std::strerror(errno);
+    const int result = ::fsync(descriptor);
+    const int fsyncError = errno;
+    ::close(descriptor);
+    return result == 0 ? std::string() : std::strerror(fsyncError);
+}
+
+// The rename itself is durable only once the folder's entry is on the disk (a power cut after
+// the rename could otherwise bring back the old file, or none). Best effort: some file systems
+// refuse fsync on a folder, and the new content is complete either way.
+void flushFolder(const std::filesystem::path& folder) {
+    const int descriptor = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
     if (descriptor < 0) return;
     ::fsync(descriptor);
     ::close(descriptor);
@@ -45,7 +61,10 @@ void writeFileAtomically(const std::filesystem::path& target,
         std::filesystem::remove(temporary, error);
         throw;
     }
-    flushToDisk(temporary);
+    if (const std::string why = flushToDisk(temporary); !why.empty()) {
+        std::filesystem::remove(temporary, error);
+        throw InputError(target.string() + ": cannot write (" + why + "); the previous file is unchanged");
+    }
     if (keepPrevious && std::filesystem::exists(target)) {
         std::filesystem::path previous = target;
         previous += ".previous";
@@ -57,6 +76,7 @@ void writeFileAtomically(const std::filesystem::path& target,
         std::filesystem::remove(temporary);
         throw InputError(target.string() + ": cannot write (" + error.message() + ")");
     }
+    flushFolder(folder);
 }
 
 void writeTextAtomically(const std::filesystem::path& target, std::string_view text,

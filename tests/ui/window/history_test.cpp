@@ -17,6 +17,21 @@ wltcl::core::LocatorResult located() {
     return result;
 }
 
+QString journalMode(const QString& path) {
+    QString mode;
+    {
+        QSqlDatabase database = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("mode"));
+        database.setDatabaseName(path);
+        if (database.open()) {
+            QSqlQuery query(database);
+            if (query.exec(QStringLiteral("PRAGMA journal_mode")) && query.next()) mode = query.value(0).toString();
+        }
+        database.close();
+    }
+    QSqlDatabase::removeDatabase(QStringLiteral("mode"));
+    return mode;
+}
+
 }  // namespace
 
 class HistoryTest : public QObject {
@@ -33,6 +48,8 @@ private slots:
             failed.reason = "fewer than 4 longitudinal edges found";
             QVERIFY(history.record(failed, QStringLiteral("/data/truck_8.pcd"), QStringLiteral("bay 3")));
         }
+        // Written with a write-ahead log: a power cut mid-insert keeps the runs before it.
+        QCOMPARE(journalMode(path), QStringLiteral("wal"));
         RunHistory again(path);
         const auto all = again.entries();
         QCOMPARE(all.size(), 2);

@@ -20,7 +20,15 @@ RunHistory::RunHistory(const QString& databasePath)
         return;
     }
     open_ = migrate();
-    if (!open_) error_ = QStringLiteral("%1: %2").arg(databasePath, error_);
+    if (!open_) {
+        error_ = QStringLiteral("%1: %2").arg(databasePath, error_);
+        return;
+    }
+    // Write-ahead logging: a power cut mid-insert leaves the last complete run in place, and a
+    // reader (the history dialog, a script) never blocks the run being recorded. A file system
+    // without shared memory keeps the default journal, which is still safe.
+    QSqlQuery(database).exec(QStringLiteral("PRAGMA journal_mode=WAL"));
+    QSqlQuery(database).exec(QStringLiteral("PRAGMA synchronous=NORMAL"));
 }
 
 RunHistory::~RunHistory() {
