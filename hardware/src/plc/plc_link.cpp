@@ -44,7 +44,11 @@ void PlcLink::run() {
             std::lock_guard<std::mutex> lock(mutex_);
             if (!running_) return;
         }
-        if (!ensureConnected()) continue;
+        if (!ensureConnected()) {
+            failWaitingJobs();
+            continue;
+        }
+        stopOwedMotion();
         pollOnce();
         if (client_.connected()) {
             inJob_ = true;
@@ -102,8 +106,40 @@ void PlcLink::runJobs() {
             jobs_.pop_front();
         }
         job(client_);
-        if (!client_.connected()) return;  // the job hit a link error: reconnect first
+        if (!client_.connected()) {  // the job hit a link error: reconnect, and stop first
+            stopOwed_ = true;
+            return;
+        }
     }
+}
+
+void PlcLink::failWaitingJobs() {
+    while (true) {
+        Job job;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (jobs_.empty() || !running_) return;
+            job = std::move(jobs_.front());
+            jobs_.pop_front();
+        }
+        inJob_ = true;
+        job(client_);  // every call fails with "not connected to the PLC"; the job reports it
+        inJob_ = false;
+    }
+}
+
+void PlcLink::stopOwedMotion() {
+    if (!stopOwed_ || !client_.connected()) return;
+    const bool acknowledged = client_.send(plc::Command::Stop);
+    if (acknowledged) {
+        stopOwed_ = false;
+        emit platformStopped(true, QStringLiteral("the link came back after it was lost during a platform move: STOP sent and acknowledged"));
+        return;
+    }
+    if (!client_.connected()) return;  // lost again: the next reconnect tries again
+    stopOwed_ = false;
+    emit platformStopped(false, QStringLiteral("the link came back after it was lost during a platform move, and STOP was not acknowledged (%1): check the platform before the next sweep")
+                                    .arg(QString::fromStdString(client_.lastError().message)));
 }
 
 void PlcLink::lose(const std::string& reason) {
@@ -114,7 +150,7 @@ void PlcLink::lose(const std::string& reason) {
 
 void PlcLink::waitFor(std::chrono::milliseconds duration) {
     std::unique_lock<std::mutex> lock(mutex_);
-    wake_.wait_for(lock, duration, [this] { return !running_ || (!jobs_.empty() && client_.connected()); });
+    wake_.wait_for(lock, duration, [this] { return !running_ || !jobs_.empty(); });
 }
 
 }  // namespace wltcl::hardware

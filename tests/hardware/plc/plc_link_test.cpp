@@ -3,6 +3,8 @@
 
 #include <condition_variable>
 #include <mutex>
+#include <optional>
+#include <thread>
 
 #include "wltcl/hardware/plc/plc_emulator.h"
 #include "wltcl/hardware/plc/plc_link.h"
@@ -22,6 +24,11 @@ public:
         QObject::connect(&link, &PlcLink::linkLost, &link, [this](const QString& r) { update([&] { reasons_.push_back(r.toStdString()); }); },
                          Qt::DirectConnection);
         QObject::connect(&link, &PlcLink::linkRestored, &link, [this] { update([&] { ++restored_; }); }, Qt::DirectConnection);
+        QObject::connect(&link, &PlcLink::platformStopped, &link,
+                         [this](bool acknowledged, const QString& detail) {
+                             update([&] { stops_.push_back({acknowledged, detail.toStdString()}); });
+                         },
+                         Qt::DirectConnection);
     }
     template <typename Condition>
     bool waitFor(Condition condition, std::chrono::milliseconds limit = 10s) {
@@ -31,6 +38,7 @@ public:
     PlcStatus last_;
     int statuses_ = 0, restored_ = 0;
     std::vector<std::string> reasons_;
+    std::vector<std::pair<bool, std::string>> stops_;
 
 private:
     template <typename Change>
@@ -104,6 +112,68 @@ TEST(PlcLinkTest, AFrozenPlcProgramCountsAsLost) {
     EXPECT_EQ(observer.reasons_.size(), 1u);
     plc.freezeProgram(false);
     EXPECT_TRUE(observer.waitFor([](const Observer& o) { return o.restored_ >= 2; }));
+}
+
+// A job posted while the PLC is unreachable must not wait for it (the operator's Cancel would
+// not reach it): it runs against the disconnected client and meets the link error.
+TEST(PlcLinkTest, AJobPostedWhileThePlcIsDownReportsInsteadOfWaiting) {
+    int port = 0;
+    {
+        PlcEmulator gone;
+        ASSERT_TRUE(gone.start());
+        port = gone.port();
+    }
+    PlcLink link(settingsFor(port), 50ms);
+    Observer observer(link);
+    link.start();
+    ASSERT_TRUE(observer.waitFor([](const Observer& o) { return !o.reasons_.empty(); }));
+    std::mutex mutex;
+    std::condition_variable done;
+    std::optional<PlcErrorKind> kind;
+    link.post([&](PlcClient& client) {
+        const bool sent = client.send(Command::Enable);
+        std::lock_guard<std::mutex> lock(mutex);
+        kind = sent ? PlcErrorKind::None : client.lastError().kind;
+        done.notify_all();
+    });
+    std::unique_lock<std::mutex> lock(mutex);
+    ASSERT_TRUE(done.wait_for(lock, 5s, [&] { return kind.has_value(); })) << "the job is still waiting for the link";
+    EXPECT_EQ(*kind, PlcErrorKind::Link);
+}
+
+// The link drops while the platform moves: the job ends on the link error, the link comes back
+// within a fraction of a second and the PLC's watchdog never trips. The reconnect must stop the
+// platform, or it finishes its move unattended.
+TEST(PlcLinkTest, ALinkLostDuringAMoveIsFollowedByStopOnReconnect) {
+    PlcEmulator plc;
+    ASSERT_TRUE(plc.start());
+    PlcLink link(settingsFor(plc.port()), 50ms);
+    Observer observer(link);
+    link.start();
+    ASSERT_TRUE(observer.waitFor([](const Observer& o) { return o.restored_ == 1; }));
+    link.post([&](PlcClient& client) {
+        client.send(Command::Enable);
+        client.send(Command::Home);
+        for (int i = 0; i < 200; ++i) {
+            const auto status = client.poll();
+            if (status && status->has(kHomed) && status->has(kInPosition)) break;
+            std::this_thread::sleep_for(20ms);
+        }
+        PlcCommandArguments move;
+        move.targetMdeg = 90'000;
+        move.speedMdps = 2'000;  // 45 s to get there
+        move.accelerationMdps2 = 20'000;
+        ASSERT_TRUE(client.send(Command::MoveAbs, move)) << client.lastError().message;
+        plc.dropConnection();
+        for (int i = 0; i < 100 && client.connected(); ++i) {
+            client.poll();
+            std::this_thread::sleep_for(20ms);
+        }
+    });
+    ASSERT_TRUE(observer.waitFor([](const Observer& o) { return !o.stops_.empty(); }));
+    EXPECT_TRUE(observer.stops_.front().first) << observer.stops_.front().second;
+    EXPECT_TRUE(observer.waitFor([](const Observer& o) { return !o.last_.has(kMoving) && o.last_.speedMdps == 0; }, 3s))
+        << "the platform is still moving at " << observer.last_.speedMdps << " mdeg/s";
 }
 
 }  // namespace

@@ -44,6 +44,19 @@ void feedLidarCounters(DeviceStatusDock* dock, DeviceSession* devices) {
     });
 }
 
+// What the PLC link tells the operator: a loss, and the STOP owed after a loss mid-move.
+template <typename Log>
+void logLinkEvents(QObject* context, hardware::PlcLink* link, Log log) {
+    QObject::connect(link, &hardware::PlcLink::linkLost, context,
+                     [log](const QString& reason) { log(QObject::tr("PLC lost: %1").arg(reason), LogDock::Level::Warning); },
+                     Qt::QueuedConnection);
+    QObject::connect(link, &hardware::PlcLink::platformStopped, context,
+                     [log](bool acknowledged, const QString& detail) {
+                         log(QObject::tr("Platform: %1").arg(detail), acknowledged ? LogDock::Level::Warning : LogDock::Level::Error);
+                     },
+                     Qt::QueuedConnection);
+}
+
 }  // namespace
 
 void MainWindow::connectPlc(const hardware::PlcClient::Settings& settings, quint16 lidarPort) {
@@ -52,8 +65,7 @@ void MainWindow::connectPlc(const hardware::PlcClient::Settings& settings, quint
     deviceDock_->attach(devices_->link(), devices_->description());
     feedLidarCounters(deviceDock_, devices_);
     const QString where = devices_->description();
-    connect(devices_->link(), &hardware::PlcLink::linkLost, this, [this](const QString& reason) { log(tr("PLC lost: %1").arg(reason), LogDock::Level::Warning); },
-            Qt::QueuedConnection);
+    logLinkEvents(this, devices_->link(), [this](const QString& message, LogDock::Level level) { log(message, level); });
     connect(devices_->link(), &hardware::PlcLink::linkRestored, this, [this, where] { log(tr("Connected to %1").arg(where)); },
             Qt::QueuedConnection);
     updateActionStates();
@@ -66,8 +78,7 @@ bool MainWindow::connectSimulatedDevices(std::uint64_t seed) {
     if (!started) return false;
     deviceDock_->attach(devices_->link(), devices_->description());
     feedLidarCounters(deviceDock_, devices_);
-    connect(devices_->link(), &hardware::PlcLink::linkLost, this, [this](const QString& reason) { log(tr("PLC lost: %1").arg(reason), LogDock::Level::Warning); },
-            Qt::QueuedConnection);
+    logLinkEvents(this, devices_->link(), [this](const QString& message, LogDock::Level level) { log(message, level); });
     log(tr("Simulated loading bay %1 started; its site was commissioned from a sweep of the cleared bay").arg(seed));
     updateActionStates();
     return true;

@@ -31,7 +31,9 @@ public:
 
     void start();
     void stop();
-    // Runs `job` on the worker with the connected client; jobs wait while the link is down.
+    // Runs `job` on the worker with the client. While the link is down a job does not wait for
+    // it: it runs at once against the disconnected client, meets the link error and reports it
+    // (before, a job posted then waited forever and ignored Cancel).
     void post(Job job);
 
     // Polls without change of PLC_ALIVE after which the PLC counts as lost (3.6: about 0.5 s).
@@ -41,12 +43,18 @@ signals:
     void statusChanged(const wltcl::hardware::PlcStatus& status);
     void linkLost(const QString& reason);
     void linkRestored();  // connected and PLC_ALIVE counting
+    // After a job (a sweep, a move) lost the link, the reconnect sends STOP before anything
+    // else: the PLC's watchdog would not trip once heartbeats resume, and the platform would
+    // finish its move unattended. `acknowledged` false: STOP was not acknowledged either.
+    void platformStopped(bool acknowledged, const QString& detail);
 
 private:
     void run();
     bool ensureConnected();
     void pollOnce();
     void runJobs();
+    void failWaitingJobs();
+    void stopOwedMotion();
     void lose(const std::string& reason);
     void waitFor(std::chrono::milliseconds duration);
 
@@ -60,6 +68,7 @@ private:
     bool running_ = false;
     bool lossReported_ = false, confirmed_ = false, haveAlive_ = false;
     bool inJob_ = false;  // worker thread only
+    bool stopOwed_ = false;  // a job ended on a link error; worker thread only
     int frozenPolls_ = 0;
     std::uint16_t lastAlive_ = 0;
 };
