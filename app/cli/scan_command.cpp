@@ -119,6 +119,10 @@ void addOptions(QCommandLineParser& parser) {
     parser.addOption({QStringLiteral("plc"), QStringLiteral("PLC address, IPv4[:port]."), QStringLiteral("address")});
     parser.addOption({QStringLiteral("simulated"), QStringLiteral("Scan the simulated loading bay instead of devices.")});
     parser.addOption({QStringLiteral("seed"), QStringLiteral("Simulated bay: which truck (default 1)."), QStringLiteral("n")});
+    parser.addOption({QStringLiteral("lidar-address"),
+                      QStringLiteral("Accept LiDAR packets only from this address (the sensor's; default: any sender, "
+                                     "or 127.0.0.1 with --simulated)."),
+                      QStringLiteral("address")});
     parser.addOption({QStringLiteral("lidar-port"), QStringLiteral("UDP port the LiDAR sends to (default 2368)."),
                       QStringLiteral("port")});
     parser.addOption({QStringLiteral("site"), QStringLiteral("Site file: locate and publish after the scan."),
@@ -179,6 +183,17 @@ int runScan(const QStringList& arguments) {
             parameters = core::loadLocatorParameters(parser.value(QStringLiteral("params")).toStdString());
 
         hardware::LakibeamReceiver receiver;
+        if (parser.isSet(QStringLiteral("lidar-address"))) {
+            const QHostAddress sensor(parser.value(QStringLiteral("lidar-address")));
+            if (sensor.isNull()) {
+                printError("--lidar-address: '" + parser.value(QStringLiteral("lidar-address")).toStdString() +
+                           "' is not an IP address");
+                return kBadInput;
+            }
+            receiver.setSensorAddress(sensor);
+        } else if (simulated) {
+            receiver.setSensorAddress(QHostAddress::LocalHost);
+        }
         const quint16 lidarPort = portOption(parser, QStringLiteral("lidar-port"), simulated ? 0 : 2368);
         if (!receiver.start(simulated ? QHostAddress::LocalHost : QHostAddress::Any, lidarPort)) {
             printError("LiDAR receiver: " + receiver.errorString().toStdString());

@@ -53,10 +53,27 @@ void LakibeamReceiver::readPending() {
     while (socket_->hasPendingDatagrams()) {
         const QNetworkDatagram datagram = socket_->receiveDatagram(kMsopPacketBytes + 64);
         const std::uint64_t arrivedUs = pcClockMicroseconds();
+        if (!sensor_.isNull() && !datagram.senderAddress().isEqual(sensor_, QHostAddress::TolerantConversion)) {
+            ++foreign_;
+            continue;
+        }
         const QByteArray data = datagram.data();
         std::lock_guard<std::mutex> lock(mutex_);
         const std::size_t before = points.size();
-        if (decoder_.feed(reinterpret_cast<const std::uint8_t*>(data.constData()), static_cast<std::size_t>(data.size()), points)) {
+        const bool accepted =
+            decoder_.feed(reinterpret_cast<const std::uint8_t*>(data.constData()), static_cast<std::size_t>(data.size()), points);
+        if (decoder_.statistics().restarts != restartsSeen_) {
+            // A restarted sensor clock maps afresh; the points already decoded keep their times.
+            restartsSeen_ = decoder_.statistics().restarts;
+            for (std::size_t i = before; i < points.size(); ++i) points[i].pcTimeUs = clock_.toPc(points[i].sensorTimeUs);
+            clock_ = core::ClockMapper();
+            if (accepted) {
+                clock_.observe(decoder_.newestStampUs(), arrivedUs);
+                lastPacketPcUs_ = arrivedUs;
+            }
+            continue;
+        }
+        if (accepted) {
             clock_.observe(decoder_.newestStampUs(), arrivedUs);
             lastPacketPcUs_ = arrivedUs;
         }
@@ -67,7 +84,7 @@ void LakibeamReceiver::readPending() {
         std::lock_guard<std::mutex> lock(mutex_);
         queue_.insert(queue_.end(), points.begin(), points.end());
         if (queue_.size() > kMaximumQueuedPoints) {
-            const std::size_t excess = queue_.size() - kMaximumQueuedPoints;
+            const std::size_t excess = queue_.size() - kMaximumQueuedPoints / 2;
             queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(excess));
             dropped_ += excess;
         }

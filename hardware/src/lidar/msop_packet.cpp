@@ -68,6 +68,9 @@ std::vector<std::uint8_t> encodeMsop(const MsopPacket& packet) {
     return data;
 }
 
+// A stamp this far behind the newest one is a restarted sensor clock, not a late packet.
+constexpr std::uint32_t kRestartJumpUs = 1'000'000;
+
 bool MsopDecoder::feed(const std::uint8_t* data, std::size_t size, std::vector<LidarPoint>& points) {
     const auto packet = decodeMsop(data, size);
     if (!packet) {
@@ -79,7 +82,14 @@ bool MsopDecoder::feed(const std::uint8_t* data, std::size_t size, std::vector<L
     std::uint64_t time = packet->timestampUs;
     if (started_) {
         if (packet->timestampUs < lastStamp_ && lastStamp_ - packet->timestampUs > 0x80000000u) ++wraps_;
-        else if (packet->timestampUs < lastStamp_) {
+        else if (packet->timestampUs + kRestartJumpUs < lastStamp_) {
+            // Not a late packet (those are milliseconds late on a LAN) but a clock that started
+            // again: dropping everything older than the last stamp would lose up to 36 minutes.
+            flush(points);
+            ++statistics_.restarts;
+            wraps_ = 0;
+            time = packet->timestampUs;
+        } else if (packet->timestampUs < lastStamp_) {
             ++statistics_.outOfOrder;
             return false;  // late: its neighbours are already out
         }

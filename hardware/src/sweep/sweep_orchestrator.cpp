@@ -218,9 +218,14 @@ ScanOutcome SweepOrchestrator::run(PlcClient& plc, core::Progress& progress, con
     outcome.sweepId = sweep.sweepId;
     outcome.lidar = diagnosticsSince(lidar_, statisticsBefore, droppedBefore);
     if (!sweep.completed) {
-        if (watch.lidarSilent())
-            return finishWith(SweepState::Fault, "no LiDAR data for " + std::to_string(settings_.lidarSilenceLimit.count()) +
-                                                     " ms during the sweep; stopped");
+        if (watch.lidarSilent()) {
+            std::string why = "no LiDAR data for " + std::to_string(settings_.lidarSilenceLimit.count()) +
+                              " ms during the sweep; stopped";
+            // Packets that came, but not from the sensor's address: the address setting is wrong.
+            if (const auto foreign = lidar_.foreignDatagrams(); foreign > 0)
+                why += " (" + std::to_string(foreign) + " packets came from another address than the LiDAR's configured one)";
+            return finishWith(SweepState::Fault, why);
+        }
         if (sweep.cancelled) return finishWith(SweepState::Cancelled, sweep.error.message);
         return finishWith(SweepState::Fault, plcFailure(sweep.error));
     }

@@ -66,6 +66,29 @@ TEST(LakibeamUdpTest, HostileDatagramsAreCountedAndIgnored) {
     EXPECT_EQ(receiver.statistics().malformed, 50u);
 }
 
+// Only the configured sensor feeds a sweep: the same packets from another sender are counted
+// and dropped.
+TEST(LakibeamUdpTest, PacketsFromAnotherSenderThanTheSensorAreDropped) {
+    SimulatedLakibeam lidar([](double, std::uint64_t) { return SimulatedLakibeam::Return{3.0, 10}; });
+    LakibeamReceiver elsewhere;
+    elsewhere.setSensorAddress(QHostAddress(QStringLiteral("192.168.198.2")));
+    ASSERT_TRUE(elsewhere.start(QHostAddress::LocalHost, 0));
+    lidar.send(QHostAddress::LocalHost, elsewhere.boundPort(), 20);
+    QElapsedTimer timer;
+    timer.start();
+    while (elsewhere.foreignDatagrams() < 20 && timer.elapsed() < 5000) QThread::msleep(5);
+    EXPECT_EQ(elsewhere.foreignDatagrams(), 20u);
+    EXPECT_TRUE(elsewhere.takePoints().empty());
+    EXPECT_EQ(elsewhere.statistics().packets, 0u);
+
+    LakibeamReceiver here;
+    here.setSensorAddress(QHostAddress::LocalHost);
+    ASSERT_TRUE(here.start(QHostAddress::LocalHost, 0));
+    lidar.send(QHostAddress::LocalHost, here.boundPort(), 3);
+    EXPECT_EQ(collect(here, 2 * 192).size(), 2u * 192u);
+    EXPECT_EQ(here.foreignDatagrams(), 0u);
+}
+
 TEST(LakibeamUdpTest, ABusyPortIsReportedNotIgnored) {
     QUdpSocket holder;
     ASSERT_TRUE(holder.bind(QHostAddress::LocalHost, 0));

@@ -107,5 +107,25 @@ TEST(MsopDecoderTest, UnwrapsTheStampAndCountsLostLateAndMalformedPackets) {
     for (std::size_t i = 1; i < points.size(); ++i) EXPECT_GE(points[i].sensorTimeUs, points[i - 1].sensorTimeUs);
 }
 
+// A sensor that rebooted starts its clock again: its packets are not "late" (before, every one
+// was dropped as out of order until the clock passed the old stamp, up to 36 minutes).
+TEST(MsopDecoderTest, ARestartedSensorClockStartsTheStreamAfreshInsteadOfDroppingIt) {
+    MsopDecoder decoder;
+    std::vector<LidarPoint> points;
+    auto feed = [&](const MsopPacket& p) {
+        const auto bytes = encodeMsop(p);
+        return decoder.feed(bytes.data(), bytes.size(), points);
+    };
+    feed(makePacket(9000, 40, 600'000'000u));
+    feed(makePacket(9480, 40, 600'005'333u));
+    EXPECT_TRUE(feed(makePacket(0, 40, 1'000u)));  // rebooted
+    EXPECT_TRUE(feed(makePacket(480, 40, 6'333u)));
+    EXPECT_TRUE(feed(makePacket(960, 40, 11'666u)));
+    decoder.flush(points);
+    EXPECT_EQ(decoder.statistics().restarts, 1u);
+    EXPECT_EQ(decoder.statistics().outOfOrder, 0u);
+    EXPECT_EQ(points.size(), 5u * 192u) << "every packet, before and after the reboot, gives its points";
+}
+
 }  // namespace
 }  // namespace wltcl::hardware

@@ -32,6 +32,12 @@ public:
     quint16 boundPort() const { return boundPort_; }
     QString errorString() const { return error_; }
 
+    // Accepts datagrams only from this sender (the configured sensor); others are counted and
+    // dropped, so no other host on the network can feed points into a sweep. A null address
+    // (the default) accepts any sender. Call before start().
+    void setSensorAddress(const QHostAddress& sensor) { sensor_ = sensor; }
+    std::uint64_t foreignDatagrams() const { return foreign_.load(); }
+
     // Moves the queued points out.
     std::vector<LidarPoint> takePoints();
     MsopDecoder::Statistics statistics() const;
@@ -40,7 +46,9 @@ public:
     // uses it to notice a silent LiDAR.
     std::uint64_t lastPacketPcUs() const { return lastPacketPcUs_.load(); }
 
-    static constexpr std::size_t kMaximumQueuedPoints = 4'000'000;  // about 2 min of data
+    // About 2 min of data. Beyond it the oldest half goes at once (a drop per datagram would
+    // move the whole queue every 0.3 ms).
+    static constexpr std::size_t kMaximumQueuedPoints = 4'000'000;
 
 signals:
     void pointsAvailable();
@@ -58,6 +66,9 @@ private:
     std::atomic<std::uint64_t> lastPacketPcUs_{0};
     std::vector<LidarPoint> queue_;
     std::uint64_t dropped_ = 0;
+    std::uint64_t restartsSeen_ = 0;
+    QHostAddress sensor_;
+    std::atomic<std::uint64_t> foreign_{0};
 };
 
 }  // namespace wltcl::hardware

@@ -61,6 +61,9 @@ class MsopDecoder {
 public:
     struct Statistics {
         std::uint64_t packets = 0, malformed = 0, invalidBlocks = 0, lostPackets = 0, outOfOrder = 0;
+        // The sensor's clock started again (a reboot, a power dip): its stamp fell back by more
+        // than any late packet could. The stream starts afresh from that packet.
+        std::uint64_t restarts = 0;
     };
 
     // Feeds one datagram; points of the previous packet are appended to `points` (a packet is
