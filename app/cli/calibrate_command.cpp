@@ -118,8 +118,7 @@ int runSimulateCalibration(const QStringList& arguments) {
         return kBadInput;
     }
     try {
-        const std::filesystem::path folder = parser.value(QStringLiteral("out")).toStdString();
-        std::filesystem::create_directories(folder);
+        const std::filesystem::path folder = outputFolder(parser);
         const core::TriangleMesh mesh = core::calibrationBoards(boards, seed);
         core::LidarMounting truth;
         truth.rotation = Eigen::Vector3d(-1.46, 5.36, -0.45) * (M_PI / 180.0);

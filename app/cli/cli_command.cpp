@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "wltcl/core/common/input_error.h"
 #include "wltcl/core/io/atomic_file.h"
 
 namespace wltcl::cli {
@@ -30,6 +31,17 @@ bool parseArguments(QCommandLineParser& parser, const QStringList& arguments,
         return false;
     }
     return true;
+}
+
+std::filesystem::path outputFolder(const QCommandLineParser& parser, const QString& option) {
+    const std::filesystem::path folder = parser.value(option).toStdString();
+    const std::string name = "--" + option.toStdString() + " " + folder.string();
+    if (std::filesystem::exists(folder) && !std::filesystem::is_directory(folder))
+        throw core::InputError(name + ": is a file; give a folder (the files are written into it)");
+    std::error_code error;
+    std::filesystem::create_directories(folder, error);
+    if (error) throw core::InputError(name + ": cannot create the folder (" + error.message() + ")");
+    return folder;
 }
 
 void printError(const std::string& message) {

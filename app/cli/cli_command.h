@@ -1,5 +1,7 @@
 #pragma once
 
+#include <filesystem>
+
 #include <QCommandLineParser>
 #include <QStringList>
 
@@ -26,6 +28,10 @@ bool parseArguments(QCommandLineParser& parser, const QStringList& arguments,
 
 // Prints "wltcl-cli: <message>" as one line on stderr.
 void printError(const std::string& message);
+
+// The folder an --out option names, created when missing; an InputError that names the option
+// when it is a file or cannot be created.
+std::filesystem::path outputFolder(const QCommandLineParser& parser, const QString& option = QStringLiteral("out"));
 
 // Writes text to the file atomically, or to stdout when path is empty.
 void writeOutput(const QString& path, const std::string& text);

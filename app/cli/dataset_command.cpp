@@ -118,7 +118,7 @@ int runDataset(const QStringList& arguments) {
         if (parser.isSet(QStringLiteral("variant")))
             settings.variant = core::scanVariantFromString(parser.value(QStringLiteral("variant")).toStdString());
         StderrProgress progress;
-        core::writeDataset(parser.value(QStringLiteral("out")).toStdString(), settings, progress);
+        core::writeDataset(outputFolder(parser), settings, progress);
     } catch (const core::InputError& error) {
         printError(error.what());
         return kBadInput;

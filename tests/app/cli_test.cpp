@@ -49,6 +49,24 @@ TEST(CliTest, InfoDescribesACloudAsJson) {
     EXPECT_FLOAT_EQ(info["bounds"]["max"][0].get<float>(), 9.0f);
 }
 
+// An --out naming a file (a typo, a reused path) is named, and the file is left as it was.
+TEST(CliTest, AnOutputFolderThatIsAFileIsNamedAndLeftAlone) {
+    const auto path = std::filesystem::temp_directory_path() / "wltcl_cli_out_is_a_file.json";
+    std::ofstream(path) << "{\"keep\": true}\n";
+    for (const std::vector<std::string>& command :
+         {std::vector<std::string>{"simulate-calibration", "--out", path.string()},
+          std::vector<std::string>{"dataset", "--out", path.string(), "--count", "1"}}) {
+        const auto run = runCli(command);
+        EXPECT_EQ(run.exitCode, 2) << command.front();
+        EXPECT_NE(run.standardError.find("--out " + path.string() + ": is a file"), std::string::npos)
+            << run.standardError;
+    }
+    std::ifstream in(path);
+    const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::filesystem::remove(path);
+    EXPECT_EQ(content, "{\"keep\": true}\n");
+}
+
 TEST(CliTest, CorruptCloudIsBadInputNamingTheFile) {
     const auto path = std::filesystem::temp_directory_path() / "wltcl_cli_corrupt.pcd";
     std::ofstream(path) << "VERSION .7\nFIELDS x y z\nnonsense\n";
