@@ -5,8 +5,12 @@
 #include <QtTest>
 
 #include "wltcl/ui/history/run_history.h"
+#include "wltcl/ui/history/scan_archive.h"
+
+#include <limits>
 
 using wltcl::ui::RunHistory;
+using wltcl::ui::ScanArchive;
 
 namespace {
 
@@ -59,6 +63,37 @@ private slots:
         QCOMPARE(all[1].totalMs, 42.0);
         QVERIFY(all[1].resultJson.contains(QStringLiteral("\"status\": \"ok\"")));
         QCOMPARE(again.entries(10, QStringLiteral("edges")).size(), 1);
+    }
+
+    // A bay scans a truck every few minutes: the archive keeps the newest, and keeps the disk
+    // from filling.
+    void theScanArchiveKeepsTheNewestAndLeavesTheDiskRoom() {
+        QTemporaryDir folder;
+        wltcl::core::Cloud cloud;
+        for (int i = 0; i < 100; ++i) {
+            wltcl::core::Point p;
+            p.x = static_cast<float>(i);
+            cloud.push_back(p);
+        }
+        ScanArchive archive(folder.path(), 2, 0);
+        QStringList kept;
+        for (int i = 0; i < 3; ++i) {
+            QString problem;
+            kept << archive.keep(cloud, &problem);
+            QVERIFY2(!kept.back().isEmpty(), qPrintable(problem));
+            QTest::qWait(5);  // the names carry the time to the millisecond
+        }
+        QVERIFY(!QFile::exists(kept[0]));
+        QVERIFY(QFile::exists(kept[1]));
+        QVERIFY(QFile::exists(kept[2]));
+
+        ScanArchive fullDisk(folder.path(), 10, std::numeric_limits<qint64>::max() / 2);
+        QString problem;
+        QVERIFY(fullDisk.keep(cloud, &problem).isEmpty());
+        QVERIFY2(problem.contains(QStringLiteral("free on the disk")), qPrintable(problem));
+
+        ScanArchive none(folder.path(), 0, 0);
+        QVERIFY(none.keep(cloud, &problem).isEmpty());
     }
 
     void aCorruptDatabaseIsReportedNotFatal() {

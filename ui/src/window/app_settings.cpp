@@ -43,6 +43,7 @@ AppSettings AppSettings::load(const QSettings& store) {
     s.resultServerPort = static_cast<quint16>(store.value(QStringLiteral("results/server_port"), s.resultServerPort).toUInt());
     s.language = store.value(QStringLiteral("language"), s.language).toString();
     s.metres = store.value(QStringLiteral("units"), QStringLiteral("mm")).toString() == QLatin1String("m");
+    s.scansKept = store.value(QStringLiteral("scans/kept"), s.scansKept).toInt();
     return s;
 }
 
@@ -62,6 +63,7 @@ void AppSettings::save(QSettings& store) const {
     store.setValue(QStringLiteral("results/server_port"), resultServerPort);
     store.setValue(QStringLiteral("language"), language);
     store.setValue(QStringLiteral("units"), metres ? QStringLiteral("m") : QStringLiteral("mm"));
+    store.setValue(QStringLiteral("scans/kept"), scansKept);
     store.sync();
 }
 
@@ -75,6 +77,8 @@ core::LocatorParameters AppSettings::locatorParameters() const {
 }
 
 QString AppSettings::problem() const {
+    if (scansKept < 0 || scansKept > 100000)
+        return QCoreApplication::translate("wltcl::ui::AppSettings", "The number of scans kept must be 0-100000 (0 keeps none)");
     if (!parametersFile.isEmpty()) {
         try {
             locatorParameters();

@@ -17,6 +17,7 @@
 #include "wltcl/ui/jobs/qt_progress.h"
 #include "wltcl/ui/view/cloud_view.h"
 #include "wltcl/ui/window/device_session.h"
+#include "wltcl/ui/history/scan_archive.h"
 #include "wltcl/ui/window/device_status_dock.h"
 #include "wltcl/ui/window/main_window.h"
 #include "wltcl/ui/window/result_dock.h"
@@ -216,17 +217,13 @@ void MainWindow::scanWhenReady() {
     });
 }
 
-// Keeps a scanned cloud in the data directory, so the history can open it again.
+// Keeps a scanned cloud in the data directory, so the history can open it again; the archive
+// bounds how many are kept and keeps the disk from filling.
 QString MainWindow::keepScanCloud(const core::Cloud& cloud) {
     const QString folder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/scans");
-    QDir().mkpath(folder);
-    const QString path = folder + QStringLiteral("/scan-%1.pcd").arg(QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")));
-    try {
-        core::saveCloud(cloud, path.toStdString());
-    } catch (const core::InputError& error) {
-        log(tr("Cannot keep the scan: %1").arg(QString::fromUtf8(error.what())));
-        return {};
-    }
+    QString problem;
+    const QString path = ScanArchive(folder, settings_.scansKept).keep(cloud, &problem);
+    if (!problem.isEmpty()) log(tr("Cannot keep the scan: %1").arg(problem), LogDock::Level::Warning);
     return path;
 }
 

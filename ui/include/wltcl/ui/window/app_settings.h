@@ -31,6 +31,7 @@ struct AppSettings {
     quint16 resultServerPort = 1502;
     QString language = QStringLiteral("en");
     bool metres = false;                    // corners on screen in metres instead of millimetres
+    int scansKept = 500;                    // newest scanned clouds kept for the history; 0: none
 
     static AppSettings load(const QSettings& store);
     void save(QSettings& store) const;
