@@ -96,16 +96,17 @@ void PlcLink::pollOnce() {
     if (confirmed_) emit statusChanged(*status);
 }
 
+std::optional<PlcLink::Job> PlcLink::takeJob() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (jobs_.empty() || !running_) return std::nullopt;
+    Job job = std::move(jobs_.front());
+    jobs_.pop_front();
+    return job;
+}
+
 void PlcLink::runJobs() {
-    while (true) {
-        Job job;
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            if (jobs_.empty() || !running_) return;
-            job = std::move(jobs_.front());
-            jobs_.pop_front();
-        }
-        job(client_);
+    while (const auto job = takeJob()) {
+        (*job)(client_);
         if (!client_.connected()) {  // the job hit a link error: reconnect, and stop first
             stopOwed_ = true;
             return;
@@ -114,16 +115,9 @@ void PlcLink::runJobs() {
 }
 
 void PlcLink::failWaitingJobs() {
-    while (true) {
-        Job job;
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            if (jobs_.empty() || !running_) return;
-            job = std::move(jobs_.front());
-            jobs_.pop_front();
-        }
+    while (const auto job = takeJob()) {
         inJob_ = true;
-        job(client_);  // every call fails with "not connected to the PLC"; the job reports it
+        (*job)(client_);  // every call fails with "not connected to the PLC"; the job reports it
         inJob_ = false;
     }
 }

@@ -8,6 +8,7 @@
 #include <deque>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "wltcl/hardware/plc/plc_client.h"
@@ -52,6 +53,7 @@ private:
     void run();
     bool ensureConnected();
     void pollOnce();
+    std::optional<Job> takeJob();
     void runJobs();
     void failWaitingJobs();
     void stopOwedMotion();
