@@ -16,6 +16,7 @@ namespace {
 using namespace plc;
 
 constexpr auto kAcknowledgePoll = std::chrono::milliseconds(10);
+constexpr auto kHeartbeatInterval = std::chrono::milliseconds(100);
 
 std::int32_t int32At(const std::uint16_t* registers, int address) {
     return unpackInt32({registers[address], registers[address + 1]}, WordOrder::HighWordFirst);
@@ -111,11 +112,7 @@ std::optional<PlcStatus> PlcClient::poll() {
         fail(PlcErrorKind::Link, "not connected to the PLC");
         return std::nullopt;
     }
-    heartbeat_ = static_cast<std::uint16_t>(heartbeat_ + 1);
-    if (modbus_write_register(context_, kPcHeartbeat, heartbeat_) != 1) {
-        failFromErrno("write PC_HEARTBEAT");
-        return std::nullopt;
-    }
+    if (!beat()) return std::nullopt;
     std::array<std::uint16_t, kStatusRegisters> registers{};
     if (modbus_read_registers(context_, kStatusAddress, kStatusRegisters, registers.data()) != kStatusRegisters) {
         failFromErrno("read the status block");
@@ -129,6 +126,12 @@ std::optional<PlcStatus> PlcClient::poll() {
     }
     if (observer_) observer_(status);
     return status;
+}
+
+bool PlcClient::beat() {
+    heartbeat_ = static_cast<std::uint16_t>(heartbeat_ + 1);
+    if (modbus_write_register(context_, kPcHeartbeat, heartbeat_) != 1) return failFromErrno("write PC_HEARTBEAT");
+    return true;
 }
 
 bool PlcClient::send(Command command, const PlcCommandArguments& arguments) {
@@ -150,8 +153,15 @@ bool PlcClient::send(Command command, const PlcCommandArguments& arguments) {
     sequence_ = sequence;
 
     const auto deadline = std::chrono::steady_clock::now() + settings_.acknowledgeTimeout;
+    // The register map asks for a heartbeat at least every 200 ms, also while a command waits
+    // for its acknowledgement (up to a second).
+    auto lastBeat = std::chrono::steady_clock::now();
     std::array<std::uint16_t, 2> reply{};  // CMD_ACK_SEQ, CMD_RESULT
     while (std::chrono::steady_clock::now() < deadline) {
+        if (std::chrono::steady_clock::now() - lastBeat >= kHeartbeatInterval) {
+            if (!beat()) return false;
+            lastBeat = std::chrono::steady_clock::now();
+        }
         if (modbus_read_registers(context_, kCmdAckSeq, 2, reply.data()) != 2) return failFromErrno("read CMD_ACK_SEQ");
         if (reply[0] == sequence) {
             const auto result = static_cast<CommandResult>(reply[1]);

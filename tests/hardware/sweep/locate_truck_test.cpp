@@ -61,6 +61,26 @@ protected:
     ScanSettings settings_;
 };
 
+template <typename Condition>
+void waitUntil(Condition condition, std::chrono::seconds limit = std::chrono::seconds(60)) {
+    const auto deadline = std::chrono::steady_clock::now() + limit;
+    while (!condition() && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+}
+
+// A locating step that takes its time (a dense cloud, a slow machine): the progress reports of
+// the locating stage take 600 ms each, 1.8-2.4 s in all.
+class SlowLocating final : public core::Progress {
+public:
+    void report(double fraction, std::string_view) override {
+        if (fraction >= 0.8 && reports_++ < 4) std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    }
+    bool cancelRequested() const override { return false; }
+
+private:
+    int reports_ = 0;
+};
+
 std::vector<double> cornersMm(const core::LocatorResult& result) {
     std::vector<double> values;
     for (const auto& point : result.keyPoints)
@@ -104,8 +124,11 @@ TEST_F(LocateTruckTest, AnAbortedScanLeavesNoResultWhereTheLastCornersWere) {
     ASSERT_TRUE(locate(progress).located());
     const ResultBlock before = devices_.plc().resultBlock();
 
+    // Mid-sweep by the platform's state, not by a fixed time (a loaded machine homes slower):
+    // back at the start after the first run's sweep, then a third of the way through.
     std::thread estop([this] {
-        std::this_thread::sleep_for(std::chrono::milliseconds(4000));  // mid-sweep
+        waitUntil([this] { return devices_.plc().angleDegrees() < 5.0; });
+        waitUntil([this] { return devices_.plc().angleDegrees() > 60.0; });
         devices_.plc().setEmergencyStop(true);
     });
     const LocateTruckOutcome aborted = locate(progress);
@@ -116,6 +139,18 @@ TEST_F(LocateTruckTest, AnAbortedScanLeavesNoResultWhereTheLastCornersWere) {
     EXPECT_EQ(after[1], static_cast<std::uint16_t>(ResultStatus::None));
     EXPECT_NE(after[0], before[0]) << "RESULT_SEQ moves on, so the robot sees the change";
     for (int i = 6; i < 54; ++i) EXPECT_EQ(after[static_cast<std::size_t>(i)], 0) << "corner register " << 100 + i;
+}
+
+// The PLC's watchdog (1 s here) must not trip while the PC locates: the heartbeat goes on.
+TEST_F(LocateTruckTest, ALocateSlowerThanThePlcWatchdogKeepsTheHeartbeatGoing) {
+    SlowLocating progress;
+    const auto started = std::chrono::steady_clock::now();
+    const LocateTruckOutcome outcome = locate(progress);
+    ASSERT_TRUE(outcome.located()) << outcome.summary;
+    ASSERT_GT(std::chrono::steady_clock::now() - started, std::chrono::milliseconds(1500));
+    const auto status = plc_->poll();
+    ASSERT_TRUE(status.has_value()) << plc_->lastError().message;
+    EXPECT_FALSE(status->has(plc::kPcCommLost)) << "the PLC latched PC_COMM_LOST during the locate";
 }
 
 TEST_F(LocateTruckTest, AnEmptyBayIsReportedAsNoVehicle) {

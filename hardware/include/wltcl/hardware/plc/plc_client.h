@@ -98,6 +98,8 @@ public:
 private:
     bool fail(PlcErrorKind kind, const std::string& message);
     bool failFromErrno(const std::string& what);
+    // Writes the next PC_HEARTBEAT (FC06); false with the error set when it could not.
+    bool beat();
 
     Settings settings_;
     modbus_t* context_ = nullptr;
