@@ -19,10 +19,12 @@ add_library(wltcl_ui
   src/history/run_history.cpp
   src/history/history_dock.cpp
   src/history/scan_archive.cpp
+  src/window/single_instance.cpp
   include/wltcl/ui/window/script_runner.h
   src/window/script_runner.cpp
   include/wltcl/ui/history/history_dock.h
   include/wltcl/ui/history/scan_archive.h
+  include/wltcl/ui/window/single_instance.h
   include/wltcl/ui/window/device_status_dock.h
   src/window/device_status_dock.cpp
   include/wltcl/ui/window/device_session.h

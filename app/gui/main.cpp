@@ -1,5 +1,7 @@
 // wltcl: the operator application.
 #include <QApplication>
+#include <QStandardPaths>
+#include <QMessageBox>
 #include <QCommandLineParser>
 #include <QFile>
 #include <QSettings>
@@ -15,6 +17,7 @@
 #include "wltcl/ui/window/app_settings.h"
 #include "wltcl/ui/window/language.h"
 #include "wltcl/ui/window/main_window.h"
+#include "wltcl/ui/window/single_instance.h"
 #include "wltcl/ui/window/script_runner.h"
 
 namespace {
@@ -85,6 +88,19 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "wltcl: no translation for language '%s' (available: %s)\n", qPrintable(language),
                      qPrintable(wltcl::ui::availableLanguages().join(QStringLiteral(", "))));
         return 2;
+    }
+
+    // One operator window per PC; scripted and offscreen runs (CI, tests) do not claim it.
+    std::unique_ptr<wltcl::ui::SingleInstance> instance;
+    if (!parser.isSet(QStringLiteral("offscreen")) && !parser.isSet(QStringLiteral("script")) &&
+        !parser.isSet(QStringLiteral("screenshot"))) {
+        instance = std::make_unique<wltcl::ui::SingleInstance>(
+            QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/wltcl.lock"));
+        if (!instance->claimed()) {
+            std::fprintf(stderr, "wltcl: %s\n", qPrintable(instance->problem()));
+            QMessageBox::warning(nullptr, QStringLiteral("WLTCL"), instance->problem());
+            return 1;
+        }
     }
 
     wltcl::ui::MainWindow window;

@@ -18,6 +18,8 @@ wltcl_add_qttest(wltcl_ui_cloud_view_render_test LABELS render PLATFORM xcb
 wltcl_add_qttest(wltcl_ui_history_test LABELS gui PLATFORM offscreen
   SOURCES window/history_test.cpp)
 target_link_libraries(wltcl_ui_history_test PRIVATE Qt6::Sql)
+wltcl_add_qttest(wltcl_ui_single_instance_test LABELS gui PLATFORM offscreen
+  SOURCES window/single_instance_test.cpp)
 wltcl_add_qttest(wltcl_ui_translation_test LABELS gui PLATFORM offscreen
   SOURCES window/translation_test.cpp)
 target_compile_definitions(wltcl_ui_translation_test PRIVATE WLTCL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
