@@ -6,7 +6,7 @@ wltcl_add_gtest(wltcl_core_common_test LABELS unit
   SOURCES common/point_array_test.cpp
   LIBRARIES wltcl::core)
 wltcl_add_gtest(wltcl_core_io_test LABELS unit
-  SOURCES io/cloud_io_test.cpp io/atomic_file_test.cpp
+  SOURCES io/cloud_io_test.cpp io/atomic_file_test.cpp io/mutated_input_test.cpp
   LIBRARIES wltcl::core)
 wltcl_add_gtest(wltcl_core_line_detection_test LABELS unit
   SOURCES line_detection/input_preparation_test.cpp line_detection/point_features_test.cpp
