@@ -82,6 +82,8 @@ private slots:
         chosen.resultTarget = AppSettings::ResultTarget::OwnServer;
         chosen.language = QStringLiteral("zh_CN");
         chosen.metres = true;
+        chosen.lidarAddress = QStringLiteral("192.168.198.2");
+        chosen.scansKept = 50;
         {
             QSettings store(file, QSettings::IniFormat);
             chosen.save(store);
@@ -95,6 +97,25 @@ private slots:
         QCOMPARE(loaded.resultTarget, AppSettings::ResultTarget::OwnServer);
         QCOMPARE(loaded.language, QStringLiteral("zh_CN"));
         QVERIFY(loaded.metres);
+        QCOMPARE(loaded.lidarAddress, chosen.lidarAddress);
+        QCOMPARE(loaded.scansKept, 50);
+    }
+
+    // Only the sensor's address feeds a sweep; a name or a typo is refused before it is used,
+    // and what the dialog does not show (the scans kept, the calibration file) survives it.
+    void theLidarAddressIsCheckedAndHiddenSettingsSurviveTheDialog() {
+        AppSettings start;
+        start.scansKept = 7;
+        start.calibrationFile = QStringLiteral("/srv/bay3/calibration.json");
+        wltcl::ui::SettingsDialog dialog(start);
+        dialog.realDevicesButton()->setChecked(true);
+        AppSettings wrong = dialog.settings();
+        wrong.lidarAddress = QStringLiteral("lidar.local");
+        QVERIFY(wrong.problem().contains(QStringLiteral("LiDAR address")));
+        wrong.lidarAddress = QStringLiteral("192.168.198.2");
+        QVERIFY(wrong.problem().isEmpty());
+        QCOMPARE(dialog.settings().scansKept, 7);
+        QCOMPARE(dialog.settings().calibrationFile, start.calibrationFile);
     }
 
     void cornersCanBeShownInMetres() {

@@ -1,6 +1,7 @@
 #include "wltcl/ui/window/app_settings.h"
 
 #include <QCoreApplication>
+#include <QHostAddress>
 #include <QSettings>
 
 #include "wltcl/core/common/input_error.h"
@@ -30,6 +31,7 @@ AppSettings AppSettings::load(const QSettings& store) {
     s.devices = devicesFromName(store.value(QStringLiteral("devices/mode"), devicesName(s.devices)).toString());
     s.plcAddress = store.value(QStringLiteral("devices/plc"), s.plcAddress).toString();
     s.lidarPort = static_cast<quint16>(store.value(QStringLiteral("devices/lidar_port"), s.lidarPort).toUInt());
+    s.lidarAddress = store.value(QStringLiteral("devices/lidar_address")).toString();
     s.siteFile = store.value(QStringLiteral("devices/site_file"), s.siteFile).toString();
     s.calibrationFile = store.value(QStringLiteral("devices/calibration_file"), s.calibrationFile).toString();
     s.parametersFile = store.value(QStringLiteral("locator/parameters_file"), s.parametersFile).toString();
@@ -51,6 +53,7 @@ void AppSettings::save(QSettings& store) const {
     store.setValue(QStringLiteral("devices/mode"), devicesName(devices));
     store.setValue(QStringLiteral("devices/plc"), plcAddress);
     store.setValue(QStringLiteral("devices/lidar_port"), lidarPort);
+    store.setValue(QStringLiteral("devices/lidar_address"), lidarAddress);
     store.setValue(QStringLiteral("devices/site_file"), siteFile);
     store.setValue(QStringLiteral("devices/calibration_file"), calibrationFile);
     store.setValue(QStringLiteral("locator/parameters_file"), parametersFile);
@@ -86,6 +89,9 @@ QString AppSettings::problem() const {
             return QString::fromStdString(error.what());
         }
     }
+    if (!lidarAddress.isEmpty() && QHostAddress(lidarAddress).isNull())
+        return QCoreApplication::translate("wltcl::ui::AppSettings",
+                                           "The LiDAR address must be an IP address, or empty to accept any sender");
     if (devices == Devices::Real && !plc())
         return QCoreApplication::translate("wltcl::ui::AppSettings", "The PLC address must be an IPv4 address with an optional port, e.g. 192.168.0.10:502");
     if (!(sweepEndDegrees > sweepStartDegrees))

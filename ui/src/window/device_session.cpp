@@ -76,9 +76,11 @@ void DeviceSession::attachLink(const hardware::PlcClient::Settings& plc) {
     link_->start();
 }
 
-bool DeviceSession::connectDevices(const hardware::PlcClient::Settings& plc, quint16 lidarPort, QString* problem) {
+bool DeviceSession::connectDevices(const hardware::PlcClient::Settings& plc, quint16 lidarPort, const QString& lidarAddress,
+                                   QString* problem) {
     stop();
     lidar_ = std::make_unique<hardware::LakibeamReceiver>();
+    if (!lidarAddress.isEmpty()) lidar_->setSensorAddress(QHostAddress(lidarAddress));
     lidarProblem_.clear();
     if (!lidar_->start(QHostAddress::Any, lidarPort)) {
         lidarProblem_ = tr("LiDAR receiver: %1").arg(lidar_->errorString());
@@ -94,6 +96,7 @@ bool DeviceSession::connectSimulated(std::uint64_t seed, QString* problem) {
     stop();
     lidar_ = std::make_unique<hardware::LakibeamReceiver>();
     lidarProblem_.clear();
+    lidar_->setSensorAddress(QHostAddress::LocalHost);  // the simulated LiDAR sends from here
     if (!lidar_->start(QHostAddress::LocalHost, 0)) {
         if (problem) *problem = tr("LiDAR receiver: %1").arg(lidar_->errorString());
         lidar_.reset();

@@ -60,9 +60,9 @@ void logLinkEvents(QObject* context, hardware::PlcLink* link, Log log) {
 
 }  // namespace
 
-void MainWindow::connectPlc(const hardware::PlcClient::Settings& settings, quint16 lidarPort) {
+void MainWindow::connectPlc(const hardware::PlcClient::Settings& settings, quint16 lidarPort, const QString& lidarAddress) {
     QString problem;
-    if (!devices_->connectDevices(settings, lidarPort, &problem)) log(problem);
+    if (!devices_->connectDevices(settings, lidarPort, lidarAddress, &problem)) log(problem);
     deviceDock_->attach(devices_->link(), devices_->description());
     feedLidarCounters(deviceDock_, devices_);
     const QString where = devices_->description();
@@ -113,7 +113,7 @@ bool MainWindow::applySettings(const AppSettings& settings) {
     }
     devices_->setLocatorParameters(locatorParameters_);
     switch (settings.devices) {
-        case AppSettings::Devices::Real: connectPlc(*settings.plc(), settings.lidarPort); break;
+        case AppSettings::Devices::Real: connectPlc(*settings.plc(), settings.lidarPort, settings.lidarAddress); break;
         case AppSettings::Devices::Simulated: ok = connectSimulatedDevices(settings.simulatedSeed); break;
         case AppSettings::Devices::None:
             devices_->disconnectDevices();

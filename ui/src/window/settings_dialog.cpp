@@ -37,7 +37,7 @@ QSpinBox* port(int value) {
 
 }  // namespace
 
-SettingsDialog::SettingsDialog(const AppSettings& s, QWidget* parent) : QDialog(parent) {
+SettingsDialog::SettingsDialog(const AppSettings& s, QWidget* parent) : QDialog(parent), original_(s) {
     setWindowTitle(tr("Settings"));
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(devicesGroup(s));
@@ -86,6 +86,10 @@ QWidget* SettingsDialog::devicesGroup(const AppSettings& s) {
     form->addRow(tr("PLC address"), plcAddress_);
     lidarPort_ = port(s.lidarPort);
     form->addRow(tr("LiDAR UDP port"), lidarPort_);
+    lidarAddress_ = new QLineEdit(s.lidarAddress);
+    lidarAddress_->setPlaceholderText(tr("any sender (e.g. 192.168.198.2)"));
+    lidarAddress_->setToolTip(tr("Only packets from this address feed a sweep, so no other host can inject points"));
+    form->addRow(tr("LiDAR address"), lidarAddress_);
     seed_ = new QSpinBox;
     seed_->setRange(1, 1'000'000);
     seed_->setValue(static_cast<int>(s.simulatedSeed));
@@ -147,10 +151,11 @@ void SettingsDialog::chooseParametersFile() {
 }
 
 AppSettings SettingsDialog::settings() const {
-    AppSettings s;
+    AppSettings s = original_;
     s.devices = real_->isChecked() ? AppSettings::Devices::Real : none_->isChecked() ? AppSettings::Devices::None : AppSettings::Devices::Simulated;
     s.plcAddress = plcAddress_->text().trimmed();
     s.lidarPort = static_cast<quint16>(lidarPort_->value());
+    s.lidarAddress = lidarAddress_->text().trimmed();
     s.simulatedSeed = static_cast<std::uint64_t>(seed_->value());
     s.siteFile = siteFile_->text().trimmed();
     s.parametersFile = parametersFile_->text().trimmed();
@@ -173,6 +178,7 @@ void SettingsDialog::validate() {
     const bool real = real_->isChecked();
     plcAddress_->setEnabled(real);
     lidarPort_->setEnabled(real);
+    lidarAddress_->setEnabled(real);
     seed_->setEnabled(simulated_->isChecked());
     const bool ownServer = resultTarget_->currentIndex() == 1;
     serverAddress_->setEnabled(ownServer);

@@ -21,6 +21,7 @@ struct AppSettings {
     Devices devices = Devices::Simulated;  // a new installation shows the simulated bay
     QString plcAddress = QStringLiteral("192.168.0.10:502");
     quint16 lidarPort = 2368;
+    QString lidarAddress;                   // only packets from this sender; empty: any sender
     QString siteFile;                       // empty: none (the simulated bay brings its own)
     QString calibrationFile;                // empty: the nominal mounting
     QString parametersFile;                 // empty: the locator's defaults (docs/parameters.md)

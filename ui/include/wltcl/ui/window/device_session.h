@@ -39,7 +39,9 @@ public:
     ~DeviceSession() override;
 
     // Real devices: the PLC at `plc`, the LiDAR sending to UDP `lidarPort` on this PC.
-    bool connectDevices(const hardware::PlcClient::Settings& plc, quint16 lidarPort, QString* problem);
+    // With `lidarAddress` set, only packets from it are taken.
+    bool connectDevices(const hardware::PlcClient::Settings& plc, quint16 lidarPort, const QString& lidarAddress,
+                        QString* problem);
     // The simulated bay (truck `seed`) on loopback, commissioned as an engineer would, with a
     // quick 30 deg/s sweep so a first look takes seconds.
     bool connectSimulated(std::uint64_t seed, QString* problem);

@@ -86,7 +86,8 @@ public slots:
     void cancelLocate();
     // Real devices: the PLC at `settings` (watched in the device dock) and the LiDAR on UDP
     // `lidarPort`.
-    void connectPlc(const hardware::PlcClient::Settings& settings, quint16 lidarPort = 2368);
+    void connectPlc(const hardware::PlcClient::Settings& settings, quint16 lidarPort = 2368,
+                    const QString& lidarAddress = {});
     // The simulated loading bay on loopback (PLC, LiDAR and a commissioned site).
     bool connectSimulatedDevices(std::uint64_t seed = 1);
     bool loadSiteFile(const QString& path);

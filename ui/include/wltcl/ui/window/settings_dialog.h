@@ -41,6 +41,8 @@ private:
     QRadioButton *simulated_ = nullptr, *real_ = nullptr, *none_ = nullptr;
     QLineEdit* plcAddress_ = nullptr;
     QSpinBox* lidarPort_ = nullptr;
+    QLineEdit* lidarAddress_ = nullptr;
+    AppSettings original_;  // what the dialog does not show is kept as it was
     QSpinBox* seed_ = nullptr;
     QLineEdit* siteFile_ = nullptr;
     QLineEdit* parametersFile_ = nullptr;
