@@ -256,20 +256,21 @@ LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud, Progress& pr
     const VehicleLevelling levelling = parameters_.edgeMethod == EdgeMethod::CrossSection
                                            ? levellingFrom(result.segments, pivot)
                                            : VehicleLevelling{};
-    const LocatorResult before = result;
+    if (!levelling.applied) {
+        locateInLevelFrame(result, {input.points, result.segments, result.planes}, detection.globalScale);
+        return finish(result);
+    }
+    // The lines' slope can also be a shadow's outline on a level body: the levelled fit is kept
+    // only when its evidence is at least as good as the fit in the world frame.
+    LocatorResult levelled = result;
     locateInLevelFrame(result, {input.points, result.segments, result.planes}, detection.globalScale);
-    if (levelling.applied) {
-        // The lines' slope can also be a shadow's outline on a level body: the levelled fit is
-        // kept only when its evidence is at least as good as the fit in the world frame.
-        LocatorResult levelled = before;
-        const PointList points = transformed(input.points, levelling.levelFromWorld);
-        const auto segments = transformed(result.segments, levelling.levelFromWorld);
-        const auto planes = transformed(result.planes, levelling.levelFromWorld);
-        locateInLevelFrame(levelled, {points, segments, planes}, detection.globalScale);
-        if (betterSupported(levelled, result)) {
-            returnToWorld(levelled, levelling);
-            result = std::move(levelled);
-        }
+    const PointList points = transformed(input.points, levelling.levelFromWorld);
+    const auto segments = transformed(result.segments, levelling.levelFromWorld);
+    const auto planes = transformed(result.planes, levelling.levelFromWorld);
+    locateInLevelFrame(levelled, {points, segments, planes}, detection.globalScale);
+    if (betterSupported(levelled, result)) {
+        returnToWorld(levelled, levelling);
+        result = std::move(levelled);
     }
     return finish(result);
 }

@@ -59,19 +59,16 @@ void LakibeamReceiver::readPending() {
         }
         const QByteArray data = datagram.data();
         std::lock_guard<std::mutex> lock(mutex_);
-        const std::size_t before = points.size();
+        std::size_t before = points.size();
         const bool accepted =
             decoder_.feed(reinterpret_cast<const std::uint8_t*>(data.constData()), static_cast<std::size_t>(data.size()), points);
         if (decoder_.statistics().restarts != restartsSeen_) {
-            // A restarted sensor clock maps afresh; the points already decoded keep their times.
+            // The sensor's clock started again: the points of the packet before the restart keep
+            // the old mapping, and the clock is mapped afresh from this packet on.
             restartsSeen_ = decoder_.statistics().restarts;
             for (std::size_t i = before; i < points.size(); ++i) points[i].pcTimeUs = clock_.toPc(points[i].sensorTimeUs);
+            before = points.size();
             clock_ = core::ClockMapper();
-            if (accepted) {
-                clock_.observe(decoder_.newestStampUs(), arrivedUs);
-                lastPacketPcUs_ = arrivedUs;
-            }
-            continue;
         }
         if (accepted) {
             clock_.observe(decoder_.newestStampUs(), arrivedUs);

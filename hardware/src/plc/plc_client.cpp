@@ -16,7 +16,6 @@ namespace {
 using namespace plc;
 
 constexpr auto kAcknowledgePoll = std::chrono::milliseconds(10);
-constexpr auto kHeartbeatInterval = std::chrono::milliseconds(100);
 
 std::int32_t int32At(const std::uint16_t* registers, int address) {
     return unpackInt32({registers[address], registers[address + 1]}, WordOrder::HighWordFirst);
@@ -153,8 +152,6 @@ bool PlcClient::send(Command command, const PlcCommandArguments& arguments) {
     sequence_ = sequence;
 
     const auto deadline = std::chrono::steady_clock::now() + settings_.acknowledgeTimeout;
-    // The register map asks for a heartbeat at least every 200 ms, also while a command waits
-    // for its acknowledgement (up to a second).
     auto lastBeat = std::chrono::steady_clock::now();
     std::array<std::uint16_t, 2> reply{};  // CMD_ACK_SEQ, CMD_RESULT
     while (std::chrono::steady_clock::now() < deadline) {

@@ -11,15 +11,13 @@ namespace {
 
 constexpr double kScanShare = 0.8;  // of the progress bar; locating takes the rest
 
-// The register map asks for a PC heartbeat at least every 200 ms; the PlcClient belongs to
-// this (the link's) thread, so the work runs beside it and this thread keeps polling until it
-// is done. Before, a locate of a second latched PC_COMM_LOST and the next sweep needed a reset.
-constexpr auto kHeartbeatInterval = std::chrono::milliseconds(100);
-
+// The PLC wants a PC heartbeat every 200 ms at least; the PlcClient belongs to this (the link's)
+// thread, so the work runs beside it and this thread keeps polling until it is done. Before, a
+// locate of a second latched PC_COMM_LOST and the next sweep needed a reset.
 template <typename Work>
 auto withHeartbeat(PlcClient& plc, Work work) -> decltype(work()) {
     auto running = std::async(std::launch::async, std::move(work));
-    while (running.wait_for(kHeartbeatInterval) != std::future_status::ready) plc.poll();
+    while (running.wait_for(PlcClient::kHeartbeatInterval) != std::future_status::ready) plc.poll();
     return running.get();  // rethrows what the work threw
 }
 

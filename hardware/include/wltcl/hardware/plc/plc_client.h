@@ -74,6 +74,10 @@ public:
     PlcClient(const PlcClient&) = delete;
     PlcClient& operator=(const PlcClient&) = delete;
 
+    // The register map asks for a PC heartbeat at least every 200 ms; we send one this often,
+    // also while a command waits for its acknowledgement.
+    static constexpr std::chrono::milliseconds kHeartbeatInterval{100};
+
     // Connects and continues the command sequence from the PLC's CMD_ACK_SEQ (3.3).
     bool connect();
     void disconnect();
