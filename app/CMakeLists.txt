@@ -6,6 +6,7 @@ add_executable(wltcl-cli
   cli/locate_command.cpp
   cli/dataset_command.cpp
   cli/site_command.cpp
+  cli/site_eval_command.cpp
   cli/calibrate_command.cpp
   cli/plc_command.cpp
   cli/scan_command.cpp

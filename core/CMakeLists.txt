@@ -38,6 +38,8 @@ add_library(wltcl_core
   src/measurement/sweep_assembler.cpp
   src/calibration/platform_calibration.cpp
   src/calibration/board_finder.cpp
+  src/world_frame/board_rim.cpp
+  src/world_frame/known_circle_fit.cpp
   src/world_frame/reflector_fit.cpp
   src/world_frame/world_frame.cpp
   src/world_frame/parking_area.cpp
@@ -55,9 +57,11 @@ add_library(wltcl_core
   src/simulation/gltf_mesh.cpp
   src/simulation/raw_sweep_simulator.cpp
   src/simulation/loading_bay.cpp
+  src/simulation/site_survey.cpp
   src/evaluation/add_metric.cpp
   src/evaluation/evaluation_report.cpp
   src/evaluation/dataset.cpp
+  src/evaluation/site_evaluation.cpp
 )
 add_library(wltcl::core ALIAS wltcl_core)
 

@@ -40,6 +40,7 @@ int runInfo(const QStringList& arguments);
 int runLocate(const QStringList& arguments);
 int runDataset(const QStringList& arguments);
 int runEval(const QStringList& arguments);
+int runSiteEval(const QStringList& arguments);
 int runSite(const QStringList& arguments);
 int runCalibrate(const QStringList& arguments);
 int runAssemble(const QStringList& arguments);

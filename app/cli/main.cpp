@@ -18,6 +18,7 @@ const std::vector<wltcl::cli::CliCommand>& commands() {
         {"locate", "find the 8 compartment key points in a vehicle cloud", wltcl::cli::runLocate},
         {"dataset", "generate a synthetic truck dataset (PCD + truth JSON)", wltcl::cli::runDataset},
         {"eval", "evaluate the locator on a dataset (ADD tables)", wltcl::cli::runEval},
+        {"eval-site", "commission simulated sites and score the board fits (issue 13)", wltcl::cli::runSiteEval},
         {"site", "build the site file from a scene and the 4 reflector boxes", wltcl::cli::runSite},
         {"calibrate", "calibrate the LiDAR mounting from raw sweeps of boards", wltcl::cli::runCalibrate},
         {"assemble", "assemble a raw sweep into a PCD cloud with a calibration", wltcl::cli::runAssemble},

@@ -20,13 +20,24 @@ void addGroundAndBoards(TruckScene& scene, const YardSettings& yard) {
         c(yard.parkingLength + margin, yard.parkingWidth + margin, 0), d(-margin, yard.parkingWidth + margin, 0);
     scene.mesh.addTriangle(a, b, c, Material::Asphalt, kPartNone);
     scene.mesh.addTriangle(a, c, d, Material::Asphalt, kPartNone);
-    scene.reflectorCentres = {Eigen::Vector3d(0, 0, 0.004), Eigen::Vector3d(yard.parkingLength, 0, 0.004),
-                              Eigen::Vector3d(yard.parkingLength, yard.parkingWidth, 0.004),
-                              Eigen::Vector3d(0, yard.parkingWidth, 0.004)};
+    const double top = yard.boardThickness > 0.0 ? yard.boardThickness : 0.004;
+    scene.reflectorCentres = {Eigen::Vector3d(0, 0, top), Eigen::Vector3d(yard.parkingLength, 0, top),
+                              Eigen::Vector3d(yard.parkingLength, yard.parkingWidth, top),
+                              Eigen::Vector3d(0, yard.parkingWidth, top)};
     for (const auto& centre : scene.reflectorCentres) {
         Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
         pose.translate(centre);
-        scene.mesh.addDisc(pose, yard.reflectorRadius, Material::Reflector);
+        if (yard.boardThickness <= 0.0) {
+            scene.mesh.addDisc(pose, yard.reflectorRadius, Material::Reflector);
+            continue;
+        }
+        Eigen::Isometry3d plate = Eigen::Isometry3d::Identity();
+        plate.translate(centre - Eigen::Vector3d(0, 0, 0.5 * top));
+        plate.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));  // the cylinder's axis up
+        scene.mesh.addCylinder(plate, yard.reflectorRadius, top,
+                               yard.boardEdgeReflective ? Material::Reflector : Material::Metal, kPartNone, 96);
+        pose.translate(Eigen::Vector3d(0, 0, 0.0002));  // the foil on top
+        scene.mesh.addDisc(pose, yard.reflectorRadius, Material::Reflector, kPartNone, 96);
     }
 }
 

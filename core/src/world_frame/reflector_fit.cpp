@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 #include <pcl/ModelCoefficients.h>
 #include <pcl/common/centroid.h>
+#include <Eigen/Eigenvalues>
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/extract_clusters.h>
 #include <pcl/segmentation/sac_segmentation.h>
@@ -11,8 +12,11 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "wltcl/core/common/input_error.h"
+#include "wltcl/core/world_frame/board_rim.h"
+#include "wltcl/core/world_frame/known_circle_fit.h"
 
 namespace wltcl::core {
 namespace {
@@ -22,6 +26,13 @@ using PlainCloud = pcl::PointCloud<pcl::PointXYZ>;
 // Retro-reflective foil returns 225-255; paint at most about 130. An automatic threshold below
 // this would call paint a board.
 constexpr double kMinimumBoardIntensity = 150.0;
+// Fewer points on the largest plane than this beyond the board's own and the ground is not told
+// from the board.
+constexpr std::size_t kMinimumGroundPoints = 30;
+
+// Whether points left out of a board are worth the engineer's attention: a stray point or two is
+// range noise, not an object.
+bool noticeable(std::size_t leftOut, std::size_t kept) { return leftOut >= 3 && leftOut * 50 >= kept; }
 
 [[noreturn]] void fail(const std::string& name, const std::string& problem) {
     throw InputError("board " + name + ": " + problem);
@@ -34,7 +45,7 @@ std::string metres(double value) {
 }
 
 PlainCloud::Ptr brightPoints(const Cloud& cloud, const SelectionRegion& region, const ReflectorFitSettings& settings,
-                             const std::string& name, double& threshold) {
+                             const std::string& name, double& threshold, PlainCloud& everything) {
     std::vector<std::size_t> inside;
     std::vector<float> intensities;
     for (std::size_t i = 0; i < cloud.size(); ++i) {
@@ -50,6 +61,7 @@ PlainCloud::Ptr brightPoints(const Cloud& cloud, const SelectionRegion& region, 
                     ? settings.intensityThreshold
                     : std::max(otsuThreshold(intensities), kMinimumBoardIntensity);
     PlainCloud::Ptr bright(new PlainCloud);
+    for (const auto i : inside) everything.push_back(pcl::PointXYZ(cloud[i].x, cloud[i].y, cloud[i].z));
     for (const auto i : inside)
         if (cloud[i].intensity >= threshold) bright->push_back(pcl::PointXYZ(cloud[i].x, cloud[i].y, cloud[i].z));
     if (bright->size() < settings.minimumPoints) {
@@ -61,6 +73,45 @@ PlainCloud::Ptr brightPoints(const Cloud& cloud, const SelectionRegion& region, 
         fail(name, text);
     }
     return bright;
+}
+
+// The plane most points of the selection lie on, the ground around the board, when it holds
+// enough points to be told from the board itself.
+std::optional<Eigen::Vector4d> groundPlane(const PlainCloud& everything, std::size_t boardPoints, double tolerance) {
+    if (everything.size() < boardPoints + kMinimumGroundPoints) return std::nullopt;
+    PlainCloud::Ptr points(new PlainCloud(everything));
+    pcl::SACSegmentation<pcl::PointXYZ> segmentation;
+    segmentation.setModelType(pcl::SACMODEL_PLANE);
+    segmentation.setMethodType(pcl::SAC_RANSAC);
+    segmentation.setDistanceThreshold(tolerance);
+    segmentation.setMaxIterations(200);
+    segmentation.setInputCloud(points);
+    pcl::PointIndices inliers;
+    pcl::ModelCoefficients coefficients;
+    segmentation.segment(inliers, coefficients);
+    if (inliers.indices.size() < boardPoints + kMinimumGroundPoints) return std::nullopt;
+    Eigen::Vector4d plane(coefficients.values[0], coefficients.values[1], coefficients.values[2], coefficients.values[3]);
+    return plane / plane.head<3>().norm();
+}
+
+// Boards lie on the ground: bright points above it (a sign on a post, a vest, a tail light) are
+// not the board. A board tilted towards the scanner is not on the ground either, so when too few
+// bright points are on it every bright point stays.
+PlainCloud::Ptr brightOnTheGround(const PlainCloud::Ptr& bright, const PlainCloud& everything,
+                                  const ReflectorFitSettings& settings, const std::string& name,
+                                  std::vector<std::string>& warnings) {
+    const auto ground = groundPlane(everything, bright->size(), settings.planeTolerance);
+    if (!ground) return bright;
+    PlainCloud::Ptr kept(new PlainCloud);
+    for (const auto& p : *bright)
+        if (std::abs(ground->head<3>().dot(p.getVector3fMap().cast<double>()) + (*ground)[3]) <= settings.planeTolerance)
+            kept->push_back(p);
+    if (kept->size() < settings.minimumPoints) return bright;
+    if (noticeable(bright->size() - kept->size(), kept->size()))
+        warnings.push_back("board " + name + ": " + std::to_string(bright->size() - kept->size()) +
+                           " bright points above the ground were left out (a sign or something reflective in the "
+                           "box?)");
+    return kept;
 }
 
 double medianNeighbourDistance(const PlainCloud::Ptr& points) {
@@ -76,9 +127,20 @@ double medianNeighbourDistance(const PlainCloud::Ptr& points) {
     return distances[distances.size() / 2];
 }
 
-// The largest cluster; a second one nearly as big elsewhere makes the selection ambiguous.
-PlainCloud::Ptr largestCluster(const PlainCloud::Ptr& points, double tolerance, double radius,
-                               const std::string& name) {
+// Whether a cluster is shaped like a disc of the radius seen by a few rows at least: as wide
+// across as a quarter radius (a strip of tape is not) and no longer than the disc.
+bool boardShaped(const PlainCloud& points, const pcl::PointIndices& cluster, double radius) {
+    Eigen::Matrix3f covariance = Eigen::Matrix3f::Zero();
+    Eigen::Vector4f centroid = Eigen::Vector4f::Zero();
+    pcl::computeMeanAndCovarianceMatrix(points, cluster.indices, covariance, centroid);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> solver(covariance);
+    const Eigen::Vector3f spread = solver.eigenvalues().cwiseMax(0.0f).cwiseSqrt();  // ascending
+    return spread[1] >= 0.25 * radius && spread[2] <= 0.75 * radius;
+}
+
+// The largest cluster. A second one nearly as big elsewhere makes the selection ambiguous unless
+// exactly one of the two is shaped like the board.
+PlainCloud::Ptr boardCluster(const PlainCloud::Ptr& points, double tolerance, double radius, const std::string& name) {
     pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
     pcl::EuclideanClusterExtraction<pcl::PointXYZ> extraction;
     extraction.setClusterTolerance(tolerance);
@@ -87,165 +149,135 @@ PlainCloud::Ptr largestCluster(const PlainCloud::Ptr& points, double tolerance, 
     extraction.setInputCloud(points);
     std::vector<pcl::PointIndices> clusters;
     extraction.extract(clusters);  // sorted by size, largest first
+    std::size_t chosen = 0;
     if (clusters.size() > 1 && clusters[1].indices.size() * 2 >= clusters[0].indices.size()) {
         Eigen::Vector4f a, b;
         pcl::compute3DCentroid(*points, clusters[0], a);
         pcl::compute3DCentroid(*points, clusters[1], b);
-        if ((a - b).head<3>().norm() > 2.0 * radius)
-            fail(name, "two bright objects of similar size in its selection; select the board alone");
+        if ((a - b).head<3>().norm() > 2.0 * radius) {
+            const bool first = boardShaped(*points, clusters[0], radius), second = boardShaped(*points, clusters[1], radius);
+            if (first == second)
+                fail(name, "two bright objects of similar size in its selection; select the board alone");
+            chosen = second ? 1 : 0;
+        }
     }
     PlainCloud::Ptr cluster(new PlainCloud);
-    for (const int i : clusters.at(0).indices) cluster->push_back((*points)[static_cast<std::size_t>(i)]);
+    for (const int i : clusters.at(chosen).indices) cluster->push_back((*points)[static_cast<std::size_t>(i)]);
     return cluster;
 }
 
-double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+// The board's plane through its bright points (RANSAC); points off it (a sign on a post, a
+// person's vest) are left out.
+std::vector<Eigen::Vector3d> pointsOnPlane(const PlainCloud::Ptr& board, const ReflectorFitSettings& settings,
+                                           const std::string& name, Eigen::Vector4d& plane,
+                                           std::vector<std::string>& warnings) {
+    pcl::SACSegmentation<pcl::PointXYZ> segmentation;
+    segmentation.setModelType(pcl::SACMODEL_PLANE);
+    segmentation.setMethodType(pcl::SAC_RANSAC);
+    segmentation.setDistanceThreshold(settings.planeTolerance);
+    segmentation.setMaxIterations(500);
+    segmentation.setInputCloud(board);
+    pcl::PointIndices inliers;
+    pcl::ModelCoefficients coefficients;
+    segmentation.segment(inliers, coefficients);
+    if (inliers.indices.size() < settings.minimumPoints)
+        fail(name, "only " + std::to_string(inliers.indices.size()) + " of its " + std::to_string(board->size()) +
+                       " bright points lie on one plane within " + metres(settings.planeTolerance) + " (at least " +
+                       std::to_string(settings.minimumPoints) + " needed)");
+    if (noticeable(board->size() - inliers.indices.size(), inliers.indices.size()))
+        warnings.push_back("board " + name + ": " + std::to_string(board->size() - inliers.indices.size()) +
+                           " bright points off the board's plane were left out (something reflective above it?)");
+    plane = Eigen::Vector4d(coefficients.values[0], coefficients.values[1], coefficients.values[2], coefficients.values[3]);
+    plane /= plane.head<3>().norm();
+    std::vector<Eigen::Vector3d> points;
+    for (const int i : inliers.indices) points.push_back((*board)[static_cast<std::size_t>(i)].getVector3fMap().cast<double>());
+    return points;
 }
 
-// Andrew's monotone chain.
-std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points) {
-    std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) {
-        return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-    });
-    if (points.size() < 3) return points;
-    std::vector<Eigen::Vector2d> hull(2 * points.size());
-    std::size_t k = 0;
+// The board's points in plane coordinates (u, v about `origin`) with each ray's angle from the
+// normal, which is constant along a row of the scan pattern.
+BoardSamples samplesInPlane(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin,
+                            const Eigen::Vector3d& normal, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
+                            const Eigen::Vector3d& sensor) {
+    BoardSamples samples;
     for (const auto& p : points) {
-        while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0) --k;
-        hull[k++] = p;
+        const Eigen::Vector3d d = p - origin;
+        samples.points.emplace_back(d.dot(u), d.dot(v));
+        samples.beamAngles.push_back(std::acos(std::clamp(std::abs((p - sensor).normalized().dot(normal)), 0.0, 1.0)));
     }
-    for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {
-        while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
-        hull[k++] = points[i];
-    }
-    hull.resize(k - 1);
-    return hull;
+    const Eigen::Vector3d foot = sensor - origin;
+    samples.sensorFoot = Eigen::Vector2d(foot.dot(u), foot.dot(v));
+    return samples;
 }
 
-Eigen::Vector2d areaCentroid(const std::vector<Eigen::Vector2d>& hull) {
-    double area = 0.0;
-    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-    for (std::size_t i = 0; i < hull.size(); ++i) {
-        const auto& a = hull[i];
-        const auto& b = hull[(i + 1) % hull.size()];
-        const double w = a.x() * b.y() - b.x() * a.y();
-        area += w;
-        sum += w * (a + b);
-    }
-    if (std::abs(area) < 1e-12) {
-        for (const auto& p : hull) sum += p;
-        return sum / static_cast<double>(hull.size());
-    }
-    return sum / (3.0 * area);
+KnownCircleFit fitRim(const BoardSamples& samples, double radius, double spacing, bool& fromRows) {
+    auto rim = rimFromScanRows(samples);
+    fromRows = !rim.empty();
+    if (!fromRows) rim = rimFromHull(samples.points, spacing);
+    return fitKnownCircle(rim, radius);
 }
 
-// Rim points that model the scan pattern. A board on the ground is crossed by rows of samples
-// (one per beam angle, running across the line of sight) that are dense along themselves and far
-// apart between rows. Each row is a chord of the disc: its two ends, moved out by half the row's
-// own spacing (where the true edge lies on average), are points on the rim, so the fit uses the
-// dense direction everywhere instead of the sparse edge. Empty when no rows can be told apart.
-std::vector<Eigen::Vector2d> rowChordEnds(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& sensor) {
-    constexpr std::size_t kMinimumRowPoints = 3;
-    constexpr std::size_t kMinimumRows = 3;
+// Without rows, the hull's corners sit up to a spacing inside the edge on the side seen most, and
+// where the board was seen over less than its diameter along the sight, the centre may lie
+// anywhere in what is missing.
+double hullSigma(const KnownCircleFit& circle, const BoardSamples& samples, double radius, double spacing) {
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    for (const auto& p : points) mean += p;
-    mean /= static_cast<double>(points.size());
-    const Eigen::Vector2d radial = (mean - sensor).normalized();
-    const Eigen::Vector2d across(-radial.y(), radial.x());
-    std::vector<std::pair<double, double>> polar;  // (along the line of sight, across it)
-    for (const auto& p : points) polar.emplace_back((p - mean).dot(radial), (p - mean).dot(across));
-    std::sort(polar.begin(), polar.end());
-    std::vector<double> gaps;
-    for (std::size_t i = 1; i < polar.size(); ++i) gaps.push_back(polar[i].first - polar[i - 1].first);
-    if (gaps.empty()) return {};
-    std::vector<double> sorted = gaps;
-    std::sort(sorted.begin(), sorted.end());
-    const double rowGap = 0.5 * sorted[sorted.size() * 95 / 100];
-    std::vector<Eigen::Vector2d> ends;
-    std::size_t rows = 0;
-    for (std::size_t begin = 0; begin < polar.size();) {
-        std::size_t end = begin + 1;
-        while (end < polar.size() && polar[end].first - polar[end - 1].first < rowGap) ++end;
-        if (end - begin >= kMinimumRowPoints) {
-            std::vector<double> acrossValues;
-            double along = 0.0;
-            for (std::size_t i = begin; i < end; ++i) {
-                acrossValues.push_back(polar[i].second);
-                along += polar[i].first;
-            }
-            along /= static_cast<double>(end - begin);
-            std::sort(acrossValues.begin(), acrossValues.end());
-            std::vector<double> steps;
-            for (std::size_t i = 1; i < acrossValues.size(); ++i) steps.push_back(acrossValues[i] - acrossValues[i - 1]);
-            std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
-            const double half = 0.5 * steps[steps.size() / 2];
-            ends.push_back(mean + along * radial + (acrossValues.front() - half) * across);
-            ends.push_back(mean + along * radial + (acrossValues.back() + half) * across);
-            ++rows;
-        }
-        begin = end;
+    for (const auto& p : samples.points) mean += p;
+    mean /= static_cast<double>(samples.points.size());
+    const Eigen::Vector2d sight = (mean - samples.sensorFoot).normalized();
+    double nearest = 1e9, farthest = -1e9;
+    for (const auto& p : samples.points) {
+        nearest = std::min(nearest, (p - samples.sensorFoot).dot(sight));
+        farthest = std::max(farthest, (p - samples.sensorFoot).dot(sight));
     }
-    if (rows < kMinimumRows) return {};
-    return ends;
+    const double unseen = std::max(0.0, 2.0 * radius - (farthest - nearest) - spacing);
+    return std::sqrt(circle.sigma() * circle.sigma() + std::pow(0.25 * spacing, 2) + unseen * unseen / 12.0);
 }
 
-struct RimResidual {
-    Eigen::Vector2d point;
-    double radius;
-    template <typename T>
-    bool operator()(const T* centre, T* residual) const {
-        const T dx = T(point.x()) - centre[0];
-        const T dy = T(point.y()) - centre[1];
-        residual[0] = ceres::sqrt(dx * dx + dy * dy + T(1e-12)) - T(radius);
-        return true;
+// Where a disc of the board's radius covers most samples: a stray reflector beside the board
+// cannot pull it, because a disc reaching the stray loses more of the board than it gains. Ties
+// (a board seen over less than its diameter) are settled by their middle.
+Eigen::Vector2d coverageCentre(const BoardSamples& samples, double radius, double reach) {
+    constexpr std::size_t kCountedPoints = 600;
+    const std::size_t stride = std::max<std::size_t>(1, samples.points.size() / kCountedPoints);
+    Eigen::Vector2d low = samples.points.front(), high = low;
+    for (const auto& p : samples.points) {
+        low = low.cwiseMin(p);
+        high = high.cwiseMax(p);
     }
-};
-
-// Consensus first (RANSAC over every pair of rim points, which are few, so it is exhaustive and
-// deterministic): each pair gives the two centres at the known radius from both; the centre with
-// most rim points near its circle wins, and only those points go on to the least-squares fit.
-std::vector<Eigen::Vector2d> circleConsensus(const std::vector<Eigen::Vector2d>& rim, double radius, double tolerance,
-                                             Eigen::Vector2d& centre) {
-    std::size_t bestCount = 0;
-    centre = areaCentroid(rim);
-    for (std::size_t i = 0; i < rim.size(); ++i)
-        for (std::size_t j = i + 1; j < rim.size(); ++j) {
-            const Eigen::Vector2d middle = 0.5 * (rim[i] + rim[j]), chord = rim[j] - rim[i];
-            const double half = 0.5 * chord.norm();
-            if (half < 1e-6 || half > radius) continue;
-            const Eigen::Vector2d normal = Eigen::Vector2d(-chord.y(), chord.x()).normalized();
-            const double offset = std::sqrt(radius * radius - half * half);
-            for (const double side : {1.0, -1.0}) {
-                const Eigen::Vector2d candidate = middle + side * offset * normal;
-                std::size_t count = 0;
-                for (const auto& p : rim) count += std::abs((p - candidate).norm() - radius) < tolerance;
-                if (count > bestCount) {
-                    bestCount = count;
-                    centre = candidate;
-                }
+    const double step = std::clamp(0.1 * radius, 0.005, 0.02);
+    std::size_t best = 0;
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    double ties = 0.0;
+    for (double x = low.x(); x <= high.x(); x += step)
+        for (double y = low.y(); y <= high.y(); y += step) {
+            const Eigen::Vector2d candidate(x, y);
+            std::size_t count = 0;
+            for (std::size_t i = 0; i < samples.points.size(); i += stride)
+                count += (samples.points[i] - candidate).squaredNorm() <= reach * reach;
+            if (count > best) {
+                best = count;
+                sum.setZero();
+                ties = 0.0;
+            }
+            if (count == best) {
+                sum += candidate;
+                ties += 1.0;
             }
         }
-    std::vector<Eigen::Vector2d> inliers;
-    for (const auto& p : rim)
-        if (std::abs((p - centre).norm() - radius) < tolerance) inliers.push_back(p);
-    if (inliers.size() < 3) inliers = rim;
-    return inliers;
+    return ties > 0.0 ? Eigen::Vector2d(sum / ties) : Eigen::Vector2d(0.5 * (low + high));
 }
 
-// The circle of known radius that best fits the rim points, from a starting centre.
-Eigen::Vector2d fitKnownCircle(const std::vector<Eigen::Vector2d>& rim, double radius, const Eigen::Vector2d& start) {
-    double centre[2] = {start.x(), start.y()};
-    ceres::Problem problem;
-    for (const auto& p : rim)
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RimResidual, 1, 2>(new RimResidual{p, radius}),
-                                 new ceres::HuberLoss(0.02), centre);
-    ceres::Solver::Options options;
-    options.max_num_iterations = 50;
-    options.logging_type = ceres::SILENT;
-    ceres::Solver::Summary summary;
-    ceres::Solve(options, &problem, &summary);
-    return {centre[0], centre[1]};
+// Keeps the samples within the board's radius (and a margin for the sampling) of `centre`.
+BoardSamples onTheBoard(const BoardSamples& samples, const Eigen::Vector2d& centre, double reach) {
+    BoardSamples kept;
+    kept.sensorFoot = samples.sensorFoot;
+    for (std::size_t i = 0; i < samples.points.size(); ++i)
+        if ((samples.points[i] - centre).norm() <= reach) {
+            kept.points.push_back(samples.points[i]);
+            kept.beamAngles.push_back(samples.beamAngles[i]);
+        }
+    return kept;
 }
 
 }  // namespace
@@ -276,62 +308,57 @@ double otsuThreshold(const std::vector<float>& intensities) {
 ReflectorFit fitReflector(const Cloud& cloud, const SelectionRegion& region, const ReflectorFitSettings& settings,
                           const std::string& name) {
     ReflectorFit fit;
-    const PlainCloud::Ptr bright = brightPoints(cloud, region, settings, name, fit.threshold);
+    PlainCloud everything;
+    const PlainCloud::Ptr bright =
+        brightOnTheGround(brightPoints(cloud, region, settings, name, fit.threshold, everything), everything, settings,
+                          name, fit.warnings);
     const double spacing = medianNeighbourDistance(bright);
+    // Rows of a far board lie up to a diameter apart along the sight: they are one object.
     const PlainCloud::Ptr board =
-        largestCluster(bright, std::max(0.05, 4.0 * spacing), settings.nominalRadius, name);
+        boardCluster(bright, std::max({0.05, 4.0 * spacing, 2.0 * settings.nominalRadius}), settings.nominalRadius, name);
+    if (board->size() < settings.minimumPoints)
+        fail(name, "only " + std::to_string(board->size()) + " bright points lie together (at least " +
+                       std::to_string(settings.minimumPoints) + " needed; " + std::to_string(bright->size()) +
+                       " bright points in its selection)");
+    Eigen::Vector4d plane;
+    const std::vector<Eigen::Vector3d> onPlane = pointsOnPlane(board, settings, name, plane, fit.warnings);
 
-    pcl::SACSegmentation<pcl::PointXYZ> segmentation;
-    segmentation.setModelType(pcl::SACMODEL_PLANE);
-    segmentation.setMethodType(pcl::SAC_RANSAC);
-    segmentation.setDistanceThreshold(settings.planeTolerance);
-    segmentation.setMaxIterations(500);
-    segmentation.setInputCloud(board);
-    pcl::PointIndices inliers;
-    pcl::ModelCoefficients plane;
-    segmentation.segment(inliers, plane);
-    if (inliers.indices.size() < settings.minimumPoints)
-        fail(name, "its bright points do not lie on a plane (" + std::to_string(inliers.indices.size()) +
-                       " of " + std::to_string(board->size()) + " within " + metres(settings.planeTolerance) + ")");
-
-    fit.normal = Eigen::Vector3d(plane.values[0], plane.values[1], plane.values[2]).normalized();
-    const Eigen::Vector3d u = fit.normal.unitOrthogonal();
-    const Eigen::Vector3d v = fit.normal.cross(u);
+    fit.normal = plane.head<3>();
+    const Eigen::Vector3d u = fit.normal.unitOrthogonal(), v = fit.normal.cross(u);
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-    for (const int i : inliers.indices) origin += (*board)[static_cast<std::size_t>(i)].getVector3fMap().cast<double>();
-    origin /= static_cast<double>(inliers.indices.size());
-    origin -= fit.normal * fit.normal.dot(origin) + fit.normal * plane.values[3];  // onto the plane
-    std::vector<Eigen::Vector2d> planar;
-    for (const int i : inliers.indices) {
-        const Eigen::Vector3d d = (*board)[static_cast<std::size_t>(i)].getVector3fMap().cast<double>() - origin;
-        planar.emplace_back(d.dot(u), d.dot(v));
-    }
-    const Eigen::Vector3d sensor = settings.sensorOrigin - origin;
-    auto rim = rowChordEnds(planar, Eigen::Vector2d(sensor.dot(u), sensor.dot(v)));
-    if (rim.empty()) rim = convexHull(planar);
-    if (rim.size() < 3) fail(name, "its points do not span an area");
-    Eigen::Vector2d consensusCentre;
-    const auto rimInliers = circleConsensus(rim, settings.nominalRadius, std::max(0.01, spacing), consensusCentre);
-    const Eigen::Vector2d centre = fitKnownCircle(rimInliers, settings.nominalRadius, consensusCentre);
-    fit.centre = origin + centre.x() * u + centre.y() * v;
-
-    double squares = 0.0;
-    for (const auto& p : rim) squares += std::pow((p - centre).norm() - settings.nominalRadius, 2);
-    fit.residual = std::sqrt(squares / static_cast<double>(rim.size()));
-    fit.pointCount = inliers.indices.size();
+    for (const auto& p : onPlane) origin += p;
+    origin /= static_cast<double>(onPlane.size());
+    origin -= fit.normal * (fit.normal.dot(origin) + plane[3]);  // onto the plane
+    const BoardSamples all = samplesInPlane(onPlane, origin, fit.normal, u, v, settings.sensorOrigin);
+    // Bright points beyond the board's edge (reflective tape, a sign lying near it) are not the
+    // board: the fit sees only what a disc of its radius covers.
+    const double reach = settings.nominalRadius + std::max(0.02, spacing);
+    const BoardSamples kept =
+        onTheBoard(all, coverageCentre(all, settings.nominalRadius, settings.nominalRadius + std::max(0.01, 0.5 * spacing)), reach);
+    if (kept.points.size() < settings.minimumPoints)
+        fail(name, "only " + std::to_string(kept.points.size()) + " of its " + std::to_string(all.points.size()) +
+                       " bright points lie on one disc of radius " + metres(settings.nominalRadius) +
+                       " (at least " + std::to_string(settings.minimumPoints) +
+                       " needed); check the radius and that the box holds the board");
+    if (noticeable(all.points.size() - kept.points.size(), kept.points.size()))
+        fit.warnings.push_back("board " + name + ": " + std::to_string(all.points.size() - kept.points.size()) +
+                               " bright points beyond the board's edge were left out (reflective tape or a sign in "
+                               "the box?)");
+    bool fromRows = false;
+    const KnownCircleFit circle = fitRim(kept, settings.nominalRadius, spacing, fromRows);
+    fit.centre = origin + circle.centre.x() * u + circle.centre.y() * v;
+    fit.residual = circle.residualRms;
+    fit.pointCount = kept.points.size();
     fit.spacing = spacing;
-    // Rim points sit up to one sample spacing inside the true edge; the fit averages that over
-    // the rim, independently enough to shrink it by the square root of their count.
-    fit.uncertainty = 0.5 * spacing / std::sqrt(static_cast<double>(rim.size()));
-    double farthest = 0.0;
-    for (const auto& p : planar) farthest = std::max(farthest, (p - centre).norm());
-    if (farthest > 1.3 * settings.nominalRadius)
-        fit.warnings.push_back("board " + name + ": bright points reach " + metres(farthest) +
-                               " from the centre, more than the board's radius; check the selection");
-    if (fit.pointCount < settings.trustedPoints)
-        fit.warnings.push_back("board " + name + ": only " + std::to_string(fit.pointCount) +
-                               " points; its centre is uncertain by about " + metres(fit.uncertainty) +
-                               " (use a high-resolution sweep or accumulate sweeps)");
+    fit.uncertainty = fromRows ? circle.sigma() : hullSigma(circle, kept, settings.nominalRadius, spacing);
+    if (fit.uncertainty > 0.5 * settings.nominalRadius)
+        fail(name, "its edge is seen too little to place it (centre uncertain by " + metres(fit.uncertainty) +
+                       "); sweep it in detail, move it nearer the scanner or tilt it towards the scanner");
+    if (fit.uncertainty > settings.warnedUncertainty)
+        fit.warnings.push_back("board " + name + ": centre uncertain by " + metres(fit.uncertainty) + " (" +
+                               std::to_string(fit.pointCount) +
+                               " points); sweep the board in detail or accumulate sweeps, or move it nearer the "
+                               "scanner or tilt it towards the scanner");
     return fit;
 }
 

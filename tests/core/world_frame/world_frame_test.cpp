@@ -118,7 +118,7 @@ TEST(SparseReflectorTest, BoardsInAStandardSweepAreWithinHalfTheirPointSpacing) 
         std::cout << "sparse P" << i + 1 << ": " << fit.pointCount << " points, error " << error * 1000
                   << " mm, spacing " << fit.spacing * 1000 << " mm\n";
         EXPECT_LT(error, 0.5 * fit.spacing) << "P" << i + 1;
-        if (fit.pointCount < settings.trustedPoints) {
+        if (fit.uncertainty > settings.warnedUncertainty) {
             EXPECT_FALSE(fit.warnings.empty());
         }
     }

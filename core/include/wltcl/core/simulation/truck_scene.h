@@ -33,6 +33,10 @@ struct YardSettings {
     double parkingLength = 16.0;   // X_max
     double parkingWidth = 4.5;     // Y_max
     double reflectorRadius = 0.2;
+    // 0: a foil disc 4 mm above the ground. Otherwise a plate this thick lying on the ground (its
+    // side wall, bright or dull, is what rays at grazing incidence hit first).
+    double boardThickness = 0.0;
+    bool boardEdgeReflective = false;
     double cropLowest = 0.3;       // Z_min of the parking-area crop
     double cropHighest = 3.0;      // Z_max: 0.3 m below the 3.3 m scanner
     bool clutter = true;           // people and pallets beside the truck, a pole outside

@@ -13,8 +13,8 @@ namespace wltcl::core {
 struct ReflectorFitSettings {
     double intensityThreshold = 0.0;  // RSSI; 0 picks one from the region's histogram (Otsu)
     double nominalRadius = 0.2;       // the boards' radius, metres
-    std::size_t minimumPoints = 30;   // fewer bright points is an error
-    std::size_t trustedPoints = 100;  // fewer is a warning: the centre is less certain
+    std::size_t minimumPoints = 10;   // fewer bright points cannot be fitted: an error
+    double warnedUncertainty = 0.01;  // a centre less certain than this is a warning, m
     double planeTolerance = 0.03;     // RANSAC plane inlier distance, 2-3 range sigma
     Eigen::Vector3d sensorOrigin = Eigen::Vector3d::Zero();  // scanner position, platform frame
 };
@@ -24,7 +24,7 @@ struct ReflectorFit {
     Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
     double residual = 0.0;         // RMS distance of the rim points from the fitted circle, m
     double spacing = 0.0;          // median distance between neighbouring board points, m
-    double uncertainty = 0.0;      // expected centre error, m
+    double uncertainty = 0.0;      // the centre's sigma: RMS of its error from the fit, m
     double threshold = 0.0;        // the intensity threshold used
     std::size_t pointCount = 0;    // bright board points used
     std::vector<std::string> warnings;
