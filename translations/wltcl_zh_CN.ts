@@ -910,6 +910,18 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
             <translation>残差（毫米）</translation>
         </message>
         <message>
+            <source>σ (mm)</source>
+            <translation>σ（毫米）</translation>
+        </message>
+        <message>
+            <source>How sure the board's centre is: the RMS of its error from the fit. Above 10 mm, sweep the board in detail or move it nearer the scanner.</source>
+            <translation>反光板中心的可信程度：拟合给出的中心误差均方根。超过 10 毫米时，请对该反光板做细扫，或将其移近扫描仪。</translation>
+        </message>
+        <message>
+            <source>The diagonals differ by %1 mm; the boards' σ and the layout allow %2 mm.</source>
+            <translation>两条对角线相差 %1 毫米；反光板的 σ 与布置容差允许 %2 毫米。</translation>
+        </message>
+        <message>
             <source>Status</source>
             <translation>状态</translation>
         </message>

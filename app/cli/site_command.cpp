@@ -1,4 +1,6 @@
 // wltcl-cli site: commission a loading bay from a scene sweep and the four reflector boxes.
+#include <nlohmann/json.hpp>
+
 #include <iostream>
 
 #include <cmath>
@@ -34,6 +36,33 @@ double readNumber(const QCommandLineParser& parser, const QString& name, double 
     return value;
 }
 
+// What the engineer checks before trusting the site: per board how many points it rests on and
+// how sure its centre is, and how well the four make a rectangle.
+nlohmann::json siteReport(const core::SiteSetupResult& result, const std::string& path) {
+    nlohmann::json report = {{"site_file", path}, {"warnings", result.site.warnings}};
+    for (std::size_t i = 0; i < 4; ++i) {
+        const core::ReflectorFit& fit = result.fits[i];
+        report["boards"].push_back({{"name", "P" + std::to_string(i + 1)},
+                                    {"centre", {fit.centre.x(), fit.centre.y(), fit.centre.z()}},
+                                    {"points", fit.pointCount},
+                                    {"sigma_m", fit.uncertainty},
+                                    {"spacing_m", fit.spacing},
+                                    {"rim_residual_m", fit.residual},
+                                    {"intensity_threshold", fit.threshold},
+                                    {"warnings", fit.warnings}});
+    }
+    const core::WorldFrame& frame = result.frame;
+    report["parking_area"] = {{"length_m", frame.parkingLength},
+                              {"width_m", frame.parkingWidth},
+                              {"sides_m", frame.sides},
+                              {"diagonals_m", frame.diagonals},
+                              {"diagonal_difference_m", frame.diagonalDifference},
+                              {"diagonal_allowance_m", frame.diagonalAllowance},
+                              {"corner_angles_deg", frame.cornerAngles},
+                              {"planarity_rms_m", frame.planarityRms}};
+    return report;
+}
+
 }  // namespace
 
 int runSite(const QStringList& arguments) {
@@ -57,7 +86,11 @@ int runSite(const QStringList& arguments) {
     parser.addOption({QStringLiteral("zmax"), QStringLiteral("Crop ceiling (default 4.0)."), QStringLiteral("m")});
     parser.addOption({QStringLiteral("calibration-id"), QStringLiteral("Calibration the sweep was made with."),
                       QStringLiteral("id")});
-    parser.addOption({QStringLiteral("output"), QStringLiteral("Write the site file here."), QStringLiteral("file")});
+    parser.addOption({QStringLiteral("output"),
+                      QStringLiteral("Write the site file here and print a report (JSON): each board's points, "
+                                     "centre and sigma, the parking area's sides, diagonals and angles. Without "
+                                     "it the site file itself goes to stdout."),
+                      QStringLiteral("file")});
     if (!parseArguments(parser, arguments, {QStringLiteral("cloud"), QStringLiteral("reflector-box")}))
         return kBadInput;
     try {
@@ -80,12 +113,15 @@ int runSite(const QStringList& arguments) {
         request.cropHighest = readNumber(parser, QStringLiteral("zmax"), 4.0);
         if (parser.isSet(QStringLiteral("calibration-id")))
             request.calibrationId = parser.value(QStringLiteral("calibration-id")).toStdString();
-        const core::Site site = core::setUpSite(*loaded.cloud, request).site;
-        for (const auto& warning : site.warnings) std::cerr << "wltcl-cli: warning: " << warning << '\n';
-        if (parser.isSet(QStringLiteral("output")))
-            core::saveSite(site, parser.value(QStringLiteral("output")).toStdString());
-        else
-            std::cout << core::siteToJson(site) << '\n';
+        const core::SiteSetupResult result = core::setUpSite(*loaded.cloud, request);
+        for (const auto& warning : result.site.warnings) std::cerr << "wltcl-cli: warning: " << warning << '\n';
+        if (parser.isSet(QStringLiteral("output"))) {
+            const std::string path = parser.value(QStringLiteral("output")).toStdString();
+            core::saveSite(result.site, path);
+            std::cout << siteReport(result, path).dump(2) << '\n';
+        } else {
+            std::cout << core::siteToJson(result.site) << '\n';  // the site file itself, for a pipe
+        }
     } catch (const core::InputError& error) {
         printError(error.what());
         return kBadInput;

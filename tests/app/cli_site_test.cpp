@@ -58,6 +58,16 @@ TEST_F(CliSiteTest, SiteFileRecoversTheBayAndLocateUsesIt) {
     arguments.push_back((folder_ / "site.json").string());
     const auto made = site(arguments);
     ASSERT_EQ(made.exitCode, 0) << made.standardError;
+    // The report says per board what its centre rests on and how sure it is.
+    const auto report = nlohmann::json::parse(made.standardOutput);
+    ASSERT_EQ(report["boards"].size(), 4u);
+    for (const auto& board : report["boards"]) {
+        EXPECT_GT(board["points"].get<int>(), 30);
+        EXPECT_GT(board["sigma_m"].get<double>(), 0.0);
+        EXPECT_LT(board["sigma_m"].get<double>(), 0.01);
+    }
+    EXPECT_LE(report["parking_area"]["diagonal_difference_m"].get<double>(),
+              report["parking_area"]["diagonal_allowance_m"].get<double>());
 
     std::ifstream in(folder_ / "site.json");
     const auto written = nlohmann::json::parse(in);

@@ -23,7 +23,7 @@ SiteSetupResult setUpSite(const Cloud& scene, const SiteSetupRequest& request) {
         site.reflectorUncertainty[i] = fit.uncertainty;
         site.warnings.insert(site.warnings.end(), fit.warnings.begin(), fit.warnings.end());
     }
-    result.frame = buildWorldFrame(site.reflectorCentres, request.fit.sensorOrigin);
+    result.frame = buildWorldFrame(site.reflectorCentres, request.fit.sensorOrigin, site.reflectorUncertainty);
     site.warnings.insert(site.warnings.end(), result.frame.warnings.begin(), result.frame.warnings.end());
     site.worldFromPlatform = result.frame.worldFromPlatform;
     site.parkingArea = {result.frame.parkingLength, result.frame.parkingWidth, request.cropLowest, request.cropHighest};

@@ -3,15 +3,19 @@
 #include <Eigen/SVD>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <initializer_list>
 
 #include "wltcl/core/common/input_error.h"
 
 namespace wltcl::core {
 namespace {
 
-// Tolerances of the quality report (algorithm.md 18.6).
+// Tolerances of the quality report (algorithm.md 18.6): what a bay laid out with a tape measure
+// holds; the boards' sigmas widen them.
 constexpr double kSideTolerance = 0.05;
+constexpr double kDiagonalTolerance = 0.03;
 constexpr double kAngleTolerance = 1.0;
 constexpr double kPlanarityTolerance = 0.01;
 
@@ -23,7 +27,16 @@ Eigen::Vector3d planeNormal(const std::array<Eigen::Vector3d, 4>& p) {
     return svd.matrixV().col(2).normalized();
 }
 
-void report(const std::array<Eigen::Vector3d, 4>& p, const Eigen::Vector3d& z, WorldFrame& frame) {
+// Three sigma of the difference of two distances, each between two boards: a centre's 2-D RMS
+// sigma puts sigma / sqrt(2) along any one direction.
+double allowance(std::initializer_list<double> sigmas, double tolerance) {
+    double squares = 0.0;
+    for (const double sigma : sigmas) squares += 0.5 * sigma * sigma;
+    return std::max(tolerance, 3.0 * std::sqrt(squares));
+}
+
+void report(const std::array<Eigen::Vector3d, 4>& p, const Eigen::Vector3d& z, const std::array<double, 4>& sigma,
+            WorldFrame& frame) {
     for (std::size_t i = 0; i < 4; ++i) {
         frame.sides[i] = (p[(i + 1) % 4] - p[i]).norm();
         const Eigen::Vector3d a = p[(i + 3) % 4] - p[i], b = p[(i + 1) % 4] - p[i];
@@ -34,10 +47,20 @@ void report(const std::array<Eigen::Vector3d, 4>& p, const Eigen::Vector3d& z, W
     double squares = 0.0;
     for (const auto& q : p) squares += std::pow((q - mean).dot(z), 2);
     frame.planarityRms = std::sqrt(squares / 4.0);
-    char text[160];
-    if (std::abs(frame.sides[0] - frame.sides[2]) > kSideTolerance || std::abs(frame.sides[1] - frame.sides[3]) > kSideTolerance) {
+    char text[200];
+    const double sideAllowance = allowance({sigma[0], sigma[1], sigma[2], sigma[3]}, kSideTolerance);
+    if (std::abs(frame.sides[0] - frame.sides[2]) > sideAllowance || std::abs(frame.sides[1] - frame.sides[3]) > sideAllowance) {
         std::snprintf(text, sizeof text, "opposite sides differ: %.3f / %.3f m and %.3f / %.3f m", frame.sides[0],
                       frame.sides[2], frame.sides[1], frame.sides[3]);
+        frame.warnings.push_back(text);
+    }
+    frame.diagonalDifference = std::abs(frame.diagonals[0] - frame.diagonals[1]);
+    frame.diagonalAllowance = allowance({sigma[0], sigma[1], sigma[2], sigma[3]}, kDiagonalTolerance);
+    if (frame.diagonalDifference > frame.diagonalAllowance) {
+        std::snprintf(text, sizeof text,
+                      "the diagonals differ by %.1f cm, more than the boards' uncertainty and the layout allow "
+                      "(%.1f cm): a board is off its corner, or its centre was mismeasured",
+                      100 * frame.diagonalDifference, 100 * frame.diagonalAllowance);
         frame.warnings.push_back(text);
     }
     for (std::size_t i = 0; i < 4; ++i)
@@ -53,7 +76,8 @@ void report(const std::array<Eigen::Vector3d, 4>& p, const Eigen::Vector3d& z, W
 
 }  // namespace
 
-WorldFrame buildWorldFrame(const std::array<Eigen::Vector3d, 4>& p, const Eigen::Vector3d& sensorOrigin) {
+WorldFrame buildWorldFrame(const std::array<Eigen::Vector3d, 4>& p, const Eigen::Vector3d& sensorOrigin,
+                           const std::array<double, 4>& sigmas) {
     for (std::size_t i = 0; i < 4; ++i)
         for (std::size_t j = i + 1; j < 4; ++j)
             if ((p[i] - p[j]).norm() < 0.5)
@@ -81,7 +105,7 @@ WorldFrame buildWorldFrame(const std::array<Eigen::Vector3d, 4>& p, const Eigen:
     frame.worldFromPlatform = frame.platformFromWorld.inverse();
     frame.parkingLength = (p[1] - p[0]).norm();
     frame.parkingWidth = (p[3] - p[0]).norm();
-    report(p, z, frame);
+    report(p, z, sigmas, frame);
     return frame;
 }
 

@@ -32,8 +32,9 @@ TEST(BoardFitTest, EverySiteIsBuiltAndEveryBoardIsWithinTargetAndItsSigma) {
             EXPECT_LE(board.error, 3.0 * board.sigma) << where << ": sigma " << board.sigma * 1000 << " mm";
             // A board of a dozen points two scan rows apart cannot always be placed within 2 cm;
             // then it must say so.
-            if (board.points >= 30 || !board.warned)
+            if (board.points >= 30 || !board.warned) {
                 EXPECT_TRUE(boardWithinTarget(board)) << where << ": " << board.error * 1000 << " mm off";
+            }
             sparse += board.points < 100;
             strays += board.strayPoints >= 5;
             if (board.strayPoints >= 5) {

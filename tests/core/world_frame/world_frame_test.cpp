@@ -354,3 +354,22 @@ TEST(ScreenSelectionTest, ADepthLimitCutsTheFrustumAlongTheView) {
 
 }  // namespace
 }  // namespace wltcl::core
+
+namespace wltcl::core {
+namespace {
+
+TEST(WorldFrameTest, DiagonalsThatDifferMoreThanTheBoardsSigmaAllowAreReported) {
+    auto stretched = kCorners;
+    stretched[2] += Eigen::Vector3d(16, 4.5, 0).normalized() * 0.05;  // P3 5 cm out along the diagonal
+    const WorldFrame sharp = buildWorldFrame(inPlatform(stretched), Eigen::Vector3d::Zero(), {0.002, 0.002, 0.002, 0.002});
+    EXPECT_NEAR(sharp.diagonalDifference, 0.05, 1e-3);
+    ASSERT_FALSE(sharp.warnings.empty());
+    EXPECT_NE(sharp.warnings.front().find("the diagonals differ by 5.0 cm"), std::string::npos) << sharp.warnings.front();
+    // Boards known to 3 cm each cannot tell a 5 cm difference from their own error: no warning.
+    const WorldFrame blurred = buildWorldFrame(inPlatform(stretched), Eigen::Vector3d::Zero(), {0.03, 0.03, 0.03, 0.03});
+    EXPECT_GT(blurred.diagonalAllowance, 0.05);
+    EXPECT_TRUE(blurred.warnings.empty()) << blurred.warnings.front();
+}
+
+}  // namespace
+}  // namespace wltcl::core

@@ -62,8 +62,11 @@ QWidget* SiteSetupDialog::boardPanel() {
     }
     boards_->button(0)->setChecked(true);
     connect(boards_, &QButtonGroup::idClicked, this, &SiteSetupDialog::showBoard);
-    table_ = new QTableWidget(4, 4, panel);
-    table_->setHorizontalHeaderLabels({tr("Points"), tr("Centre (m)"), tr("Residual (mm)"), tr("Status")});
+    table_ = new QTableWidget(4, 5, panel);
+    table_->setHorizontalHeaderLabels({tr("Points"), tr("Centre (m)"), tr("σ (mm)"), tr("Residual (mm)"), tr("Status")});
+    table_->horizontalHeaderItem(2)->setToolTip(
+        tr("How sure the board's centre is: the RMS of its error from the fit. Above 10 mm, sweep the board in detail "
+           "or move it nearer the scanner."));
     table_->setVerticalHeaderLabels({QStringLiteral("P1"), QStringLiteral("P2"), QStringLiteral("P3"), QStringLiteral("P4")});
     table_->horizontalHeader()->setStretchLastSection(true);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -208,7 +211,10 @@ QString SiteSetupDialog::boardStatus(int board) const {
     const auto b = static_cast<std::size_t>(board);
     if (!regions_[b]) return tr("not selected");
     if (!fits_[b]) return problems_[b];
-    return fits_[b]->warnings.empty() ? tr("fitted") : QString::fromStdString(fits_[b]->warnings.front());
+    if (fits_[b]->warnings.empty()) return tr("fitted");
+    QStringList warnings;
+    for (const auto& warning : fits_[b]->warnings) warnings << QString::fromStdString(warning);
+    return warnings.join(QStringLiteral("; "));
 }
 
 void SiteSetupDialog::showBoard(int board) {
@@ -217,8 +223,10 @@ void SiteSetupDialog::showBoard(int board) {
     const auto item = [](const QString& text) { return new QTableWidgetItem(text); };
     table_->setItem(board, 0, item(fit ? QString::number(fit->pointCount) : QStringLiteral("—")));
     table_->setItem(board, 1, item(fit ? metres(fit->centre) : QStringLiteral("—")));
-    table_->setItem(board, 2, item(fit ? QString::number(fit->residual * 1000.0, 'f', 1) : QStringLiteral("—")));
-    table_->setItem(board, 3, item(boardStatus(board)));
+    table_->setItem(board, 2, item(fit ? QString::number(fit->uncertainty * 1000.0, 'f', 1) : QStringLiteral("—")));
+    table_->setItem(board, 3, item(fit ? QString::number(fit->residual * 1000.0, 'f', 1) : QStringLiteral("—")));
+    table_->setItem(board, 4, item(boardStatus(board)));
+    table_->item(board, 4)->setToolTip(boardStatus(board));
     if (board != currentBoard()) return;
     std::vector<float> intensities;
     std::vector<Eigen::Vector3d> bright;
@@ -275,6 +283,9 @@ QString SiteSetupDialog::frameSummary() const {
                        .arg(f.cornerAngles[2], 0, 'f', 1)
                        .arg(f.cornerAngles[3], 0, 'f', 1)
                        .arg(f.planarityRms * 1000.0, 0, 'f', 1);
+    text += QLatin1Char(' ') + tr("The diagonals differ by %1 mm; the boards' σ and the layout allow %2 mm.")
+                                   .arg(f.diagonalDifference * 1000.0, 0, 'f', 1)
+                                   .arg(f.diagonalAllowance * 1000.0, 0, 'f', 1);
     for (const auto& warning : result_->site.warnings) text += QStringLiteral("\n⚠ ") + QString::fromStdString(warning);
     return text;
 }

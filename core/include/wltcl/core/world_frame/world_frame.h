@@ -23,13 +23,20 @@ struct WorldFrame {
     std::array<double, 2> diagonals{};
     std::array<double, 4> cornerAngles{};
     double planarityRms = 0.0;
+    // The diagonals of a rectangle are equal. How far they differ, and how far the boards'
+    // sigmas let them differ by measurement alone (three sigma of the difference, at least the
+    // layout tolerance of a tape-measured bay).
+    double diagonalDifference = 0.0;
+    double diagonalAllowance = 0.0;
     std::vector<std::string> warnings;
 };
 
-// sensorOrigin is the scanner's position in the platform frame (its origin). Throws InputError
-// "boards given in the wrong order" when P4 is not to the left of P1 -> P2 seen from above, and
-// for coincident or collinear centres.
+// sensorOrigin is the scanner's position in the platform frame (its origin); sigmas are the
+// boards' centre sigmas (ReflectorFit::uncertainty), which widen the checks on sides and
+// diagonals. Throws InputError "boards given in the wrong order" when P4 is not to the left of
+// P1 -> P2 seen from above, and for coincident or collinear centres.
 WorldFrame buildWorldFrame(const std::array<Eigen::Vector3d, 4>& centres,
-                           const Eigen::Vector3d& sensorOrigin = Eigen::Vector3d::Zero());
+                           const Eigen::Vector3d& sensorOrigin = Eigen::Vector3d::Zero(),
+                           const std::array<double, 4>& sigmas = {});
 
 }  // namespace wltcl::core
