@@ -97,6 +97,10 @@ int runSiteEval(const QStringList& arguments) {
                                      "through the true frame.")});
     parser.addOption({QStringLiteral("output"), QStringLiteral("Also write per-board results (JSON)."),
                       QStringLiteral("file")});
+    parser.addOption({QStringLiteral("out"),
+                      QStringLiteral("Also write each site's sweep (site_<seed>.pcd) and its boxes and true centres "
+                                     "(site_<seed>.json) to this folder."),
+                      QStringLiteral("dir")});
     if (!parseArguments(parser, arguments, {})) return kBadInput;
     try {
         const std::uint64_t count = readCount(parser, QStringLiteral("count"), 49, 10000);
@@ -104,6 +108,7 @@ int runSiteEval(const QStringList& arguments) {
         core::SiteEvaluationSettings settings;
         settings.survey.detailSweeps = !parser.isSet(QStringLiteral("no-detail"));
         settings.endToEnd = parser.isSet(QStringLiteral("end-to-end"));
+        if (parser.isSet(QStringLiteral("out"))) settings.writeFolder = outputFolder(parser);
         if (parser.isSet(QStringLiteral("stray-share"))) {
             bool ok = false;
             settings.survey.strayShare = parser.value(QStringLiteral("stray-share")).toDouble(&ok);

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <random>
 
+#include <nlohmann/json.hpp>
+
 #include "wltcl/core/common/input_error.h"
+#include "wltcl/core/io/atomic_file.h"
+#include "wltcl/core/io/cloud_io.h"
 #include "wltcl/core/keypoints/compartment_locator.h"
 #include "wltcl/core/world_frame/parking_area.h"
 #include "wltcl/core/world_frame/site_setup.h"
@@ -82,6 +86,24 @@ void locateTruck(const SiteSurvey& survey, const Site& site, std::uint64_t seed,
                                                    truck.truth, parameters, evaluation.throughTruth);
 }
 
+void writeSurvey(const SiteSurvey& survey, std::uint64_t seed, const std::filesystem::path& folder) {
+    std::filesystem::create_directories(folder);
+    const std::string stem = "site_" + std::to_string(seed);
+    saveCloud(survey.cloud, folder / (stem + ".pcd"));
+    nlohmann::json document = {{"seed", seed},
+                               {"board_radius_m", survey.yard.reflectorRadius},
+                               {"board_thickness_m", survey.yard.boardThickness},
+                               {"board_edge_reflective", survey.yard.boardEdgeReflective},
+                               {"stray_reflector", survey.stray}};
+    for (std::size_t i = 0; i < 4; ++i) {
+        const SelectionRegion& box = survey.boxes[i];
+        document["reflector_boxes"].push_back({box.low.x(), box.low.y(), box.low.z(), box.high.x(), box.high.y(), box.high.z()});
+        const Eigen::Vector3d& c = survey.trueCentres[i];
+        document["reflector_centres"].push_back({c.x(), c.y(), c.z()});
+    }
+    writeTextAtomically(folder / (stem + ".json"), document.dump(2) + "\n");
+}
+
 }  // namespace
 
 bool boardWithinTarget(const BoardEvaluation& board) {
@@ -92,6 +114,7 @@ bool boardWithinTarget(const BoardEvaluation& board) {
 
 SiteEvaluation evaluateSite(std::uint64_t seed, const SiteEvaluationSettings& settings) {
     const SiteSurvey survey = makeSiteSurvey(seed, settings.survey);
+    if (!settings.writeFolder.empty()) writeSurvey(survey, seed, settings.writeFolder);
     const SiteSetupRequest request = requestFor(survey);
     SiteEvaluation evaluation;
     evaluation.seed = seed;

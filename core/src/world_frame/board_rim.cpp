@@ -13,25 +13,35 @@ constexpr std::size_t kMinimumRows = 2;
 constexpr double kMinimumRangeSigma = 0.002;
 
 double median(std::vector<double> values) {
+    if (values.empty()) return 0.0;
     const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
     std::nth_element(values.begin(), middle, values.end());
     return *middle;
 }
 
-// Splits the points, sorted by beam angle, where the angle steps by a row's pitch. Within a row
-// the angle only varies by the board's tilt against the rotation axis, a small part of a step.
+// Splits the points, sorted by beam angle, where the angle steps from one row to the next. Within
+// a row the angle only varies by the board's tilt against the rotation axis, a small part of any
+// step; between rows it steps by the sweep's pitch, or by less where two sweeps interleave. The
+// split lies at the largest jump between the sorted gaps (the elbow), never below a floor.
 std::vector<std::vector<std::size_t>> rowsByBeamAngle(const std::vector<double>& angles) {
+    constexpr double kSmallestRowStep = 5e-5;  // radians, 0.003 deg
     std::vector<std::size_t> order(angles.size());
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return angles[a] < angles[b]; });
     std::vector<double> gaps;
     for (std::size_t i = 1; i < order.size(); ++i) gaps.push_back(angles[order[i]] - angles[order[i - 1]]);
     if (gaps.empty()) return {};
-    const double largest = *std::max_element(gaps.begin(), gaps.end());
-    std::vector<double> steps;
-    for (const double gap : gaps)
-        if (gap > 0.25 * largest) steps.push_back(gap);
-    const double split = 0.5 * median(steps);
+    std::vector<double> sorted = gaps;
+    std::sort(sorted.begin(), sorted.end());
+    double split = std::max(kSmallestRowStep, 0.5 * sorted.back()), bestRatio = 0.0;
+    for (std::size_t i = 0; i + 1 < sorted.size(); ++i) {
+        if (sorted[i + 1] < std::max(kSmallestRowStep, 0.2 * sorted.back())) continue;
+        const double ratio = sorted[i + 1] / std::max(sorted[i], 1e-9);
+        if (ratio > bestRatio) {
+            bestRatio = ratio;
+            split = std::max(kSmallestRowStep, std::sqrt(std::max(sorted[i], 1e-9) * sorted[i + 1]));
+        }
+    }
     std::vector<std::vector<std::size_t>> rows(1, {order[0]});
     for (std::size_t i = 1; i < order.size(); ++i) {
         if (gaps[i - 1] > split) rows.emplace_back();

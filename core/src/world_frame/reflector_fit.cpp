@@ -68,8 +68,8 @@ PlainCloud::Ptr brightPoints(const Cloud& cloud, const SelectionRegion& region, 
         char text[200];
         std::snprintf(text, sizeof text,
                       "only %zu bright points in its selection (at least %zu needed; threshold %.0f, "
-                      "brightest %.0f of %zu points)",
-                      bright->size(), settings.minimumPoints, threshold, highest, inside.size());
+                      "the brightest of its %zu points %.0f)",
+                      bright->size(), settings.minimumPoints, threshold, inside.size(), highest);
         fail(name, text);
     }
     return bright;

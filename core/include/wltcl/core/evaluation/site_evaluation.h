@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,9 @@ struct SiteEvaluationSettings {
     SiteSurveySettings survey;
     bool endToEnd = false;
     LocatorParameters locator;
+    // When set, each site's sweep goes there as site_<seed>.pcd with site_<seed>.json (the boxes,
+    // the radius and the true centres, platform frame), to replay with `wltcl-cli site`.
+    std::filesystem::path writeFolder;
 };
 
 // Commissions the simulated site of `seed` as a user would (the boxes, the known radius, every
