@@ -38,6 +38,7 @@ add_library(wltcl_core
   src/measurement/sweep_assembler.cpp
   src/calibration/platform_calibration.cpp
   src/calibration/board_finder.cpp
+  src/world_frame/board_detail_plan.cpp
   src/world_frame/board_rim.cpp
   src/world_frame/known_circle_fit.cpp
   src/world_frame/reflector_fit.cpp

@@ -21,6 +21,7 @@ add_library(wltcl_hardware
   src/plc/plc_link.cpp
   src/sweep/sweep_orchestrator.cpp
   src/sweep/truck_locating.cpp
+  src/sweep/board_detail_sweep.cpp
   src/simulation/simulated_devices.cpp
   include/wltcl/hardware/plc/plc_link.h
 )

@@ -17,21 +17,6 @@
 namespace wltcl::cli {
 namespace {
 
-std::vector<core::SelectionRegion> readBoxes(const std::string& path) {
-    const nlohmann::json document = core::readJsonFile(path, "board boxes file");
-    if (!document.is_object() || !document.contains("boxes") || !document["boxes"].is_array())
-        throw core::InputError(path + ": field 'boxes' must be a list of [x0, y0, z0, x1, y1, z1]");
-    std::vector<core::SelectionRegion> regions;
-    for (std::size_t i = 0; i < document["boxes"].size(); ++i) {
-        const auto& box = document["boxes"][i];
-        if (!box.is_array() || box.size() != 6 || !std::all_of(box.begin(), box.end(), [](const auto& v) { return v.is_number(); }))
-            throw core::InputError(path + ": boxes[" + std::to_string(i) + "] must be [x0, y0, z0, x1, y1, z1]");
-        regions.push_back(core::SelectionRegion::box({box[0].get<double>(), box[1].get<double>(), box[2].get<double>()},
-                                                     {box[3].get<double>(), box[4].get<double>(), box[5].get<double>()}));
-    }
-    return regions;
-}
-
 }  // namespace
 
 int runCalibrate(const QStringList& arguments) {
@@ -57,7 +42,7 @@ int runCalibrate(const QStringList& arguments) {
         for (const QString& file : parser.values(QStringLiteral("raw"))) sweeps.push_back(core::loadRawSweep(file.toStdString()));
         std::vector<core::SelectionRegion> boards;
         if (parser.isSet(QStringLiteral("boards"))) {
-            boards = readBoxes(parser.value(QStringLiteral("boards")).toStdString());
+            boards = readBoxFile(parser.value(QStringLiteral("boards")).toStdString());
         } else {
             core::Cloud coarse;
             for (const auto& sweep : sweeps) coarse += core::assembleSweep(sweep, core::LidarMounting{});

@@ -7,6 +7,9 @@
 
 #include <functional>
 #include <string>
+#include <vector>
+
+#include "wltcl/core/world_frame/selection_region.h"
 
 namespace wltcl::cli {
 
@@ -32,6 +35,10 @@ void printError(const std::string& message);
 // The folder an --out option names, created when missing; an InputError that names the option
 // when it is a file or cannot be created.
 std::filesystem::path outputFolder(const QCommandLineParser& parser, const QString& option = QStringLiteral("out"));
+
+// The boxes of a JSON file: {"boxes": [[x0, y0, z0, x1, y1, z1], ...]} or a site file's
+// "reflector_boxes". An InputError names the file and the box when one is malformed.
+std::vector<core::SelectionRegion> readBoxFile(const std::string& path);
 
 // Writes text to the file atomically, or to stdout when path is empty.
 void writeOutput(const QString& path, const std::string& text);

@@ -17,6 +17,7 @@
 #include "wltcl/core/keypoints/locator_result_json.h"
 #include "wltcl/hardware/publishing/plc_result_publisher.h"
 #include "wltcl/hardware/simulation/simulated_devices.h"
+#include "wltcl/hardware/sweep/board_detail_sweep.h"
 #include "wltcl/hardware/sweep/truck_locating.h"
 
 namespace wltcl::cli {
@@ -119,6 +120,7 @@ void addOptions(QCommandLineParser& parser) {
     parser.addOption({QStringLiteral("plc"), QStringLiteral("PLC address, IPv4[:port]."), QStringLiteral("address")});
     parser.addOption({QStringLiteral("simulated"), QStringLiteral("Scan the simulated loading bay instead of devices.")});
     parser.addOption({QStringLiteral("seed"), QStringLiteral("Simulated bay: which truck (default 1)."), QStringLiteral("n")});
+    parser.addOption({QStringLiteral("empty-bay"), QStringLiteral("Simulated bay: nothing parked, as for the site step.")});
     parser.addOption({QStringLiteral("lidar-address"),
                       QStringLiteral("Accept LiDAR packets only from this address (the sensor's; default: any sender, "
                                      "or 127.0.0.1 with --simulated)."),
@@ -137,7 +139,48 @@ void addOptions(QCommandLineParser& parser) {
     parser.addOption({QStringLiteral("cloud-out"), QStringLiteral("Save the platform-frame cloud (.pcd/.ply)."),
                       QStringLiteral("file")});
     parser.addOption({QStringLiteral("raw-out"), QStringLiteral("Save the raw sweep (for re-assembly)."), QStringLiteral("file")});
+    parser.addOption({QStringLiteral("detail-boards"),
+                      QStringLiteral("Board detail sweep for the site step: sweep slowly, with the LiDAR at 10 Hz "
+                                     "(0.1 deg), only across the platform angles of these boxes (a boxes file "
+                                     "{\"boxes\": [...]} or a site file); save the cloud with --cloud-out and give it "
+                                     "to 'wltcl-cli site' as a second --cloud."),
+                      QStringLiteral("file")});
+    parser.addOption({QStringLiteral("lidar-http"),
+                      QStringLiteral("The LiDAR's configuration API, host[:port] (default: the --lidar-address, or "
+                                     "the simulated sensor's)."),
+                      QStringLiteral("host")});
     parser.addOption({QStringLiteral("output"), QStringLiteral("Write the JSON here."), QStringLiteral("file")});
+}
+
+// The board detail sweep in place of a scan: the plan, what was swept, the cloud.
+int runDetailSweep(const QCommandLineParser& parser, hardware::PlcClient& plc, hardware::LakibeamReceiver& receiver,
+                   const hardware::ScanSettings& settings, const std::vector<Eigen::AlignedBox3d>& boxes,
+                   const QString& lidarHttp, SignalProgress& progress) {
+    hardware::LakibeamConfigClient::Settings http;
+    http.base = QUrl(QStringLiteral("http://") + lidarHttp);
+    if (!http.base.isValid() || http.base.host().isEmpty())
+        throw core::InputError("--lidar-http expects host[:port], not '" + lidarHttp.toStdString() + "'");
+    hardware::LakibeamConfigClient configuration(http);
+    hardware::BoardDetailSettings detail;
+    detail.scan = settings;
+    const hardware::BoardDetailOutcome outcome = hardware::sweepBoardsInDetail(
+        plc, receiver, &configuration, boxes, detail, progress, [](hardware::SweepState state, const std::string& why) {
+            std::cerr << "wltcl-cli: detail sweep: " << hardware::toString(state) << (why.empty() ? "" : ": " + why) << '\n';
+        });
+    Json windows = Json::array();
+    for (const auto& window : outcome.windows) windows.push_back({window.startDegrees, window.endDegrees});
+    const Json document{{"detail_sweep",
+                         {{"completed", outcome.completed},
+                          {"reason", outcome.reason},
+                          {"windows_deg", windows},
+                          {"windows_swept", outcome.windowsSwept},
+                          {"seconds", outcome.seconds},
+                          {"points", outcome.cloud.size()}}}};
+    if (parser.isSet(QStringLiteral("cloud-out")) && !outcome.cloud.empty())
+        core::saveCloud(outcome.cloud, parser.value(QStringLiteral("cloud-out")).toStdString());
+    writeOutput(parser.value(QStringLiteral("output")), document.dump(2));
+    if (!outcome.completed) printError(outcome.reason);
+    return outcome.completed ? kSuccess : kFailure;
 }
 
 hardware::ScanSettings scanSettings(const QCommandLineParser& parser) {
@@ -176,6 +219,12 @@ int runScan(const QStringList& arguments) {
     }
     try {
         const hardware::ScanSettings settings = scanSettings(parser);
+        std::vector<Eigen::AlignedBox3d> detailBoxes;  // read first: bad input fails before any device moves
+        if (parser.isSet(QStringLiteral("detail-boards"))) {
+            for (const auto& region : readBoxFile(parser.value(QStringLiteral("detail-boards")).toStdString()))
+                detailBoxes.emplace_back(region.low, region.high);
+            core::boardDetailWindows(detailBoxes, settings.mounting);  // refuses a box around the scanner
+        }
         std::optional<core::Site> site;
         if (parser.isSet(QStringLiteral("site"))) site = core::loadSite(parser.value(QStringLiteral("site")).toStdString());
         core::LocatorParameters parameters;
@@ -205,6 +254,7 @@ int runScan(const QStringList& arguments) {
             hardware::SimulatedDevices::Settings simulation;
             simulation.seed = parser.value(QStringLiteral("seed")).toULongLong();
             if (simulation.seed == 0) simulation.seed = 1;
+            if (parser.isSet(QStringLiteral("empty-bay"))) simulation.truck.reset();
             simulation.lidarPort = receiver.boundPort();
             devices = std::make_unique<hardware::SimulatedDevices>();
             if (!devices->start(simulation)) {
@@ -229,6 +279,14 @@ int runScan(const QStringList& arguments) {
         });
         const StopOnSignals stopOnSignals;
         SignalProgress progress;
+        if (parser.isSet(QStringLiteral("detail-boards"))) {
+            const QString lidarHttp =
+                parser.isSet(QStringLiteral("lidar-http")) ? parser.value(QStringLiteral("lidar-http"))
+                : devices ? QStringLiteral("127.0.0.1:%1").arg(devices->lidarHttpPort())
+                : parser.isSet(QStringLiteral("lidar-address")) ? parser.value(QStringLiteral("lidar-address"))
+                                                                : QStringLiteral("192.168.198.2");
+            return runDetailSweep(parser, plc, receiver, settings, detailBoxes, lidarHttp, progress);
+        }
         Json document;
         int exitCode = kSuccess;
         hardware::ScanOutcome scan;

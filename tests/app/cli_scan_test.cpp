@@ -7,6 +7,8 @@
 #include <fstream>
 #include <thread>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
@@ -89,6 +91,22 @@ TEST(CliScanTest, NeedsExactlyOneSourceOfDevices) {
     EXPECT_NE(none.standardError.find("--plc ADDRESS[:PORT] or --simulated"), std::string::npos) << none.standardError;
     const CliRun both = runCli({"scan", "--simulated", "--plc", "127.0.0.1"});
     EXPECT_EQ(both.exitCode, 2);
+}
+
+TEST(CliScanTest, ABrokenBoardBoxesFileIsRefusedBeforeAnythingMoves) {
+    const auto folder = std::filesystem::temp_directory_path() / ("wltcl_cli_detail_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder);
+    std::ofstream(folder / "boxes.json") << R"({"boxes": [[1, 2, 3]]})";
+    auto run = runCli({"scan", "--simulated", "--empty-bay", "--detail-boards", (folder / "boxes.json").string()});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.standardError.find("boxes.json: boxes[0] must be [x0, y0, z0, x1, y1, z1]"), std::string::npos)
+        << run.standardError;
+    EXPECT_EQ(run.standardError.find("sweeping"), std::string::npos) << "the platform moved: " << run.standardError;
+    std::ofstream(folder / "around.json") << R"({"boxes": [[-1, -1, -1, 1, 1, 1]]})";  // around the scanner
+    run = runCli({"scan", "--simulated", "--empty-bay", "--detail-boards", (folder / "around.json").string()});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.standardError.find("holds the scanner itself"), std::string::npos) << run.standardError;
+    std::filesystem::remove_all(folder);
 }
 
 TEST(CliScanTest, RejectsASweepThatEndsBeforeItStarts) {

@@ -20,7 +20,7 @@ wltcl_add_gtest(wltcl_hardware_external_clients_test LABELS integration
 
 # Whole scans against the simulated devices: real UDP and Modbus TCP on loopback.
 wltcl_add_gtest(wltcl_hardware_sweep_test QT_MAIN LABELS integration slow
-  SOURCES sweep/sweep_orchestrator_test.cpp sweep/locate_truck_test.cpp
+  SOURCES sweep/sweep_orchestrator_test.cpp sweep/locate_truck_test.cpp sweep/board_detail_sweep_test.cpp
   LIBRARIES wltcl::hardware)
 
 # libFuzzer target for the MSOP parser, built with clang++ (the project itself may build with GCC)
