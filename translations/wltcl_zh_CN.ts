@@ -752,6 +752,10 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
             <source>Result server %1:%2: %3</source>
             <translation>结果服务器 %1:%2：%3</translation>
         </message>
+            <message>
+            <source>Board detail sweep: %1 windows, %2 deg in %3 s, %4 points</source>
+            <translation>反光板细扫：%1 个角度窗口，%2 度，用时 %3 秒，%4 个点</translation>
+        </message>
     </context>
     <context>
         <name>wltcl::ui::AppSettings</name>
@@ -1000,6 +1004,22 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
         <message>
             <source> m from the camera</source>
             <translation> 米（距相机）</translation>
+        </message>
+            <message>
+            <source>Sweep boards in detail</source>
+            <translation>细扫反光板</translation>
+        </message>
+        <message>
+            <source>Sweep slowly, with the LiDAR at its finest resolution, across the selected boards only, and add the points: for far or sparse boards</source>
+            <translation>以激光雷达最高分辨率、仅对所选反光板慢速扫描并叠加点云：用于远处或点稀少的反光板</translation>
+        </message>
+        <message>
+            <source>Board detail sweep failed: %1</source>
+            <translation>反光板细扫失败：%1</translation>
+        </message>
+        <message>
+            <source>Sweeping the boards in detail...</source>
+            <translation>正在细扫反光板……</translation>
         </message>
     </context>
     <context>

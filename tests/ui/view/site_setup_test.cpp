@@ -2,6 +2,7 @@
 // around the four boards of a simulated bay give four fitted centres, the world frame, and a site
 // file that matches the bay.
 #include <QRadioButton>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -13,6 +14,8 @@
 #include "wltcl/core/world_frame/site_setup.h"
 #include "wltcl/ui/view/cloud_view.h"
 #include "wltcl/ui/view/vtk_bridge_widget.h"
+#include "wltcl/hardware/simulation/simulated_devices.h"
+#include "wltcl/ui/window/device_session.h"
 #include "wltcl/ui/window/site_setup_dialog.h"
 
 using wltcl::ui::SiteSetupDialog;
@@ -86,6 +89,42 @@ private slots:
         // The site maps the bay's true P3 (platform frame) to the far corner of the world frame.
         const Eigen::Vector3d p3 = site.worldFromPlatform * (bay().bay.platformFromWorld * bay().bay.scene.reflectorCentres[2]);
         QVERIFY((p3 - Eigen::Vector3d(bay().bay.yard.parkingLength, bay().bay.yard.parkingWidth, 0.0)).norm() < 0.05);
+    }
+
+    void theBoardDetailSweepAddsPointsToTheSelectedBoards() {
+        wltcl::ui::DeviceSession devices;
+        QString problem;
+        QVERIFY2(devices.connectSimulated(1, &problem), qPrintable(problem));
+        QTRY_VERIFY_WITH_TIMEOUT(devices.notReadyReason(false).isEmpty(), 10000);
+        const wltcl::core::LoadingBay& simulated = devices.simulatedDevices()->bay();
+        // A standard sweep of the bay, as the first Scan gives it: the boards get a few dozen points.
+        const wltcl::core::Cloud standard = wltcl::core::scanScene(simulated.scene, simulated.scanner, simulated.platformFromWorld, 3);
+        SiteSetupDialog dialog(standard, nullptr, &devices);
+        std::array<std::size_t, 4> before{};
+        std::vector<int> fitted;
+        for (int board = 0; board < 4; ++board) {
+            const Eigen::Vector3d centre = wltcl::core::zUpFromPlatform() *
+                                           (simulated.platformFromWorld * simulated.scene.reflectorCentres[static_cast<std::size_t>(board)]);
+            dialog.assignRegion(board, wltcl::core::SelectionRegion::box(centre - Eigen::Vector3d::Constant(0.5),
+                                                                         centre + Eigen::Vector3d::Constant(0.5)));
+            if (dialog.fit(board)) {  // the parked truck hides the far boards from the scanner
+                before[static_cast<std::size_t>(board)] = dialog.fit(board)->pointCount;
+                fitted.push_back(board);
+            }
+        }
+        QVERIFY(fitted.size() >= 2);
+        QSignalSpy swept(&devices, &wltcl::ui::DeviceSession::boardsSwept);
+        QVERIFY(dialog.sweepBoardsInDetail());
+        QVERIFY(swept.wait(120000));
+        for (const int board : fitted) {
+            QVERIFY2(dialog.fit(board).has_value(), qPrintable(dialog.boardStatus(board)));
+            const std::size_t after = dialog.fit(board)->pointCount;
+            QVERIFY2(after >= 2 * before[static_cast<std::size_t>(board)],
+                     qPrintable(QStringLiteral("P%1: %2 -> %3 points").arg(board + 1).arg(before[static_cast<std::size_t>(board)]).arg(after)));
+            const Eigen::Vector3d truth = wltcl::core::zUpFromPlatform() *
+                                          (simulated.platformFromWorld * simulated.scene.reflectorCentres[static_cast<std::size_t>(board)]);
+            QVERIFY2((dialog.fit(board)->centre - truth).norm() < 0.01, qPrintable(dialog.boardStatus(board)));
+        }
     }
 
     void aDepthLimitShortOfTheBoardsSelectsNothing() {

@@ -9,6 +9,7 @@
 #include "wltcl/hardware/publishing/plc_result_publisher.h"
 #include "wltcl/hardware/publishing/result_server.h"
 #include "wltcl/hardware/simulation/simulated_devices.h"
+#include "wltcl/hardware/sweep/board_detail_sweep.h"
 #include "wltcl/ui/jobs/qt_progress.h"
 
 namespace wltcl::ui {
@@ -81,6 +82,7 @@ bool DeviceSession::connectDevices(const hardware::PlcClient::Settings& plc, qui
     stop();
     lidar_ = std::make_unique<hardware::LakibeamReceiver>();
     if (!lidarAddress.isEmpty()) lidar_->setSensorAddress(QHostAddress(lidarAddress));
+    lidarConfiguration_ = lidarAddress.isEmpty() ? QStringLiteral("192.168.198.2") : lidarAddress;  // its factory address
     lidarProblem_.clear();
     if (!lidar_->start(QHostAddress::Any, lidarPort)) {
         lidarProblem_ = tr("LiDAR receiver: %1").arg(lidar_->errorString());
@@ -117,6 +119,7 @@ bool DeviceSession::connectSimulated(std::uint64_t seed, QString* problem) {
         if (problem) *problem = tr("Simulated site: %1").arg(QString::fromUtf8(error.what()));
         site_.reset();
     }
+    lidarConfiguration_ = QStringLiteral("127.0.0.1:%1").arg(simulated_->lidarHttpPort());
     hardware::PlcClient::Settings plc;
     plc.port = simulated_->plcPort();
     attachLink(plc);
@@ -220,6 +223,48 @@ bool DeviceSession::recordCalibrationSweep(QtProgress* progress) {
         QMetaObject::invokeMethod(this, [this, sweep, done, reason] {
             busy_ = false;
             done ? emit sweepRecorded(sweep) : emit recordingFailed(reason);
+            emit readinessChanged();
+        }, Qt::QueuedConnection);
+    });
+    return true;
+}
+
+bool DeviceSession::sweepBoardsInDetail(const std::vector<Eigen::AlignedBox3d>& boxes, QtProgress* progress) {
+    if (!notReadyReason(false).isEmpty() || boxes.empty()) return false;
+    busy_ = true;
+    emit readinessChanged();
+    hardware::BoardDetailSettings settings;
+    settings.scan = scanSettings_;
+    if (simulated_) settings.stepDegrees = 0.3;  // the simulated bay: a quick look, the same path
+    hardware::LakibeamConfigClient::Settings http;
+    http.base = QUrl(QStringLiteral("http://") + lidarConfiguration_);
+    hardware::LakibeamReceiver* lidar = lidar_.get();
+    hardware::ResultServer* server = resultServer_.get();
+    link_->post([this, settings, http, boxes, lidar, server, progress](hardware::PlcClient& plc) {
+        std::shared_ptr<core::Cloud> cloud;
+        QString reason, summary;
+        try {
+            // The platform moves under the truck's old corners: invalidate them.
+            if (server) server->publishNoResult(hardware::ResultStatus::None, 0);
+            else hardware::PlcResultPublisher(plc).begin();
+            hardware::LakibeamConfigClient configuration(http);
+            hardware::BoardDetailOutcome outcome =
+                hardware::sweepBoardsInDetail(plc, *lidar, &configuration, boxes, settings, *progress);
+            double span = 0.0;
+            for (const auto& window : outcome.windows) span += window.span();
+            summary = tr("Board detail sweep: %1 windows, %2 deg in %3 s, %4 points")
+                          .arg(outcome.windowsSwept)
+                          .arg(span, 0, 'f', 1)
+                          .arg(outcome.seconds, 0, 'f', 0)
+                          .arg(outcome.cloud.size());
+            if (outcome.completed) cloud = std::make_shared<core::Cloud>(std::move(outcome.cloud));
+            else reason = QString::fromStdString(outcome.reason);
+        } catch (const std::exception& error) {
+            reason = QString::fromUtf8(error.what());
+        }
+        QMetaObject::invokeMethod(this, [this, cloud, reason, summary] {
+            busy_ = false;
+            cloud ? emit boardsSwept(cloud, summary) : emit boardSweepFailed(reason);
             emit readinessChanged();
         }, Qt::QueuedConnection);
     });

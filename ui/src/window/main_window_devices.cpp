@@ -154,7 +154,7 @@ void MainWindow::showSettings() {
 
 void MainWindow::showSiteSetup() {
     if (isBusy()) return;
-    SiteSetupDialog dialog(*lastScene_, this);
+    SiteSetupDialog dialog(*lastScene_, this, devices_->link() ? devices_ : nullptr);
     if (dialog.exec() != QDialog::Accepted || dialog.savedPath().isEmpty()) return;
     log(tr("Site saved to %1").arg(dialog.savedPath()));
     settings_.siteFile = dialog.savedPath();

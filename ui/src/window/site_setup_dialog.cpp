@@ -1,5 +1,8 @@
 #include "wltcl/ui/window/site_setup_dialog.h"
 
+#include "wltcl/ui/jobs/qt_progress.h"
+#include "wltcl/ui/window/device_session.h"
+
 #include <QButtonGroup>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
@@ -29,7 +32,8 @@ QString metres(const Eigen::Vector3d& p) { return QStringLiteral("%1, %2, %3").a
 
 }  // namespace
 
-SiteSetupDialog::SiteSetupDialog(const core::Cloud& platformScene, QWidget* parent) : QDialog(parent) {
+SiteSetupDialog::SiteSetupDialog(const core::Cloud& platformScene, QWidget* parent, DeviceSession* devices)
+    : QDialog(parent), devices_(devices) {
     setWindowTitle(tr("Site set-up"));
     resize(1200, 720);
     auto* layout = new QHBoxLayout(this);
@@ -43,6 +47,57 @@ SiteSetupDialog::SiteSetupDialog(const core::Cloud& platformScene, QWidget* pare
     layout->addWidget(boardPanel(), 1);
     viewScene_ = core::transformCloud(platformScene, core::zUpFromPlatform());
     showScene();
+    if (devices_) {
+        // Owned by the session: a sweep still running when the dialog closes reports to it.
+        detailProgress_ = new QtProgress(devices_);
+        connect(devices_, &DeviceSession::boardsSwept, this,
+                [this](const std::shared_ptr<const core::Cloud>& cloud, const QString& summary) {
+                    addSweep(*cloud);
+                    frame_->setText(summary + QLatin1Char('\n') + frameSummary());
+                });
+        connect(devices_, &DeviceSession::boardSweepFailed, this,
+                [this](const QString& reason) { frame_->setText(tr("Board detail sweep failed: %1").arg(reason)); });
+        connect(devices_, &DeviceSession::readinessChanged, this, &SiteSetupDialog::rebuildSite);
+    }
+}
+
+std::vector<Eigen::AlignedBox3d> SiteSetupDialog::detailBoxes() const {
+    constexpr double kReach = 0.6;
+    const Eigen::Isometry3d platformFromView = core::zUpFromPlatform().inverse();
+    std::vector<Eigen::AlignedBox3d> boxes;
+    for (std::size_t b = 0; b < 4; ++b) {
+        if (!regions_[b]) continue;
+        std::optional<Eigen::Vector3d> centre;
+        if (fits_[b]) centre = fits_[b]->centre;
+        else {
+            Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+            std::size_t bright = 0;
+            for (const std::size_t i : core::pointsInRegion(viewScene_, *regions_[b]))
+                if (viewScene_[i].intensity >= 150.0f) {
+                    sum += viewScene_[i].getVector3fMap().cast<double>();
+                    ++bright;
+                }
+            if (bright > 0) centre = sum / static_cast<double>(bright);
+        }
+        if (!centre) continue;
+        const Eigen::Vector3d platform = platformFromView * *centre;
+        boxes.emplace_back(platform - Eigen::Vector3d::Constant(kReach), platform + Eigen::Vector3d::Constant(kReach));
+    }
+    return boxes;
+}
+
+bool SiteSetupDialog::sweepBoardsInDetail() {
+    if (!devices_) return false;
+    detailProgress_->reset();
+    const bool started = devices_->sweepBoardsInDetail(detailBoxes(), detailProgress_);
+    if (started) frame_->setText(tr("Sweeping the boards in detail..."));
+    return started;
+}
+
+void SiteSetupDialog::addSweep(const core::Cloud& platformCloud) {
+    viewScene_ += core::transformCloud(platformCloud, core::zUpFromPlatform());
+    view_->showCloud(viewScene_);  // the boards stay selected
+    refitAll();
 }
 
 QWidget* SiteSetupDialog::boardPanel() {
@@ -111,6 +166,11 @@ QWidget* SiteSetupDialog::boardPanel() {
     auto* buttons = new QHBoxLayout;
     auto* open = new QPushButton(tr("Open scene..."));
     connect(open, &QPushButton::clicked, this, &SiteSetupDialog::chooseSceneFile);
+    detail_ = new QPushButton(tr("Sweep boards in detail"));
+    detail_->setToolTip(tr("Sweep slowly, with the LiDAR at its finest resolution, across the selected boards only, "
+                           "and add the points: for far or sparse boards"));
+    connect(detail_, &QPushButton::clicked, this, &SiteSetupDialog::sweepBoardsInDetail);
+    buttons->addWidget(detail_);
     save_ = new QPushButton(tr("Save site..."));
     connect(save_, &QPushButton::clicked, this, &SiteSetupDialog::chooseSaveFile);
     auto* close = new QPushButton(tr("Close"));
@@ -266,6 +326,7 @@ void SiteSetupDialog::rebuildSite() {
     view_->showOutline(result_ ? centres : std::vector<Eigen::Vector3d>{});
     save_->setEnabled(result_.has_value());
     save_->setToolTip(result_ ? tr("Write the site file") : tr("All four boards must fit first"));
+    if (detail_) detail_->setEnabled(devices_ && !devices_->busy() && !detailBoxes().empty());
     frame_->setText(frameSummary());
 }
 

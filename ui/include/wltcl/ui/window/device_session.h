@@ -6,6 +6,11 @@
 #include <atomic>
 #include <memory>
 #include <optional>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "wltcl/core/common/point_types.h"
 
 #include "wltcl/core/keypoints/locator_parameters.h"
 #include "wltcl/core/world_frame/site_file.h"
@@ -76,6 +81,10 @@ public:
     // A full-turn board sweep for the calibration (0-360 deg at 7.5 deg/s with the nominal
     // mounting); the raw sweep arrives as sweepRecorded, or the reason as recordingFailed.
     bool recordCalibrationSweep(QtProgress* progress);
+    // The site step's board detail sweep (issue 13): the LiDAR at 10 Hz, the platform across the
+    // boxes' windows only (platform frame); the accumulated cloud arrives as boardsSwept, or the
+    // reason as boardSweepFailed.
+    bool sweepBoardsInDetail(const std::vector<Eigen::AlignedBox3d>& boxes, QtProgress* progress);
 
 signals:
     void jobFinished(std::shared_ptr<const wltcl::ui::DeviceJobResult> result);
@@ -83,6 +92,8 @@ signals:
     void readinessChanged();
     void sweepRecorded(std::shared_ptr<const wltcl::core::RawSweep> sweep);
     void recordingFailed(const QString& reason);
+    void boardsSwept(std::shared_ptr<const wltcl::core::Cloud> cloud, const QString& summary);
+    void boardSweepFailed(const QString& reason);
 
 private:
     void attachLink(const hardware::PlcClient::Settings& plc);
@@ -96,6 +107,7 @@ private:
     hardware::ScanSettings scanSettings_;
     core::LocatorParameters locatorParameters_;
     QString description_, lidarProblem_;
+    QString lidarConfiguration_;  // host[:port] of the LiDAR's HTTP API
     std::atomic<bool> busy_{false};
     bool linkUp_ = false;
 };

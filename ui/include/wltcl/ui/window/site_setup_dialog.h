@@ -4,6 +4,9 @@
 
 #include <array>
 #include <optional>
+#include <vector>
+
+#include <Eigen/Geometry>
 
 #include "wltcl/core/common/point_types.h"
 #include "wltcl/core/world_frame/reflector_fit.h"
@@ -20,6 +23,8 @@ class QTableWidget;
 namespace wltcl::ui {
 
 class CloudView;
+class DeviceSession;
+class QtProgress;
 class IntensityHistogram;
 
 // The commissioning engineer's site set-up: the scene sweep of the bay (platform frame, shown
@@ -32,7 +37,8 @@ class SiteSetupDialog : public QDialog {
     Q_OBJECT
 public:
     // `platformScene` is a sweep of the bay in the platform frame; it may be empty (then Open).
-    explicit SiteSetupDialog(const core::Cloud& platformScene, QWidget* parent = nullptr);
+    // With `devices`, the boards can be swept in detail from the dialog.
+    explicit SiteSetupDialog(const core::Cloud& platformScene, QWidget* parent = nullptr, DeviceSession* devices = nullptr);
 
     CloudView* view() const { return view_; }
     // Which board the next rubber band goes to (0..3 for P1..P4).
@@ -51,6 +57,14 @@ public:
     QString frameSummary() const;
     bool saveTo(const QString& path);
     QString savedPath() const { return savedPath_; }
+
+    // The boxes (platform frame) the board detail sweep covers: 0.6 m around each selected board,
+    // its fitted centre or, when it did not fit, its bright points.
+    std::vector<Eigen::AlignedBox3d> detailBoxes() const;
+    // Starts the board detail sweep on the devices; its cloud is added with addSweep.
+    bool sweepBoardsInDetail();
+    // Accumulates another sweep of the bay (platform frame) and fits every board again.
+    void addSweep(const core::Cloud& platformCloud);
 
     // Rubber bands reach only this far from the camera (metres); 0 for no limit.
     void setDepthLimit(double metres);
@@ -78,6 +92,9 @@ private:
     QDoubleSpinBox *cropLowest_ = nullptr, *cropHighest_ = nullptr, *depth_ = nullptr;
     QCheckBox* limitDepth_ = nullptr;
     QPushButton* save_ = nullptr;
+    QPushButton* detail_ = nullptr;
+    DeviceSession* devices_ = nullptr;
+    QtProgress* detailProgress_ = nullptr;
     std::array<std::optional<core::SelectionRegion>, 4> regions_;
     std::array<std::optional<core::ReflectorFit>, 4> fits_;
     std::array<QString, 4> problems_;
