@@ -138,9 +138,12 @@ bool boardShaped(const PlainCloud& points, const pcl::PointIndices& cluster, dou
     return spread[1] >= 0.25 * radius && spread[2] <= 0.75 * radius;
 }
 
-// The largest cluster. A second one nearly as big elsewhere makes the selection ambiguous unless
-// exactly one of the two is shaped like the board.
-PlainCloud::Ptr boardCluster(const PlainCloud::Ptr& points, double tolerance, double radius, const std::string& name) {
+// The board among the bright clusters: shape before size, because a stray reflector (tape, a
+// strip on a kerb) near a far board can hold more points than the board. Of the clusters shaped
+// like the board, the largest; when none is, the largest of all. Two candidates of similar size
+// far apart and alike in shape make the selection ambiguous.
+PlainCloud::Ptr boardCluster(const PlainCloud::Ptr& points, double tolerance, double radius, std::size_t minimumPoints,
+                             const std::string& name) {
     pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
     pcl::EuclideanClusterExtraction<pcl::PointXYZ> extraction;
     extraction.setClusterTolerance(tolerance);
@@ -149,17 +152,18 @@ PlainCloud::Ptr boardCluster(const PlainCloud::Ptr& points, double tolerance, do
     extraction.setInputCloud(points);
     std::vector<pcl::PointIndices> clusters;
     extraction.extract(clusters);  // sorted by size, largest first
-    std::size_t chosen = 0;
-    if (clusters.size() > 1 && clusters[1].indices.size() * 2 >= clusters[0].indices.size()) {
+    std::vector<std::size_t> shaped;
+    for (std::size_t i = 0; i < clusters.size() && clusters[i].indices.size() >= minimumPoints; ++i)
+        if (boardShaped(*points, clusters[i], radius)) shaped.push_back(i);
+    const std::vector<std::size_t> candidates = shaped.empty() ? std::vector<std::size_t>{0} : shaped;
+    const std::size_t chosen = candidates.front();
+    const std::size_t rival = shaped.empty() ? 1 : (shaped.size() > 1 ? shaped[1] : clusters.size());
+    if (rival < clusters.size() && clusters[rival].indices.size() * 2 >= clusters[chosen].indices.size()) {
         Eigen::Vector4f a, b;
-        pcl::compute3DCentroid(*points, clusters[0], a);
-        pcl::compute3DCentroid(*points, clusters[1], b);
-        if ((a - b).head<3>().norm() > 2.0 * radius) {
-            const bool first = boardShaped(*points, clusters[0], radius), second = boardShaped(*points, clusters[1], radius);
-            if (first == second)
-                fail(name, "two bright objects of similar size in its selection; select the board alone");
-            chosen = second ? 1 : 0;
-        }
+        pcl::compute3DCentroid(*points, clusters[chosen], a);
+        pcl::compute3DCentroid(*points, clusters[rival], b);
+        if ((a - b).head<3>().norm() > 2.0 * radius)
+            fail(name, "two bright objects of similar size in its selection; select the board alone");
     }
     PlainCloud::Ptr cluster(new PlainCloud);
     for (const int i : clusters.at(chosen).indices) cluster->push_back((*points)[static_cast<std::size_t>(i)]);
@@ -315,7 +319,8 @@ ReflectorFit fitReflector(const Cloud& cloud, const SelectionRegion& region, con
     const double spacing = medianNeighbourDistance(bright);
     // Rows of a far board lie up to a diameter apart along the sight: they are one object.
     const PlainCloud::Ptr board =
-        boardCluster(bright, std::max({0.05, 4.0 * spacing, 2.0 * settings.nominalRadius}), settings.nominalRadius, name);
+        boardCluster(bright, std::max({0.05, 4.0 * spacing, 2.0 * settings.nominalRadius}), settings.nominalRadius,
+                     settings.minimumPoints, name);
     if (board->size() < settings.minimumPoints)
         fail(name, "only " + std::to_string(board->size()) + " bright points lie together (at least " +
                        std::to_string(settings.minimumPoints) + " needed; " + std::to_string(bright->size()) +
