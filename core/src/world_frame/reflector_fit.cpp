@@ -249,7 +249,8 @@ Eigen::Vector2d coverageCentre(const BoardSamples& samples, double radius, doubl
         low = low.cwiseMin(p);
         high = high.cwiseMax(p);
     }
-    const double step = std::clamp(0.1 * radius, 0.005, 0.02);
+    // At most 200 x 200 candidates, however deep a selection frustum reaches.
+    const double step = std::max(std::clamp(0.1 * radius, 0.005, 0.02), (high - low).maxCoeff() / 200.0);
     std::size_t best = 0;
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     double ties = 0.0;
