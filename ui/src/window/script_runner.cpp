@@ -36,7 +36,8 @@ bool ScriptRunner::screenshotDialog(const QString& argument) {
     const QString which = argument.section(QLatin1Char(' '), 0, 0), file = argument.section(QLatin1Char(' '), 1).trimmed();
     std::unique_ptr<QDialog> dialog;
     if (which == QLatin1String("settings")) dialog = std::make_unique<SettingsDialog>(window_.settings(), &window_);
-    else if (which == QLatin1String("site-setup")) dialog = std::make_unique<SiteSetupDialog>(window_.lastScene(), &window_);
+    else if (which == QLatin1String("site-setup"))
+        dialog = std::make_unique<SiteSetupDialog>(window_.lastScene(), &window_, window_.devices()->link() ? window_.devices() : nullptr);
     else if (which == QLatin1String("calibration")) dialog = std::make_unique<CalibrationWizard>(window_.devices(), &window_);
     if (!dialog || file.isEmpty()) return false;
     dialog->show();
