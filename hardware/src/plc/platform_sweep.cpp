@@ -85,6 +85,7 @@ public:
             if (each) each(*status);
             if (done(*status)) return true;
             if (status->has(kFault) || status->has(kPcCommLost)) return stopAnd(PlcErrorKind::Aborted, abortReason(*status));
+            if (const std::string why = silentPlc(*status); !why.empty()) return stopAnd(PlcErrorKind::Aborted, why);
             if (progress_.cancelRequested()) {
                 result.cancelled = true;
                 return stopAnd(PlcErrorKind::None, "cancelled by the operator");
@@ -92,6 +93,28 @@ public:
             if (Clock::now() > deadline) return stopAnd(PlcErrorKind::SweepTimeout, timeoutMessage(timeout));
             std::this_thread::sleep_for(plan_.pollInterval);
         }
+    }
+
+    // hardware-interface.md 3.6: PLC_ALIVE counts while the PLC program runs, and HB_ECHO follows
+    // our PC_HEARTBEAT while it reads us. A frozen program still answers Modbus with its last
+    // status, which would keep a sweep "active" until its timeout; a PLC that stops reading us
+    // moves the platform with nobody watching. Either ends the sweep, said in words.
+    std::string silentPlc(const PlcStatus& status) {
+        const auto now = Clock::now();
+        if (!watching_ || status.plcAlive != lastAlive_) aliveSince_ = now;
+        if (!watching_ || status.heartbeatEcho != lastEcho_) echoSince_ = now;
+        watching_ = true;
+        lastAlive_ = status.plcAlive;
+        lastEcho_ = status.heartbeatEcho;
+        const auto frozenFor = [&](Clock::time_point since) {
+            return std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(now - since).count());
+        };
+        if (now - aliveSince_ > kSilenceLimit)
+            return "PLC_ALIVE has not changed for " + frozenFor(aliveSince_) + " ms: the PLC program is not running";
+        if (now - echoSince_ > kSilenceLimit)
+            return "HB_ECHO has not followed the PC heartbeat for " + frozenFor(echoSince_) +
+                   " ms: the PLC is not reading the PC";
+        return {};
     }
 
     bool stopAnd(PlcErrorKind kind, const std::string& message) {
@@ -113,9 +136,15 @@ public:
         return "the platform did not finish within " + std::to_string(timeout.count()) + " ms; stopped";
     }
 
+    // About 0.5 s, as the PLC link's lost-PLC rule (hardware-interface.md 3.6).
+    static constexpr std::chrono::milliseconds kSilenceLimit{500};
+
     PlcClient& plc_;
     const SweepPlan& plan_;
     core::Progress& progress_;
+    bool watching_ = false;
+    std::uint16_t lastAlive_ = 0, lastEcho_ = 0;
+    Clock::time_point aliveSince_{}, echoSince_{};
     PlatformSweepResult result;
 };
 

@@ -137,6 +137,28 @@ TEST_F(PlatformSweepTest, AnUnacknowledgedMoveSaysThePlatformStateIsUnknown) {
     plc_.freezeProgram(false);
 }
 
+// A PLC program that hangs mid-sweep still answers Modbus with its last status ("sweep active"):
+// the sweep sees PLC_ALIVE stop counting and ends at once, instead of waiting for its timeout.
+TEST_F(PlatformSweepTest, AProgramThatHangsMidSweepEndsTheSweepSayingSo) {
+    enableAndHome();
+    std::thread hang([&] {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+        while (plc_.angleDegrees() < 20.0 && std::chrono::steady_clock::now() < deadline)
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        plc_.freezeProgram(true);
+    });
+    core::NullProgress progress;
+    SweepPlan plan = quickPlan();
+    plan.timeoutMargin = std::chrono::milliseconds(60'000);  // a timeout would say something else
+    const PlatformSweepResult result = runPlatformSweep(*client_, plan, progress);
+    hang.join();
+    plc_.freezeProgram(false);
+    EXPECT_FALSE(result.completed);
+    EXPECT_EQ(result.error.kind, PlcErrorKind::Aborted) << result.error.message;
+    EXPECT_NE(result.error.message.find("PLC_ALIVE has not changed"), std::string::npos) << result.error.message;
+    EXPECT_NE(result.error.message.find("the platform state is unknown"), std::string::npos) << result.error.message;
+}
+
 TEST_F(PlatformSweepTest, ADriveFaultAbortsTheSweepWithItsCode) {
     enableAndHome();
     std::thread fault([&] {
