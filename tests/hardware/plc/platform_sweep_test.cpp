@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <functional>
 #include <thread>
 
 #include "wltcl/hardware/plc/platform_sweep.h"
@@ -47,6 +48,16 @@ protected:
         }
         FAIL() << "homing did not finish";
     }
+    // Runs `action` on its own thread once the platform passes `degrees` (or after 10 s).
+    std::thread onceAt(double degrees, std::function<void()> action) {
+        return std::thread([this, degrees, action = std::move(action)] {
+            const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+            while (plc_.angleDegrees() < degrees && std::chrono::steady_clock::now() < deadline)
+                std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            action();
+        });
+    }
+
     static SweepPlan quickPlan() {
         SweepPlan plan;
         plan.startMdeg = 10'000;
@@ -141,12 +152,7 @@ TEST_F(PlatformSweepTest, AnUnacknowledgedMoveSaysThePlatformStateIsUnknown) {
 // the sweep sees PLC_ALIVE stop counting and ends at once, instead of waiting for its timeout.
 TEST_F(PlatformSweepTest, AProgramThatHangsMidSweepEndsTheSweepSayingSo) {
     enableAndHome();
-    std::thread hang([&] {
-        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-        while (plc_.angleDegrees() < 20.0 && std::chrono::steady_clock::now() < deadline)
-            std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        plc_.freezeProgram(true);
-    });
+    std::thread hang = onceAt(20.0, [this] { plc_.freezeProgram(true); });
     core::NullProgress progress;
     SweepPlan plan = quickPlan();
     plan.timeoutMargin = std::chrono::milliseconds(60'000);  // a timeout would say something else
@@ -161,12 +167,7 @@ TEST_F(PlatformSweepTest, AProgramThatHangsMidSweepEndsTheSweepSayingSo) {
 
 TEST_F(PlatformSweepTest, ADriveFaultAbortsTheSweepWithItsCode) {
     enableAndHome();
-    std::thread fault([&] {
-        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-        while (plc_.angleDegrees() < 20.0 && std::chrono::steady_clock::now() < deadline)
-            std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        plc_.setDriveFault(0x7500);
-    });
+    std::thread fault = onceAt(20.0, [this] { plc_.setDriveFault(0x7500); });
     core::NullProgress progress;
     const PlatformSweepResult result = runPlatformSweep(*client_, quickPlan(), progress);
     fault.join();
