@@ -5,6 +5,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
 
 #include <unistd.h>
@@ -67,7 +68,19 @@ TEST(CliScanTest, ATerminatedScanStopsThePlatform) {
     std::filesystem::remove(output);
     BackgroundProgram scan("wltcl-cli", {"scan", "--plc", plc, "--lidar-port", "23873", "--speed", "7.5",
                                          "--output", output.string()});
-    std::this_thread::sleep_for(std::chrono::seconds(2));  // into homing or the sweep (24 s long)
+    // Terminate it while the platform turns (homing or the 24 s sweep), not at a guessed moment.
+    const auto platformSpeed = [&]() -> std::optional<double> {
+        const CliRun status = runCli({"plc", "--plc", plc});
+        if (status.exitCode != 0) return std::nullopt;
+        return Json::parse(status.standardOutput)["speed_deg_per_s"].get<double>();
+    };
+    bool moving = false;
+    for (int attempt = 0; attempt < 300 && !moving; ++attempt) {
+        const auto speed = platformSpeed();
+        moving = speed && *speed != 0.0;
+        if (!moving) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    ASSERT_TRUE(moving) << "the platform never moved";
     EXPECT_EQ(scan.stop(), 1) << "a cancelled scan is a failed scan";
     std::ifstream in(output);
     ASSERT_TRUE(in) << "the scan wrote no result";
@@ -75,9 +88,9 @@ TEST(CliScanTest, ATerminatedScanStopsThePlatform) {
     EXPECT_EQ(document["scan"]["state"], "cancelled") << document.dump();
     bool still = false;
     for (int attempt = 0; attempt < 20 && !still; ++attempt) {
-        const CliRun status = runCli({"plc", "--plc", plc});
-        ASSERT_EQ(status.exitCode, 0) << status.standardError;
-        still = Json::parse(status.standardOutput)["speed_deg_per_s"].get<double>() == 0.0;
+        const auto speed = platformSpeed();
+        ASSERT_TRUE(speed.has_value()) << "the PLC did not answer";
+        still = *speed == 0.0;
         if (!still) std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     EXPECT_TRUE(still) << "the platform kept moving after the scan was terminated";

@@ -114,7 +114,8 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(window.scanAction()->isEnabled(), 15000);
         QSignalSpy finished(&window, &MainWindow::scanFinished);
         window.scanAction()->trigger();
-        QTest::qWait(1500);
+        // Cancel while the platform turns, not at a guessed moment.
+        QTRY_COMPARE_WITH_TIMEOUT(window.deviceDock()->sweepText(), QStringLiteral("sweeping"), 15000);
         QVERIFY(window.isBusy());
         window.cancelLocate();
         QVERIFY(finished.wait(10000));
