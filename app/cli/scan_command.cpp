@@ -8,6 +8,7 @@
 #include <signal.h>
 
 #include <atomic>
+#include <cmath>
 
 #include "cli_command.h"
 #include "wltcl/core/calibration/platform_calibration.h"
@@ -218,7 +219,7 @@ int runScan(const QStringList& arguments) {
         return kBadInput;
     }
     try {
-        const hardware::ScanSettings settings = scanSettings(parser);
+        hardware::ScanSettings settings = scanSettings(parser);
         std::vector<Eigen::AlignedBox3d> detailBoxes;  // read first: bad input fails before any device moves
         if (parser.isSet(QStringLiteral("detail-boards"))) {
             for (const auto& region : readBoxFile(parser.value(QStringLiteral("detail-boards")).toStdString()))
@@ -269,6 +270,18 @@ int runScan(const QStringList& arguments) {
             if (!plcAddress) throw core::InputError("--plc expects <IPv4 address>[:port], e.g. 192.168.0.10:502");
         }
 
+        // With a site, Locate truck sweeps only the angles that see the parking area (issue 14).
+        Json plan;
+        if (site && !parser.isSet(QStringLiteral("start")) && !parser.isSet(QStringLiteral("end")) &&
+            !parser.isSet(QStringLiteral("detail-boards"))) {
+            const core::PlatformWindow window = core::parkingAreaWindow(*site, settings.mounting);
+            settings.plan.startMdeg = static_cast<std::int32_t>(std::floor(window.startDegrees * 1000.0));
+            settings.plan.endMdeg = static_cast<std::int32_t>(std::ceil(window.endDegrees * 1000.0));
+        }
+        plan = {{"start_deg", settings.plan.startMdeg / 1000.0},
+                {"end_deg", settings.plan.endMdeg / 1000.0},
+                {"speed_deg_per_s", settings.plan.speedMdps / 1000.0},
+                {"from_site", site && !parser.isSet(QStringLiteral("start")) && !parser.isSet(QStringLiteral("end"))}};
         hardware::PlcClient plc(*plcAddress);
         if (!plc.connect()) {
             printError(plc.lastError().message);
@@ -309,6 +322,7 @@ int runScan(const QStringList& arguments) {
             exitCode = scan.state == hardware::SweepState::Done ? kSuccess : kFailure;
         }
         document["scan"] = scanJson(scan);
+        document["scan"]["plan"] = plan;
         if (parser.isSet(QStringLiteral("cloud-out")) && !scan.cloud.empty())
             core::saveCloud(scan.cloud, parser.value(QStringLiteral("cloud-out")).toStdString());
         if (parser.isSet(QStringLiteral("raw-out")) && !scan.raw.samples.empty())

@@ -28,6 +28,13 @@ TEST(CliScanTest, ScansTheSimulatedBayInProcessAndLocatesTheTruck) {
     EXPECT_EQ(document["published"], "ok");
     EXPECT_EQ(document["result"]["status"], "ok");
     EXPECT_EQ(document["result"]["keypoints"].size(), 8u);
+    // The sweep came from the site: only the angles that see the parking area, and the truck
+    // still within 5 % of the truth.
+    const Json& plan = document["scan"]["plan"];
+    EXPECT_TRUE(plan["from_site"].get<bool>());
+    EXPECT_GT(plan["start_deg"].get<double>(), 0.0) << plan.dump();
+    EXPECT_LT(plan["end_deg"].get<double>(), 180.0) << plan.dump();
+    EXPECT_LT(document["simulation"]["relative_error_percent"].get<double>(), 5.0);
     EXPECT_NE(run.standardError.find("sweeping"), std::string::npos) << "state changes are logged";
     EXPECT_TRUE(std::filesystem::exists(cloud));
     std::filesystem::remove(cloud);

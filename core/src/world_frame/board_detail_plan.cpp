@@ -37,22 +37,28 @@ std::vector<double> anglesThrough(const Eigen::Vector3d& p, const LidarMounting&
     return angles;
 }
 
-std::vector<PlatformWindow> windowsOf(const Eigen::AlignedBox3d& box, const LidarMounting& mounting, double margin) {
-    std::vector<double> angles;
-    for (int corner = 0; corner < 8; ++corner)
-        for (const double angle : anglesThrough(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)), mounting))
-            angles.push_back(angle);
-    std::sort(angles.begin(), angles.end());
-    // A box seen near 0/180 deg has angles at both ends: split at the widest gap.
-    std::size_t widest = 0;
-    double gap = 180.0 - angles.back() + angles.front();
-    for (std::size_t i = 1; i < angles.size(); ++i)
-        if (angles[i] - angles[i - 1] > gap) {
-            gap = angles[i] - angles[i - 1];
-            widest = i;
+// The windows of a convex region given by its corners, the scanner outside it seen from above:
+// each corner's angle is taken as an offset from the angle of the region's middle, so a region
+// seen over 150 deg is one stretch, and a stretch across 0/180 deg becomes two windows.
+std::vector<PlatformWindow> windowsThrough(const std::vector<Eigen::Vector3d>& corners, const LidarMounting& mounting,
+                                           double margin) {
+    Eigen::Vector3d middle = Eigen::Vector3d::Zero();
+    for (const auto& corner : corners) middle += corner;
+    middle /= static_cast<double>(corners.size());
+    const double centre = anglesThrough(middle, mounting).front();
+    double low = 0.0, high = 0.0;
+    for (const auto& corner : corners)
+        for (const double angle : anglesThrough(corner, mounting)) {
+            const double offset = std::remainder(angle - centre, 180.0);
+            low = std::min(low, offset);
+            high = std::max(high, offset);
         }
-    if (widest == 0) return {{std::max(0.0, angles.front() - margin), std::min(180.0, angles.back() + margin)}};
-    return {{0.0, std::min(180.0, angles[widest - 1] + margin)}, {std::max(0.0, angles[widest] - margin), 180.0}};
+    low += centre - margin;
+    high += centre + margin;
+    if (high - low >= 180.0) return {{0.0, 180.0}};
+    if (low < 0.0) return {{0.0, high}, {low + 180.0, 180.0}};
+    if (high > 180.0) return {{0.0, high - 180.0}, {low, 180.0}};
+    return {{low, high}};
 }
 
 }  // namespace
@@ -64,7 +70,9 @@ std::vector<PlatformWindow> boardDetailWindows(const std::vector<Eigen::AlignedB
         if (box.isEmpty()) throw InputError("a board box is empty (its low corner is above its high corner)");
         if (box.contains(Eigen::Vector3d::Zero()))
             throw InputError("a board box holds the scanner itself; draw it around the board on the ground");
-        for (const auto& window : windowsOf(box, mounting, marginDegrees)) windows.push_back(window);
+        std::vector<Eigen::Vector3d> corners;
+        for (int corner = 0; corner < 8; ++corner) corners.push_back(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
+        for (const auto& window : windowsThrough(corners, mounting, marginDegrees)) windows.push_back(window);
     }
     std::sort(windows.begin(), windows.end(),
               [](const PlatformWindow& a, const PlatformWindow& b) { return a.startDegrees < b.startDegrees; });
@@ -76,6 +84,21 @@ std::vector<PlatformWindow> boardDetailWindows(const std::vector<Eigen::AlignedB
             merged.push_back(window);
     }
     return merged;
+}
+
+PlatformWindow parkingAreaWindow(const Site& site, const LidarMounting& mounting, double marginDegrees) {
+    const Eigen::Isometry3d platformFromWorld = site.worldFromPlatform.inverse();
+    const ParkingArea& area = site.parkingArea;
+    std::vector<Eigen::Vector3d> corners;
+    for (const double x : {0.0, area.length})
+        for (const double y : {0.0, area.width})
+            for (const double z : {area.lowest, area.highest}) corners.push_back(platformFromWorld * Eigen::Vector3d(x, y, z));
+    // Seen from above the scanner stands outside the area (1-4 m beside it); inside, every plane crosses it.
+    const Eigen::Vector3d scanner = site.worldFromPlatform * Eigen::Vector3d::Zero();
+    if (scanner.x() >= 0.0 && scanner.x() <= area.length && scanner.y() >= 0.0 && scanner.y() <= area.width) return {0.0, 180.0};
+    const auto windows = windowsThrough(corners, mounting, marginDegrees);
+    if (windows.size() != 1) return {0.0, 180.0};  // across 0/180 deg: one sweep cannot do less
+    return windows.front();
 }
 
 }  // namespace wltcl::core

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/simulation/site_survey.h"
@@ -51,6 +52,43 @@ TEST(BoardDetailPlanTest, ABoxAcrossTheStartOfTheTurnIsSweptAtBothEnds) {
 TEST(BoardDetailPlanTest, ABoxAroundTheScannerIsRefused) {
     const Eigen::AlignedBox3d box(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 1));
     EXPECT_THROW(boardDetailWindows({box}, LidarMounting{}), InputError);
+}
+
+}  // namespace
+}  // namespace wltcl::core
+
+namespace wltcl::core {
+namespace {
+
+// The site of a bay as the simulation lays it out, with the scanner at `scanner` (world frame,
+// 3.3 m up) and its platform angle 0 along `headingDegrees`.
+Site siteSeenFrom(const Eigen::Vector3d& scanner, double headingDegrees) {
+    ScannerSettings settings;
+    settings.position = scanner;
+    Site site;
+    site.worldFromPlatform = platformFromWorldOf(settings, headingDegrees).inverse();
+    site.parkingArea = {16.0, 4.5, 0.3, 4.0};
+    return site;
+}
+
+TEST(ParkingAreaWindowTest, TheSweepCoversTheParkingAreaAndNoMore) {
+    const Site site = siteSeenFrom({8.0, 6.0, 3.3}, 0.0);
+    const PlatformWindow window = parkingAreaWindow(site, LidarMounting{});
+    EXPECT_LT(window.span(), 175.0);
+    const Eigen::Isometry3d platformFromWorld = site.worldFromPlatform.inverse();
+    std::mt19937_64 random(3);
+    std::uniform_real_distribution<double> x(0.0, 16.0), y(0.0, 4.5), z(0.3, 4.0);
+    for (int i = 0; i < 2000; ++i) {
+        const double angle = platformAngleOf(platformFromWorld * Eigen::Vector3d(x(random), y(random), z(random)));
+        ASSERT_GE(angle, window.startDegrees);
+        ASSERT_LE(angle, window.endDegrees);
+    }
+}
+
+TEST(ParkingAreaWindowTest, AScannerOverTheAreaSweepsTheHalfTurn) {
+    const PlatformWindow window = parkingAreaWindow(siteSeenFrom({8.0, 2.0, 3.3}, 0.0), LidarMounting{});
+    EXPECT_DOUBLE_EQ(window.startDegrees, 0.0);
+    EXPECT_DOUBLE_EQ(window.endDegrees, 180.0);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include "wltcl/core/measurement/measurement_model.h"
+#include "wltcl/core/world_frame/site_file.h"
 
 namespace wltcl::core {
 
@@ -23,5 +24,10 @@ struct PlatformWindow {
 // time.
 std::vector<PlatformWindow> boardDetailWindows(const std::vector<Eigen::AlignedBox3d>& boxes, const LidarMounting& mounting,
                                                double marginDegrees = 0.5);
+
+// The Locate truck sweep from the site (issue 14): the platform angles whose scan planes cross
+// the parking area up to the crop ceiling, widened by a margin, as one window. The whole half
+// turn when the scanner stands over the area or the window runs across 0/180 deg.
+PlatformWindow parkingAreaWindow(const Site& site, const LidarMounting& mounting, double marginDegrees = 2.0);
 
 }  // namespace wltcl::core
