@@ -448,6 +448,14 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
                 <numerusform>扫描 %1：%n 个点，来自 %2 条扫描线（%3 条偏离巡航速度，已舍弃），最后一行后 %4 毫秒点云就绪</numerusform>
             </translation>
         </message>
+            <message>
+            <source>Sweep %1-%2 deg at %3 deg/s, the angles that see the parking area; %4 s from press to result</source>
+            <translation>扫描 %1-%2 度，%3 度/秒，仅覆盖能看到停车区的角度；从按下到结果 %4 秒</translation>
+        </message>
+        <message>
+            <source>Sweep %1-%2 deg at %3 deg/s; %4 s from press to result</source>
+            <translation>扫描 %1-%2 度，%3 度/秒；从按下到结果 %4 秒</translation>
+        </message>
     </context>
     <context>
         <name>wltcl::ui::ResultDock</name>

@@ -45,6 +45,9 @@ private slots:
         QCOMPARE(finished.at(0).at(0).toBool(), true);
         QCOMPARE(window.resultDock()->cornerTable()->rowCount(), 8);
         QVERIFY(window.resultDock()->statusText().contains(QStringLiteral("ocated")));
+        // The sweep came from the site, and the log says so with the time it took.
+        QVERIFY2(window.logDock()->shownText().contains(QStringLiteral("the angles that see the parking area")),
+                 qPrintable(window.logDock()->shownText()));
         QVERIFY(window.cloud().size() > 5000);  // the vehicle cloud is shown
         QCOMPARE(window.historyDock()->table()->rowCount(), historyBefore + 1);
         QVERIFY(window.locateAction()->isEnabled());

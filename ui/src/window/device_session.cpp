@@ -1,9 +1,11 @@
 #include "wltcl/ui/window/device_session.h"
 
+#include <chrono>
 #include <cmath>
 
 #include "wltcl/core/calibration/platform_calibration.h"
 #include "wltcl/core/common/input_error.h"
+#include "wltcl/core/world_frame/board_detail_plan.h"
 #include "wltcl/hardware/lidar/lakibeam_receiver.h"
 #include "wltcl/hardware/plc/plc_link.h"
 #include "wltcl/hardware/publishing/plc_result_publisher.h"
@@ -165,14 +167,29 @@ bool DeviceSession::start(bool locate, QtProgress* progress) {
     if (!notReadyReason(locate).isEmpty()) return false;
     busy_ = true;
     emit readinessChanged();
-    const auto settings = scanSettings_;
+    auto settings = scanSettings_;
     const auto site = site_;
     const auto parameters = locatorParameters_;
+    bool planFromSite = false;
+    if (locate && site) {
+        // Locate truck sweeps only the angles that see the parking area, within the configured sweep.
+        const core::PlatformWindow window = core::parkingAreaWindow(*site, settings.mounting);
+        const auto start = std::max(settings.plan.startMdeg, static_cast<std::int32_t>(std::floor(window.startDegrees * 1000.0)));
+        const auto end = std::min(settings.plan.endMdeg, static_cast<std::int32_t>(std::ceil(window.endDegrees * 1000.0)));
+        if (end > start) {
+            planFromSite = start != settings.plan.startMdeg || end != settings.plan.endMdeg;
+            settings.plan.startMdeg = start;
+            settings.plan.endMdeg = end;
+        }
+    }
     hardware::LakibeamReceiver* lidar = lidar_.get();
     hardware::ResultServer* server = resultServer_.get();
-    link_->post([this, locate, settings, site, parameters, lidar, server, progress](hardware::PlcClient& plc) {
+    const auto pressed = std::chrono::steady_clock::now();
+    link_->post([this, locate, settings, site, parameters, lidar, server, progress, planFromSite, pressed](hardware::PlcClient& plc) {
         auto result = std::make_shared<DeviceJobResult>();
         result->locate = locate;
+        result->plan = settings.plan;
+        result->planFromSite = planFromSite;
         hardware::SweepOrchestrator orchestrator(*lidar, settings, [this](hardware::SweepState state, const std::string& detail) {
             const QString name = QString::fromUtf8(hardware::toString(state)), text = QString::fromStdString(detail);
             QMetaObject::invokeMethod(this, [this, name, text] { emit sweepStateChanged(name, text); }, Qt::QueuedConnection);
@@ -190,6 +207,7 @@ bool DeviceSession::start(bool locate, QtProgress* progress) {
             else hardware::PlcResultPublisher(plc).begin();
             result->outcome.scan = orchestrator.run(plc, *progress);
         }
+        result->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - pressed).count();
         QMetaObject::invokeMethod(this, [this, result] {
             busy_ = false;
             emit jobFinished(result);

@@ -243,6 +243,12 @@ void MainWindow::onDeviceJobDone(const DeviceJobResult& job) {
         job.locate ? emit locateFinished(false) : emit scanFinished(false);
         return;
     }
+    log((job.planFromSite ? tr("Sweep %1-%2 deg at %3 deg/s, the angles that see the parking area; %4 s from press to result")
+                          : tr("Sweep %1-%2 deg at %3 deg/s; %4 s from press to result"))
+            .arg(job.plan.startMdeg / 1000.0, 0, 'f', 1)
+            .arg(job.plan.endMdeg / 1000.0, 0, 'f', 1)
+            .arg(job.plan.speedMdps / 1000.0, 0, 'f', 1)
+            .arg(job.seconds, 0, 'f', 1));
     log(tr("Scan %1: %n points from %2 lines (%3 off cruise speed, left out), cloud ready %4 ms after the last line", nullptr,
            static_cast<int>(scan.cloud.size()))
             .arg(scan.sweepId)

@@ -32,6 +32,9 @@ class QtProgress;
 struct DeviceJobResult {
     bool locate = false;                  // scan and locate, or scan only
     hardware::LocateTruckOutcome outcome; // outcome.scan always; the rest when locating
+    hardware::SweepPlan plan;             // what the platform was asked to sweep
+    bool planFromSite = false;            // narrowed to the angles that see the parking area
+    double seconds = 0.0;                 // press to result
 };
 
 // The devices behind the window: the PLC link (its own worker thread), the LiDAR receiver, the
