@@ -274,9 +274,7 @@ int runScan(const QStringList& arguments) {
         Json plan;
         if (site && !parser.isSet(QStringLiteral("start")) && !parser.isSet(QStringLiteral("end")) &&
             !parser.isSet(QStringLiteral("detail-boards"))) {
-            const core::PlatformWindow window = core::parkingAreaWindow(*site, settings.mounting);
-            settings.plan.startMdeg = static_cast<std::int32_t>(std::floor(window.startDegrees * 1000.0));
-            settings.plan.endMdeg = static_cast<std::int32_t>(std::ceil(window.endDegrees * 1000.0));
+            settings.plan = hardware::narrowedTo(settings.plan, core::parkingAreaWindow(*site, settings.mounting));
         }
         plan = {{"start_deg", settings.plan.startMdeg / 1000.0},
                 {"end_deg", settings.plan.endMdeg / 1000.0},

@@ -150,6 +150,21 @@ public:
 
 }  // namespace
 
+SweepPlan coveringWindow(const SweepPlan& plan, const core::PlatformWindow& window) {
+    SweepPlan covering = plan;
+    covering.startMdeg = static_cast<std::int32_t>(std::floor(window.startDegrees * 1000.0));
+    covering.endMdeg = static_cast<std::int32_t>(std::ceil(window.endDegrees * 1000.0));
+    return covering;
+}
+
+SweepPlan narrowedTo(const SweepPlan& plan, const core::PlatformWindow& window) {
+    const SweepPlan covering = coveringWindow(plan, window);
+    SweepPlan narrowed = plan;
+    narrowed.startMdeg = std::max(plan.startMdeg, covering.startMdeg);
+    narrowed.endMdeg = std::min(plan.endMdeg, covering.endMdeg);
+    return narrowed.endMdeg > narrowed.startMdeg ? narrowed : plan;
+}
+
 std::chrono::milliseconds SweepPlan::timeout() const {
     return travelTime(std::int64_t{endMdeg} - startMdeg, speedMdps, accelerationMdps2) + timeoutMargin;
 }

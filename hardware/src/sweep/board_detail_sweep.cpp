@@ -22,9 +22,7 @@ private:
 };
 
 SweepPlan planFor(const core::PlatformWindow& window, const SweepPlan& base, int frequencyHz, double stepDegrees) {
-    SweepPlan plan = base;
-    plan.startMdeg = static_cast<std::int32_t>(std::floor(window.startDegrees * 1000.0));
-    plan.endMdeg = static_cast<std::int32_t>(std::ceil(window.endDegrees * 1000.0));
+    SweepPlan plan = coveringWindow(base, window);
     plan.speedMdps = static_cast<std::int32_t>(std::lround(stepDegrees * frequencyHz * 1000.0));
     return plan;
 }

@@ -178,3 +178,22 @@ TEST_F(PlatformSweepTest, ADriveFaultAbortsTheSweepWithItsCode) {
 
 }  // namespace
 }  // namespace wltcl::hardware
+
+namespace wltcl::hardware {
+namespace {
+
+TEST(SweepPlanWindowTest, APlanIsNarrowedToTheWindowWithinTheOperatorsLimits) {
+    SweepPlan plan;  // 0-180 deg
+    plan.startMdeg = 20'000;  // an operator's limit
+    const SweepPlan narrowed = narrowedTo(plan, {8.6, 171.4});
+    EXPECT_EQ(narrowed.startMdeg, 20'000);
+    EXPECT_EQ(narrowed.endMdeg, 171'400);
+    EXPECT_EQ(narrowed.speedMdps, plan.speedMdps);
+    const SweepPlan apart = narrowedTo(plan, {5.0, 10.0});  // no overlap: the plan stays
+    EXPECT_EQ(apart.startMdeg, plan.startMdeg);
+    EXPECT_EQ(apart.endMdeg, plan.endMdeg);
+    EXPECT_EQ(coveringWindow(plan, {5.0004, 10.0004}).endMdeg, 10'001);  // rounded outwards
+}
+
+}  // namespace
+}  // namespace wltcl::hardware

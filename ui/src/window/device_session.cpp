@@ -173,14 +173,9 @@ bool DeviceSession::start(bool locate, QtProgress* progress) {
     bool planFromSite = false;
     if (locate && site) {
         // Locate truck sweeps only the angles that see the parking area, within the configured sweep.
-        const core::PlatformWindow window = core::parkingAreaWindow(*site, settings.mounting);
-        const auto start = std::max(settings.plan.startMdeg, static_cast<std::int32_t>(std::floor(window.startDegrees * 1000.0)));
-        const auto end = std::min(settings.plan.endMdeg, static_cast<std::int32_t>(std::ceil(window.endDegrees * 1000.0)));
-        if (end > start) {
-            planFromSite = start != settings.plan.startMdeg || end != settings.plan.endMdeg;
-            settings.plan.startMdeg = start;
-            settings.plan.endMdeg = end;
-        }
+        const hardware::SweepPlan narrowed = hardware::narrowedTo(settings.plan, core::parkingAreaWindow(*site, settings.mounting));
+        planFromSite = narrowed.startMdeg != settings.plan.startMdeg || narrowed.endMdeg != settings.plan.endMdeg;
+        settings.plan = narrowed;
     }
     hardware::LakibeamReceiver* lidar = lidar_.get();
     hardware::ResultServer* server = resultServer_.get();

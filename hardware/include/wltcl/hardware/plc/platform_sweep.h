@@ -8,6 +8,7 @@
 
 #include "wltcl/core/common/progress.h"
 #include "wltcl/core/measurement/raw_sweep.h"
+#include "wltcl/core/world_frame/board_detail_plan.h"
 #include "wltcl/hardware/common/pc_clock.h"
 #include "wltcl/hardware/plc/plc_client.h"
 
@@ -26,6 +27,12 @@ struct SweepPlan {
     // Span over speed, both ramps and the margin (hardware-interface.md 3.5 step 6).
     std::chrono::milliseconds timeout() const;
 };
+
+// The plan set to sweep a window of platform angles, its ends rounded outwards.
+SweepPlan coveringWindow(const SweepPlan& plan, const core::PlatformWindow& window);
+// The plan narrowed to its overlap with the window (an operator's limits stay); unchanged when they
+// do not overlap.
+SweepPlan narrowedTo(const SweepPlan& plan, const core::PlatformWindow& window);
 
 struct PlatformSweepResult {
     bool completed = false;
