@@ -57,7 +57,7 @@ SiteSetupDialog::SiteSetupDialog(const core::Cloud& platformScene, QWidget* pare
                 });
         connect(devices_, &DeviceSession::boardSweepFailed, this,
                 [this](const QString& reason) { frame_->setText(tr("Board detail sweep failed: %1").arg(reason)); });
-        connect(devices_, &DeviceSession::readinessChanged, this, &SiteSetupDialog::rebuildSite);
+        connect(devices_, &DeviceSession::readinessChanged, this, &SiteSetupDialog::updateDetailButton);
     }
 }
 
@@ -84,6 +84,11 @@ std::vector<Eigen::AlignedBox3d> SiteSetupDialog::detailBoxes() const {
         boxes.emplace_back(platform - Eigen::Vector3d::Constant(kReach), platform + Eigen::Vector3d::Constant(kReach));
     }
     return boxes;
+}
+
+// Only the button: a change of the devices' readiness needs no refit.
+void SiteSetupDialog::updateDetailButton() {
+    if (detail_) detail_->setEnabled(devices_ && !devices_->busy() && !detailBoxes().empty());
 }
 
 bool SiteSetupDialog::sweepBoardsInDetail() {
@@ -326,7 +331,7 @@ void SiteSetupDialog::rebuildSite() {
     view_->showOutline(result_ ? centres : std::vector<Eigen::Vector3d>{});
     save_->setEnabled(result_.has_value());
     save_->setToolTip(result_ ? tr("Write the site file") : tr("All four boards must fit first"));
-    if (detail_) detail_->setEnabled(devices_ && !devices_->busy() && !detailBoxes().empty());
+    updateDetailButton();
     frame_->setText(frameSummary());
 }
 

@@ -77,6 +77,7 @@ private:
     void refit(int board);
     void refitAll();
     void rebuildSite();
+    void updateDetailButton();
     void showBoard(int board);
     void chooseSaveFile();
     void chooseSceneFile();
