@@ -88,7 +88,10 @@ TEST(AssemblyTest, LinesTakenWhileThePlatformAcceleratesAreDropped) {
 class RawSweepFileTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        path_ = std::filesystem::temp_directory_path() / "wltcl_raw_sweep_test.wraw";
+        // ctest runs each test case as its own process, in parallel: one file per test case.
+        path_ = std::filesystem::temp_directory_path() /
+                ("wltcl_raw_sweep_" +
+                 std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".wraw");
         sweep_.angles = {{0, 0.0, 123}, {50'000, 0.01, 50'123}};
         for (std::uint32_t i = 0; i < 100; ++i) sweep_.samples.push_back({i * 100ull, 0.01f * i, 2.5f, 77, i / 10});
         saveRawSweep(sweep_, path_);
