@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <tuple>
 
 #include "wltcl/core/common/stopwatch.h"
 #include "wltcl/core/keypoints/contour_completion.h"
@@ -42,10 +43,11 @@ std::vector<LineSegment> fuseAllPlanes(const std::vector<PlaneLines>& planes,
     return all;
 }
 
-// What stands beyond one end of the compartment, seen from above in 10 cm cells: a cab is as
-// wide as most of the compartment and up to 3 m long; a post, a neighbour's corner or a tow bar
-// beyond the rear covers a narrow strip. Cells, not points: the point density falls with the
-// distance from the scanner, and a near, narrow object can outnumber a far cab.
+// What stands beyond one end of the compartment, in 10 cm cells: a cab is as wide as most of
+// the compartment and up to 3 m long; a post, a neighbour's corner or a tow bar beyond the rear
+// covers a narrow strip. Cells, not points: the point density falls with the distance from the
+// scanner, and a near, narrow object can outnumber a far cab. Cells in three dimensions: a cab's
+// back wall seen square-on covers a single row of cells from above.
 struct BeyondEnd {
     std::size_t cells = 0;
     double widthShare = 0.0;  // of the compartment's width, covered by the cells' sides
@@ -60,22 +62,26 @@ constexpr double kCabReach = 3.0;
 constexpr double kCabWidthShare = 0.5;
 constexpr double kCabSeenLength = 1.0;
 constexpr std::size_t kMinimumCabCells = 20;
+// A cab rises well above the compartment's floor (cabs are 2.0-3.3 m high, floors 0.9-1.5 m);
+// a pallet, a kerb stone or a car bonnet beyond the rear does not. Only what stands this far
+// above the floor counts as cab.
+constexpr double kCabAboveFloor = 0.3;
 
 BeyondEnd beyondEnd(const PointList& points, const Eigen::Vector3d& forward, const Eigen::Vector3d& left,
-                    double end, double direction, double sideLow, double sideHigh) {
-    std::set<std::pair<long, long>> cells;
+                    double end, double direction, double sideLow, double sideHigh, double floor) {
+    std::set<std::tuple<long, long, long>> cells;
     std::set<long> sides, alongs;
+    auto cellOf = [](double value) { return std::lround(std::floor(value / kCell)); };
     for (const auto& point : points) {
         const Eigen::Vector3d p = point.cast<double>();
+        if (p.z() < floor + kCabAboveFloor) continue;
         const double side = p.dot(left);
         if (side < sideLow - kBeyondEndMargin || side > sideHigh + kBeyondEndMargin) continue;
         const double past = direction * (p.dot(forward) - end);
         if (past < kBeyondEndMargin || past > kCabReach) continue;
-        const long s = std::lround(std::floor(side / kCell));
-        const long a = std::lround(std::floor(past / kCell));
-        cells.emplace(a, s);
-        sides.insert(s);
-        alongs.insert(a);
+        cells.emplace(cellOf(past), cellOf(side), cellOf(p.z()));
+        sides.insert(cellOf(side));
+        alongs.insert(cellOf(past));
     }
     BeyondEnd beyond;
     beyond.cells = cells.size();
@@ -89,16 +95,17 @@ BeyondEnd beyondEnd(const PointList& points, const Eigen::Vector3d& forward, con
 // it cannot be told.
 int cabSideFromPoints(const PointList& points, const EdgeQuad& edges, const Eigen::Vector3d& forward) {
     const Eigen::Vector3d left = Eigen::Vector3d::UnitZ().cross(forward);
-    double low = 1e300, high = -1e300, sideLow = 1e300, sideHigh = -1e300;
+    double low = 1e300, high = -1e300, sideLow = 1e300, sideHigh = -1e300, floor = 1e300;
     for (const auto& line : edges)
         for (const auto& p : {line.start, line.end}) {
+            floor = std::min(floor, p.z());
             low = std::min(low, p.dot(forward));
             high = std::max(high, p.dot(forward));
             sideLow = std::min(sideLow, p.dot(left));
             sideHigh = std::max(sideHigh, p.dot(left));
         }
-    const BeyondEnd ahead = beyondEnd(points, forward, left, high, 1.0, sideLow, sideHigh);
-    const BeyondEnd behind = beyondEnd(points, forward, left, low, -1.0, sideLow, sideHigh);
+    const BeyondEnd ahead = beyondEnd(points, forward, left, high, 1.0, sideLow, sideHigh, floor);
+    const BeyondEnd behind = beyondEnd(points, forward, left, low, -1.0, sideLow, sideHigh, floor);
     auto cabLike = [](const BeyondEnd& b) {
         return b.cells >= kMinimumCabCells && (b.widthShare >= kCabWidthShare || b.length >= kCabSeenLength);
     };

@@ -97,6 +97,8 @@ TruckSpec randomClassicTruck(SizeClass size, BodyType body, std::mt19937_64& ran
 namespace {
 
 // The wider population's draws on top of a classic truck (docs/simulation.md, issue 11).
+constexpr double kLowestCab = 2.0;
+
 void widen(TruckSpec& s, SizeClass size, std::mt19937_64& random) {
     auto chance = [&](double p) { return uniform(random, 0, 1) < p; };
     s.floorHeight = uniform(random, 0.9, 1.45);
@@ -110,8 +112,10 @@ void widen(TruckSpec& s, SizeClass size, std::mt19937_64& random) {
         s.rightFenceDrop = chance(0.2) ? uniform(random, -0.12, 0.12) : 0.0;
         s.cabGap = uniform(random, 0.01, 0.3);
         const double fenceTop = s.floorHeight + s.height;
-        // Cabs as high as the fence tops, and as wide as the body, are common.
-        s.cabHeight = chance(0.3) ? fenceTop + uniform(random, -0.05, 0.05) : uniform(random, 2.3, 3.1);
+        // Cabs as high as the fence tops, and as wide as the body, are common; no truck cab is
+        // lower than 2 m.
+        s.cabHeight = chance(0.3) ? std::max(kLowestCab, fenceTop + uniform(random, -0.05, 0.05))
+                                  : uniform(random, 2.3, 3.1);
         s.cabWidth = chance(0.4) ? s.width + 2 * s.wallThickness : 0.0;
     } else {
         // Box vans of 3.0-4.0 m: the roof is often at or above the scanner.

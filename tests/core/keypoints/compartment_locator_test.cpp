@@ -107,6 +107,22 @@ TEST(CompartmentLocatorTest, ANarrowDenseObjectBehindTheRearDoesNotTakeTheCabsPl
     EXPECT_LT(largestError(result.keyPoints, testing::openBoxKeyPoints(box)), 0.03);
 }
 
+// A pallet or a low trailer behind the rear is as wide as a cab and, seen from above, covers
+// far more ground; but it stays below the compartment's floor, where no cab ends.
+TEST(CompartmentLocatorTest, AWideLowPalletBehindTheRearIsNotTakenForTheCab) {
+    const testing::OpenBox box;
+    Cloud cloud = testing::sampleOpenBox(box);
+    for (double x = -2.4; x <= -1.2; x += 0.03)
+        for (double y = 0.0; y <= box.width; y += 0.03) cloud.push_back(testing::pointAt(x, y, 0.9));
+    for (double y = 0.0; y <= box.width; y += 0.03)
+        for (double z = 0.1; z <= 0.9; z += 0.03) cloud.push_back(testing::pointAt(-1.2, y, z));
+    cloud.width = static_cast<std::uint32_t>(cloud.size());
+    const LocatorResult result = CompartmentLocator().locate(cloud);
+    ASSERT_TRUE(result.located()) << result.reason;
+    EXPECT_GT(result.vehicleAxes.forward.x(), 0.9) << "front must be the cab end (+x), not the pallet's";
+    EXPECT_LT(largestError(result.keyPoints, testing::openBoxKeyPoints(box)), 0.03);
+}
+
 TEST(CompartmentLocatorTest, ThePaperMethodLocatesTheIdealBoxToo) {
     LocatorParameters parameters;
     parameters.edgeMethod = EdgeMethod::Paper;
