@@ -413,6 +413,9 @@ constexpr double kClosedEndRailBeyondSupport = 0.4;
 // An end at the rails' end, with the top closed from well inside up to it: either the closed
 // stretch's start or the rails' end is the end, which the points do not tell.
 constexpr double kUnresolvedEndSupport = 0.4;
+// Closed bodies (box vans, reefers) stand at least this tall above their lowest edge; a level
+// plane lower than that over the chassis is a flatbed's deck.
+constexpr double kLowestClosedBody = 1.0;
 // A van's side wall measures its edges well; the width from an end face is one face's extent.
 constexpr double kWallEdgeSupport = 0.8;
 constexpr double kEndFaceWidthSupport = 0.7;
@@ -634,6 +637,15 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         fit.evidence.push_back(describe("rear end to the floor's end", before.rear, box.rear));
         faces.set(Face::Bottom, "plane", "the floor plane", kFloorPlaneSupport);
     } else if (hasFoot && isBox) {
+        if (box.topLeft - foot < kLowestClosedBody) {
+            char text[200];
+            std::snprintf(text, sizeof text,
+                          "no truck compartment: a flat top only %.2f m above the body's lowest edge is "
+                          "a flatbed's deck or a low load, not a closed body's roof",
+                          box.topLeft - foot);
+            fit.failure = text;
+            return fit;
+        }
         box.bottom = foot;
         fit.evidence.push_back("bottom from the lowest edge");
         extendToEdges(edges, box.bottom, box);

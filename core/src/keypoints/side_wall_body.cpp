@@ -22,6 +22,8 @@ constexpr std::size_t kMinimumEndFacePoints = 20;
 // The far side's face, if in sight, lies within this of the width found.
 constexpr double kFarFaceMargin = 0.15;
 constexpr double kMinimumBodyWidth = 1.4;
+// Seen at a grazing angle an end face's points are sparse across, but not this sparse.
+constexpr double kEndFaceGap = 0.3;
 // Bands and cells for the wall's long edges.
 constexpr double kHeightBand = 0.05;
 constexpr double kCoverCell = 0.25;
@@ -122,32 +124,54 @@ bool measureWall(const PointList& points, const Eigen::Vector3d& forward, const 
     return true;
 }
 
+// How far an end face runs across from the wall without a break: an end face meets the wall at
+// the body's corner and spans the body; points of something else that happen to lie at the
+// wall's end (a flatbed's load beside a neighbour's van) leave a gap at the wall.
+double continuousWidth(std::vector<double>& away) {
+    if (away.size() < kMinimumEndFacePoints) return 0.0;
+    std::sort(away.begin(), away.end());
+    double reach = 0.0;
+    std::size_t inRun = 0;
+    for (double a : away) {
+        if (a - reach > kEndFaceGap) break;
+        reach = a;
+        ++inRun;
+    }
+    if (inRun < kMinimumEndFacePoints) return 0.0;
+    away.resize(inRun);
+    return quantile(away, 0.98);
+}
+
 // The far side from an end face's extent across: the face above the cab or the rear doors,
 // from its points directly (seen at a grazing angle from beside the body it forms no plane).
+// The body lies on the side of the wall where an end face joins it; the wall alone does not
+// tell which way it faces.
 bool widthFromEndFace(const PointList& points, const Eigen::Vector3d& forward, const Eigen::Vector3d& left,
                       SideWallBody& body) {
-    // The body lies on the side of the wall where the cloud is.
     double sideSum = 0.0;
     for (const auto& point : points) sideSum += point.cast<double>().dot(left);
-    const double towardFar = sideSum / static_cast<double>(points.size()) > body.nearSide ? 1.0 : -1.0;
-    std::vector<double> front, rear;
-    for (const auto& point : points) {
-        const Eigen::Vector3d p = point.cast<double>();
-        if (p.z() < body.bottom || p.z() > body.top) continue;
-        const double along = p.dot(forward), away = (p.dot(left) - body.nearSide) * towardFar;
-        if (away < kWallThickness) continue;
-        if (std::abs(along - body.front) < kEndFaceDepth) front.push_back(away);
-        if (std::abs(along - body.rear) < kEndFaceDepth) rear.push_back(away);
-    }
+    const double towardCloud = sideSum / static_cast<double>(points.size()) > body.nearSide ? 1.0 : -1.0;
     double best = 0.0;
-    for (auto* face : {&front, &rear}) {
-        if (face->size() < kMinimumEndFacePoints) continue;
-        const double width = quantile(*face, 0.98);
-        if (width < kMinimumBodyWidth || width > kMaximumBodyWidth || width <= best) continue;
-        best = width;
-        body.widthEvidence = face == &front ? "the front face's width" : "the rear face's width";
+    for (const double towardFar : {towardCloud, -towardCloud}) {
+        std::vector<double> front, rear;
+        for (const auto& point : points) {
+            const Eigen::Vector3d p = point.cast<double>();
+            if (p.z() < body.bottom || p.z() > body.top) continue;
+            const double along = p.dot(forward), away = (p.dot(left) - body.nearSide) * towardFar;
+            if (away < kWallThickness) continue;
+            if (std::abs(along - body.front) < kEndFaceDepth) front.push_back(away);
+            if (std::abs(along - body.rear) < kEndFaceDepth) rear.push_back(away);
+        }
+        for (auto* face : {&front, &rear}) {
+            const double width = continuousWidth(*face);
+            if (width < kMinimumBodyWidth || width > kMaximumBodyWidth || width <= best) continue;
+            best = width;
+            body.farSide = body.nearSide + towardFar * width;
+            body.widthEvidence = face == &front ? "the front face's width" : "the rear face's width";
+        }
+        // The side where the cloud lies wins when both sides show a face.
+        if (best > 0.0) break;
     }
-    body.farSide = body.nearSide + towardFar * best;
     return best > 0.0;
 }
 

@@ -65,6 +65,15 @@ TEST_F(SyntheticBenchmarkTest, FlatbedsAndBaysWithACarAndAMachineGiveNoCompartme
     }
 }
 
+// Two of the first 20 flatbeds of development seed 5101 were once handed on as vans: the deck
+// (a level plane above every edge) as a roof 0.21 m above the chassis, and a neighbour's van
+// wall seen across the flatbed, its body put on the flatbed's side by load at the wall's ends.
+TEST_F(SyntheticBenchmarkTest, AFlatbedsDeckOrANeighboursWallIsNotHandedOnAsAVan) {
+    const auto summary = run(ScanVariant::Flatbed, 20, 5101, TruckPopulation::Wide);
+    ASSERT_EQ(summary.count("none"), 1u);
+    EXPECT_EQ(summary.at("none").falseLocalisations, 0u);
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";
