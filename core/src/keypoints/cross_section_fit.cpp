@@ -521,6 +521,43 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
 
 
 // The four longitudinal edges of the box: top-left, bottom-left, bottom-right, top-right.
+// A roof seen from 3.3 m at grazing incidence thins out towards its far end, and its outline
+// can stop metres short. A van's side walls run the body's full length right up to the roof:
+// where a wall's top band reaches past the roof's end, that end is not measured, and the points
+// do not tell which of the two it is (the wall's band can also be a cab just under the roof).
+constexpr double kWallTopBand = 0.15;
+constexpr double kRoofShortOfWall = 0.3;
+constexpr double kRoofShortSupport = 0.4;
+constexpr std::size_t kMinimumWallTopPoints = 50;
+
+void checkRoofAgainstWalls(const PointList& points, const Frame& frame, const Box& box, FaceLog& faces,
+                           std::vector<std::string>& evidence) {
+    const double top = std::min(box.topLeft, box.topRight);
+    std::vector<double> alongs;
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        if (p.z() > top + kRoofThickness || p.z() < top - kWallTopBand) continue;
+        const double side = frame.side(p);
+        if (std::abs(side - box.left) > kFootSideTolerance && std::abs(side - box.right) > kFootSideTolerance)
+            continue;
+        alongs.push_back(frame.along(p));
+    }
+    if (alongs.size() < kMinimumWallTopPoints) return;
+    const double first = quantile(alongs, 0.002);
+    const double last = quantile(alongs, 0.998);
+    char text[200];
+    if (last - box.front > kRoofShortOfWall) {
+        std::snprintf(text, sizeof text, "the roof's outline, %.1f m short of the side wall's top", last - box.front);
+        faces.set(Face::Front, "plane", text, kRoofShortSupport);
+        evidence.push_back(std::string("front end: ") + text);
+    }
+    if (box.rear - first > kRoofShortOfWall) {
+        std::snprintf(text, sizeof text, "the roof's outline, %.1f m short of the side wall's top", box.rear - first);
+        faces.set(Face::Rear, "plane", text, kRoofShortSupport);
+        evidence.push_back(std::string("rear end: ") + text);
+    }
+}
+
 EdgeQuad edgesOf(const Box& box, const Frame& frame) {
     auto edge = [&](double side, double height) {
         return LineSegment{frame.point(box.rear, side, height), frame.point(box.front, side, height)};
@@ -677,6 +714,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     if (refineWithPlanes(planes, frame.forward, acrossBox, box.rear, endCentre, inner, rearTolerance,
                          box.bottom, top, "rear end", fit.evidence))
         faces.set(Face::Rear, "plane", "the rear end's plane", 1.0);
+    if (isBox) checkRoofAgainstWalls(points, frame, box, faces, fit.evidence);
     if (box.left - box.right < settings.minimumWidth || box.front - box.rear <= 0.0 ||
         box.topLeft <= box.bottom || box.topRight <= box.bottom) {
         fit.failure = "degenerate cross-section";

@@ -74,6 +74,26 @@ TEST_F(SyntheticBenchmarkTest, AFlatbedsDeckOrANeighboursWallIsNotHandedOnAsAVan
     EXPECT_EQ(summary.at("none").falseLocalisations, 0u);
 }
 
+// Vans of 3-4 m seen from 3.3 m: truck_0001 of development seed 5102 was once handed on 15 %
+// short, its roof's outline stopping 1.3 m before the side wall's end. Such an end is not
+// measured: withheld, saying so.
+TEST_F(SyntheticBenchmarkTest, AVanWhoseRoofIsSeenShortOfItsWallIsWithheld) {
+    DatasetSettings settings;
+    settings.count = 13;
+    settings.seed = 5102;
+    settings.variant = ScanVariant::Box;
+    settings.yard.population = TruckPopulation::Wide;
+    NullProgress progress;
+    writeDataset(folder_, settings, progress);
+    const auto results = evaluateDataset(readDataset(folder_), LocatorParameters{}, progress);
+    std::size_t withheldShort = 0;
+    for (const auto& truck : results) {
+        EXPECT_FALSE(truck.falseLocalisation()) << truck.id << " handed on more than 10 % off";
+        withheldShort += truck.uncertain && truck.reason.find("short of the side wall") != std::string::npos;
+    }
+    EXPECT_GE(withheldShort, 1u);
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";
