@@ -530,22 +530,56 @@ constexpr double kRoofShortOfWall = 0.3;
 constexpr double kRoofShortSupport = 0.4;
 constexpr std::size_t kMinimumWallTopPoints = 50;
 
+// The scanner beside a van sees its near wall's outer face up to the roof; a level top over
+// an open body (cargo above the fences, a cab roof) has no wall under it.
+constexpr double kWallUnderRoofCell = 0.25;
+constexpr double kWallUnderRoofCover = 0.5;
+constexpr double kNoWallUnderRoofSupport = 0.3;
+
+// The larger share of the box's length, in 25 cm cells, over which either side's wall has
+// points right under the roof.
+double wallCoverUnderRoof(const std::vector<double>& leftAlongs, const std::vector<double>& rightAlongs,
+                          const Box& box) {
+    const int cells = std::max(1, static_cast<int>((box.front - box.rear) / kWallUnderRoofCell));
+    double best = 0.0;
+    for (const auto* alongs : {&leftAlongs, &rightAlongs}) {
+        std::vector<char> seen(static_cast<std::size_t>(cells), 0);
+        for (double a : *alongs) {
+            const int cell = static_cast<int>((a - box.rear) / kWallUnderRoofCell);
+            if (cell >= 0 && cell < cells) seen[static_cast<std::size_t>(cell)] = 1;
+        }
+        best = std::max(best, static_cast<double>(std::count(seen.begin(), seen.end(), 1)) / cells);
+    }
+    return best;
+}
+
 void checkRoofAgainstWalls(const PointList& points, const Frame& frame, const Box& box, FaceLog& faces,
                            std::vector<std::string>& evidence) {
     const double top = std::min(box.topLeft, box.topRight);
-    std::vector<double> alongs;
+    std::vector<double> alongs, leftAlongs, rightAlongs;
     for (const auto& point : points) {
         const Eigen::Vector3d p = point.cast<double>();
         if (p.z() > top + kRoofThickness || p.z() < top - kWallTopBand) continue;
         const double side = frame.side(p);
-        if (std::abs(side - box.left) > kFootSideTolerance && std::abs(side - box.right) > kFootSideTolerance)
-            continue;
+        const bool left = std::abs(side - box.left) <= kFootSideTolerance;
+        const bool right = std::abs(side - box.right) <= kFootSideTolerance;
+        if (!left && !right) continue;
         alongs.push_back(frame.along(p));
+        (left ? leftAlongs : rightAlongs).push_back(alongs.back());
+    }
+    char text[200];
+    const double cover = wallCoverUnderRoof(leftAlongs, rightAlongs, box);
+    if (cover < kWallUnderRoofCover) {
+        std::snprintf(text, sizeof text,
+                      "a level top with a side wall under it along only %.0f %% of its length (cargo or a "
+                      "cab roof over an open body?)",
+                      100.0 * cover);
+        faces.set(Face::Top, "plane", text, kNoWallUnderRoofSupport);
+        evidence.push_back(std::string("top: ") + text);
     }
     if (alongs.size() < kMinimumWallTopPoints) return;
     const double first = quantile(alongs, 0.002);
     const double last = quantile(alongs, 0.998);
-    char text[200];
     if (last - box.front > kRoofShortOfWall) {
         std::snprintf(text, sizeof text, "the roof's outline, %.1f m short of the side wall's top", last - box.front);
         faces.set(Face::Front, "plane", text, kRoofShortSupport);

@@ -94,6 +94,24 @@ TEST_F(SyntheticBenchmarkTest, AVanWhoseRoofIsSeenShortOfItsWallIsWithheld) {
     EXPECT_GE(withheldShort, 1u);
 }
 
+// truck_0002 of development seed 5102 (no-ends): cargo standing above 0.8 m fences and the cab
+// roof made a level top taken for a van's roof, handed on at confidence 1.0 with front and rear
+// swapped. No side wall reaches up under that top, as a van's near wall would.
+TEST_F(SyntheticBenchmarkTest, ALevelTopWithNoWallUnderItIsNoVansRoof) {
+    DatasetSettings settings;
+    settings.count = 9;
+    settings.seed = 5102;
+    settings.variant = ScanVariant::NoEnds;
+    settings.yard.population = TruckPopulation::Wide;
+    NullProgress progress;
+    writeDataset(folder_, settings, progress);
+    const auto results = evaluateDataset(readDataset(folder_), LocatorParameters{}, progress);
+    ASSERT_EQ(results.size(), 9u);
+    EXPECT_FALSE(results[2].falseLocalisation()) << results[2].id << " handed on more than 10 % off";
+    EXPECT_NE(results[2].reason.find("side wall under it"), std::string::npos) << results[2].reason;
+    for (const auto& truck : results) EXPECT_FALSE(truck.falseLocalisation()) << truck.id;
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";
