@@ -31,6 +31,23 @@ TEST(ResultConfidenceTest, ABoxOnMeasuredFacesWithTheCabSeenIsHandedOn) {
     EXPECT_NEAR(result.confidence, 0.9, 1e-9);
 }
 
+// On the development sets 4 of 7 results handed on at confidence 0.50-0.55 were more than 10 %
+// off: corners 4-5 cm from a box (quality 0.52-0.55) are not handed on, however well each face
+// is supported; a rail end that disagrees (0.55) still is.
+TEST(ResultConfidenceTest, ABoxWhoseCornersAreFourCentimetresFromABoxIsWithheld) {
+    LocatorResult result = locatedWith(wellSupported(), true);
+    result.quality = 1.0 / (1.0 + 0.045 / 0.05);
+    assessConfidence(result, true, ConfidenceSettings{});
+    EXPECT_TRUE(result.uncertain());
+    EXPECT_NE(result.reason.find("far from a box"), std::string::npos) << result.reason;
+
+    auto faces = wellSupported();
+    faces[4] = {"front", "edge", "where the top rails end, which disagree by 0.30 m", 0.55};
+    LocatorResult disagreeing = locatedWith(faces, true);
+    assessConfidence(disagreeing, true, ConfidenceSettings{});
+    EXPECT_TRUE(disagreeing.located()) << disagreeing.reason;
+}
+
 TEST(ResultConfidenceTest, AGuessedCabEndIsUncertainAndSaysSo) {
     LocatorResult result = locatedWith(wellSupported(), false);
     assessConfidence(result, true, ConfidenceSettings{});

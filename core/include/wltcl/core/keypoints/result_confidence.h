@@ -8,7 +8,7 @@ namespace wltcl::core {
 // values.
 struct ConfidenceSettings {
     // Below this the result is Uncertain: shown with its reason, never handed to the robot.
-    double threshold = 0.5;
+    double threshold = 0.55;
     // A face from a documented prior (the floor slab under a hidden floor) is worth this much
     // (face supports are set by the fit; this caps them).
     double frontGuessCap = 0.3;   // the cab end was guessed, not seen
