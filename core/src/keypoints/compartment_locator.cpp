@@ -170,6 +170,13 @@ std::string implausibility(const LoadableRegion& box, const KeyPoints& points, c
                       bottom, limits.minimumFloorHeight);
         return text;
     }
+    if (bottom > limits.maximumFloorHeight) {
+        std::snprintf(text, sizeof text,
+                      "no truck compartment: its bottom is %.2f m above the ground, above %.2f m (is the "
+                      "lower part of the body hidden, by a vehicle in front of it?)",
+                      bottom, limits.maximumFloorHeight);
+        return text;
+    }
     return {};
 }
 

@@ -116,6 +116,8 @@ const std::map<std::string, Field>& fields() {
         {"max_height_m", nestedNumber(&LocatorParameters::limits, &PlausibilityLimits::maximumHeight, 0.0, 5.0)},
         {"min_floor_height_m",
          nestedNumber(&LocatorParameters::limits, &PlausibilityLimits::minimumFloorHeight, -100.0, 5.0)},
+        {"max_floor_height_m",
+         nestedNumber(&LocatorParameters::limits, &PlausibilityLimits::maximumFloorHeight, -100.0, 10.0)},
         {"typical_floor_thickness_m",
          nestedNumber(&LocatorParameters::crossSectionSettings, &CrossSectionSettings::typicalFloorThickness,
                       0.0, 0.5)},
@@ -152,6 +154,7 @@ void checkConsistency(const LocatorParameters& p, const std::string& source) {
     ordered(p.limits.minimumLength, p.limits.maximumLength, "min_length_m", "max_length_m");
     ordered(p.limits.minimumWidth, p.limits.maximumWidth, "min_width_m", "max_width_m");
     ordered(p.limits.minimumHeight, p.limits.maximumHeight, "min_height_m", "max_height_m");
+    ordered(p.limits.minimumFloorHeight, p.limits.maximumFloorHeight, "min_floor_height_m", "max_floor_height_m");
     // A cap above the threshold would let a guessed cab end or a failed check through.
     ordered(p.confidence.frontGuessCap, p.confidence.threshold, "confidence_cab_guess_cap", "confidence_threshold");
     ordered(p.confidence.doubtCap, p.confidence.threshold, "confidence_doubt_cap", "confidence_threshold");

@@ -123,6 +123,21 @@ TEST(CompartmentLocatorTest, AWideLowPalletBehindTheRearIsNotTakenForTheCab) {
     EXPECT_LT(largestError(result.keyPoints, testing::openBoxKeyPoints(box)), 0.03);
 }
 
+// No truck's floor is 2 m up: a body seen only above that (its lower part hidden by a vehicle
+// in front of it) has no measured bottom, and is refused with the reason.
+TEST(CompartmentLocatorTest, ABodyWhoseBottomIsTwoMetresUpIsRefusedSayingWhy) {
+    testing::OpenBox box;
+    box.floor = 2.0;
+    const LocatorResult result = CompartmentLocator().locate(testing::sampleOpenBox(box));
+    EXPECT_FALSE(result.located());
+    EXPECT_FALSE(result.uncertain());
+    EXPECT_NE(result.reason.find("above 1.70 m"), std::string::npos) << result.reason;
+
+    LocatorParameters parameters;
+    parameters.limits.maximumFloorHeight = 2.5;  // a site with a raised bay, configured
+    EXPECT_TRUE(CompartmentLocator(parameters).locate(testing::sampleOpenBox(box)).located());
+}
+
 TEST(CompartmentLocatorTest, ThePaperMethodLocatesTheIdealBoxToo) {
     LocatorParameters parameters;
     parameters.edgeMethod = EdgeMethod::Paper;

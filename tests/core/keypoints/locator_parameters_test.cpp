@@ -66,6 +66,8 @@ TEST(LocatorParametersTest, AMinimumAboveItsMaximumIsRefusedWithBothKeys) {
         EXPECT_NE(what.find("'min_length_m'"), std::string::npos) << what;
         EXPECT_NE(what.find("'max_length_m'"), std::string::npos) << what;
     }
+    EXPECT_THROW(parseLocatorParameters(R"({"max_floor_height_m": 0.3})", "p.json"), InputError);
+    EXPECT_DOUBLE_EQ(parseLocatorParameters(R"({"max_floor_height_m": 2.2})", "p.json").limits.maximumFloorHeight, 2.2);
     // A cap above the threshold would let a guessed cab end through.
     EXPECT_THROW(parseLocatorParameters(R"({"confidence_threshold": 0.2})", "p.json"), InputError);
     const auto lowered = parseLocatorParameters(

@@ -24,6 +24,9 @@ struct PlausibilityLimits {
     double minimumWidth = 1.4, maximumWidth = 2.8;
     double minimumHeight = 0.2, maximumHeight = 3.5;  // box vans stand up to 4 m
     double minimumFloorHeight = 0.4;  // compartment bottom above the ground (world z = 0)
+    // No truck's compartment floor is higher (0.9-1.5 m); a bottom above it is the lower edge of
+    // what was seen of a body whose lower part is hidden (a neighbour in front of it).
+    double maximumFloorHeight = 1.7;
 };
 
 // Every tunable of the key-point localisation, defaults as in the paper (algorithm.md 14) or,
