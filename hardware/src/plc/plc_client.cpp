@@ -73,12 +73,54 @@ std::uint16_t nextCommandSequence(std::uint16_t sequence) {
     return sequence == 0xFFFF ? std::uint16_t{1} : static_cast<std::uint16_t>(sequence + 1);
 }
 
-PlcClient::PlcClient(Settings settings) : settings_(std::move(settings)) {}
+PlcClient::PlcClient(Settings settings)
+    : settings_(std::move(settings)), beatThread_([this] { keepBeating(); }) {}
 
-PlcClient::~PlcClient() { disconnect(); }
+PlcClient::~PlcClient() {
+    {
+        std::lock_guard<std::recursive_mutex> lock(mutex_);
+        stopping_ = true;
+    }
+    wake_.notify_all();
+    beatThread_.join();
+    closeContext();
+}
+
+void PlcClient::keepBeating() {
+    std::unique_lock<std::recursive_mutex> lock(mutex_);
+    while (!stopping_) {
+        wake_.wait_for(lock, kHeartbeatInterval / 2);
+        if (stopping_ || !context_) continue;
+        const auto now = std::chrono::steady_clock::now();
+        if (now - lastBeat_ < kHeartbeatInterval || now - lastUse_ > settings_.hungAfter) continue;
+        beat();  // a link error closes the context; the user's next call reports it
+    }
+}
+
+bool PlcClient::connected() const {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    return context_ != nullptr;
+}
+
+PlcError PlcClient::lastError() const {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    return error_;
+}
+
+void PlcClient::setStatusObserver(std::function<void(const PlcStatus&)> observer) {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    observer_ = std::move(observer);
+}
+
+std::uint16_t PlcClient::lastSequence() const {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    return sequence_;
+}
 
 bool PlcClient::connect() {
-    disconnect();
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    noteUse();
+    closeContext();
     in_addr parsed{};
     // libmodbus 3.1.6 accepts any string here and fails late and obscurely.
     if (inet_pton(AF_INET, settings_.address.c_str(), &parsed) != 1)
@@ -100,6 +142,11 @@ bool PlcClient::connect() {
 }
 
 void PlcClient::disconnect() {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    closeContext();
+}
+
+void PlcClient::closeContext() {
     if (!context_) return;
     modbus_close(context_);
     modbus_free(context_);
@@ -107,6 +154,8 @@ void PlcClient::disconnect() {
 }
 
 std::optional<PlcStatus> PlcClient::poll() {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    noteUse();
     if (!context_) {
         fail(PlcErrorKind::Link, "not connected to the PLC");
         return std::nullopt;
@@ -130,10 +179,13 @@ std::optional<PlcStatus> PlcClient::poll() {
 bool PlcClient::beat() {
     heartbeat_ = static_cast<std::uint16_t>(heartbeat_ + 1);
     if (modbus_write_register(context_, kPcHeartbeat, heartbeat_) != 1) return failFromErrno("write PC_HEARTBEAT");
+    lastBeat_ = std::chrono::steady_clock::now();
     return true;
 }
 
 bool PlcClient::send(Command command, const PlcCommandArguments& arguments) {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    noteUse();
     if (!context_) return fail(PlcErrorKind::Link, "not connected to the PLC");
     const std::uint16_t sequence = nextCommandSequence(sequence_);
     heartbeat_ = static_cast<std::uint16_t>(heartbeat_ + 1);
@@ -150,6 +202,7 @@ bool PlcClient::send(Command command, const PlcCommandArguments& arguments) {
     if (modbus_write_registers(context_, kCommandAddress, kCommandRegisters, block.data()) != kCommandRegisters)
         return failFromErrno("write the command block");
     sequence_ = sequence;
+    lastBeat_ = std::chrono::steady_clock::now();
 
     const auto deadline = std::chrono::steady_clock::now() + settings_.acknowledgeTimeout;
     auto lastBeat = std::chrono::steady_clock::now();
@@ -177,6 +230,8 @@ bool PlcClient::send(Command command, const PlcCommandArguments& arguments) {
 }
 
 bool PlcClient::writeResultBlock(const ResultBlock& block) {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    noteUse();
     if (!context_) return fail(PlcErrorKind::Link, "not connected to the PLC");
     if (modbus_write_registers(context_, kResultBlockAddress, kResultBlockRegisters, block.data()) != kResultBlockRegisters)
         return failFromErrno("write the result block");
@@ -184,6 +239,8 @@ bool PlcClient::writeResultBlock(const ResultBlock& block) {
 }
 
 std::optional<std::uint16_t> PlcClient::readResultSequence() {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    noteUse();
     if (!context_) {
         fail(PlcErrorKind::Link, "not connected to the PLC");
         return std::nullopt;
@@ -207,7 +264,7 @@ bool PlcClient::failFromErrno(const std::string& what) {
     const std::string message = "PLC " + settings_.address + ":" + std::to_string(settings_.port) + ": " + what +
                                 " failed: " + modbus_strerror(error);
     // Closing on a link error also drops late frames after a timeout, so none is read as a reply.
-    if (kind == PlcErrorKind::Link) disconnect();
+    if (kind == PlcErrorKind::Link) closeContext();
     return fail(kind, message);
 }
 

@@ -3,23 +3,10 @@
 #include "wltcl/core/world_frame/parking_area.h"
 #include "wltcl/core/world_frame/vehicle_presence.h"
 
-#include <chrono>
-#include <future>
-
 namespace wltcl::hardware {
 namespace {
 
 constexpr double kScanShare = 0.8;  // of the progress bar; locating takes the rest
-
-// The PLC wants a PC heartbeat every 200 ms at least; the PlcClient belongs to this (the link's)
-// thread, so the work runs beside it and this thread keeps polling until it is done. Before, a
-// locate of a second latched PC_COMM_LOST and the next sweep needed a reset.
-template <typename Work>
-auto withHeartbeat(PlcClient& plc, Work work) -> decltype(work()) {
-    auto running = std::async(std::launch::async, std::move(work));
-    while (running.wait_for(PlcClient::kHeartbeatInterval) != std::future_status::ready) plc.poll();
-    return running.get();  // rethrows what the work threw
-}
 
 void publishNoResult(ResultPublisher* publisher, ResultStatus status, std::uint16_t scanId, LocateTruckOutcome& outcome) {
     outcome.published = status;
@@ -49,7 +36,9 @@ LocateTruckOutcome locateTruck(PlcClient& plc, SweepOrchestrator& orchestrator, 
     }
     core::ProgressShare locateProgress(progress, kScanShare, 1.0 - kScanShare);
     try {
-        outcome.result = withHeartbeat(plc, [&] { return locator.locate(outcome.vehicle, locateProgress); });
+        // The PLC client beats on its own timer while this runs (a long locate once latched
+        // PC_COMM_LOST).
+        outcome.result = locator.locate(outcome.vehicle, locateProgress);
     } catch (const core::Cancelled&) {
         publishNoResult(publisher, ResultStatus::None, scanId, outcome);
         outcome.summary = "Locating cancelled";

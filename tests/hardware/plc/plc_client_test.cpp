@@ -98,6 +98,36 @@ TEST(PlcClientTest, DrivesThePlatformAndKeepsTheWatchdogFed) {
     EXPECT_FALSE(status->has(kPcCommLost));
 }
 
+// Assembling a large cloud, locating or saving takes the client's user away for seconds; the
+// heartbeat is on the client's own timer, so the PLC's 1 s watchdog does not trip meanwhile.
+TEST(PlcClientTest, TheHeartbeatGoesOnWhileTheUserIsBusyElsewhere) {
+    PlcEmulator plc;
+    ASSERT_TRUE(plc.start()) << plc.error();
+    PlcClient client(settingsFor(plc.port()));
+    ASSERT_TRUE(client.connect()) << client.lastError().message;
+    ASSERT_TRUE(client.send(Command::Enable)) << client.lastError().message;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // the work, 2.5 watchdog periods
+    const auto status = client.poll();
+    ASSERT_TRUE(status) << client.lastError().message;
+    EXPECT_FALSE(status->has(kPcCommLost)) << "the PLC latched PC_COMM_LOST while the PC was busy";
+}
+
+// A user that hangs must not be covered for: past the hang limit the heartbeat stops and the
+// PLC's watchdog does its job.
+TEST(PlcClientTest, AUserSilentPastTheHangLimitLetsThePlcWatchdogTrip) {
+    PlcEmulator plc;
+    ASSERT_TRUE(plc.start()) << plc.error();
+    PlcClient::Settings settings = settingsFor(plc.port());
+    settings.hungAfter = std::chrono::milliseconds(300);
+    PlcClient client(settings);
+    ASSERT_TRUE(client.connect()) << client.lastError().message;
+    ASSERT_TRUE(client.send(Command::Enable)) << client.lastError().message;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // 0.3 s hang limit + 1 s watchdog, twice over
+    const auto status = client.poll();
+    ASSERT_TRUE(status) << client.lastError().message;
+    EXPECT_TRUE(status->has(kPcCommLost)) << "a hung PC kept the PLC's watchdog fed";
+}
+
 TEST(PlcClientTest, AReconnectedClientContinuesTheSequence) {
     PlcEmulator plc;
     ASSERT_TRUE(plc.start());

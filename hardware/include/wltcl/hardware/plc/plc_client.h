@@ -1,10 +1,13 @@
 #pragma once
 
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "wltcl/hardware/plc/register_map.h"
@@ -67,6 +70,9 @@ public:
         std::chrono::milliseconds responseTimeout{500};
         std::chrono::milliseconds acknowledgeTimeout{1000};
         std::uint16_t watchdogMs = 1000;
+        // A user that has not called the client for this long is taken as hung: the heartbeat
+        // stops, so the PLC's watchdog stops the platform and latches PC_COMM_LOST, as it should.
+        std::chrono::milliseconds hungAfter{20000};
     };
 
     explicit PlcClient(Settings settings);
@@ -75,13 +81,14 @@ public:
     PlcClient& operator=(const PlcClient&) = delete;
 
     // The register map asks for a PC heartbeat at least every 200 ms; we send one this often,
-    // also while a command waits for its acknowledgement.
+    // on the client's own timer while connected, whatever its user is doing (assembling a
+    // cloud, locating, saving, waiting for an acknowledgement).
     static constexpr std::chrono::milliseconds kHeartbeatInterval{100};
 
     // Connects and continues the command sequence from the PLC's CMD_ACK_SEQ (3.3).
     bool connect();
     void disconnect();
-    bool connected() const { return context_ != nullptr; }
+    bool connected() const;
 
     // One poll: heartbeat (FC06) then block S (one FC03 of 24 registers).
     std::optional<PlcStatus> poll();
@@ -94,22 +101,33 @@ public:
     // RESULT_SEQ as the PLC holds it, to continue the sequence after a PC restart.
     std::optional<std::uint16_t> readResultSequence();
 
-    const PlcError& lastError() const { return error_; }
+    PlcError lastError() const;
     // Sees every status read, also those of a sweep running as a job, so displays stay live.
-    void setStatusObserver(std::function<void(const PlcStatus&)> observer) { observer_ = std::move(observer); }
-    std::uint16_t lastSequence() const { return sequence_; }
+    void setStatusObserver(std::function<void(const PlcStatus&)> observer);
+    std::uint16_t lastSequence() const;
 
 private:
     bool fail(PlcErrorKind kind, const std::string& message);
     bool failFromErrno(const std::string& what);
     // Writes the next PC_HEARTBEAT (FC06); false with the error set when it could not.
     bool beat();
+    void closeContext();
+    void noteUse() { lastUse_ = std::chrono::steady_clock::now(); }
+    // The heartbeat's own thread: beats whenever nothing else did for kHeartbeatInterval.
+    void keepBeating();
 
     Settings settings_;
+    // libmodbus contexts are not thread-safe: every call on the context holds this lock.
+    // Recursive, because the status observer may ask the client for its error or sequence.
+    mutable std::recursive_mutex mutex_;
+    std::condition_variable_any wake_;
     modbus_t* context_ = nullptr;
     PlcError error_;
     std::function<void(const PlcStatus&)> observer_;
     std::uint16_t sequence_ = 0, heartbeat_ = 0;
+    std::chrono::steady_clock::time_point lastBeat_{}, lastUse_{};
+    bool stopping_ = false;
+    std::thread beatThread_;
 };
 
 // "192.168.0.10" or "192.168.0.10:1502" (default port 502); nullopt when it is neither.
