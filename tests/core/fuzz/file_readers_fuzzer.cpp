@@ -1,0 +1,64 @@
+// libFuzzer target for the readers of what a user or an integrator hands the program: the site
+// file, the locator parameters, and the PCD and PLY header checks that bound a cloud's
+// allocation by the file's size. Whatever the bytes, a reader either returns or throws
+// InputError; anything else (another exception, a crash, an out-of-bounds read, an allocation
+// beyond the RSS limit) is a finding.
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <fstream>
+#include <string>
+
+#include "wltcl/core/common/input_error.h"
+#include "wltcl/core/io/pcd_header_check.h"
+#include "wltcl/core/io/ply_header_check.h"
+#include "wltcl/core/keypoints/locator_parameters.h"
+#include "wltcl/core/world_frame/site_file.h"
+
+namespace {
+
+using namespace wltcl::core;
+
+template <typename Read>
+void expectReadOrInputError(Read read) {
+    try {
+        read();
+    } catch (const InputError&) {
+    }
+    // Any other exception escapes and libFuzzer reports it with the input.
+}
+
+// The header checks read a file: one per process, rewritten for every input.
+const std::string& scratchPath(const char* extension) {
+    static const std::string pcd = "/tmp/wltcl_fuzz_" + std::to_string(::getpid()) + ".pcd";
+    static const std::string ply = "/tmp/wltcl_fuzz_" + std::to_string(::getpid()) + ".ply";
+    return std::string(extension) == "pcd" ? pcd : ply;
+}
+
+void writeScratch(const std::string& path, const std::uint8_t* data, std::size_t size) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    if (size == 0) return 0;
+    // The first byte picks the reader, so one corpus explores all four.
+    const std::uint8_t which = data[0] % 4;
+    const std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
+    switch (which) {
+        case 0: expectReadOrInputError([&] { parseSite(text, "fuzz.json"); }); break;
+        case 1: expectReadOrInputError([&] { parseLocatorParameters(text, "fuzz.json"); }); break;
+        case 2:
+            writeScratch(scratchPath("pcd"), data + 1, size - 1);
+            expectReadOrInputError([&] { checkPcdHeader(scratchPath("pcd")); });
+            break;
+        default:
+            writeScratch(scratchPath("ply"), data + 1, size - 1);
+            expectReadOrInputError([&] { checkPlyHeader(scratchPath("ply")); });
+            break;
+    }
+    return 0;
+}
