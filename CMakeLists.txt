@@ -27,6 +27,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(WltclWarnings)
 include(WltclDependencies)
+include(WltclFuzzer)
 
 if(WLTCL_BUILD_TESTS)
   enable_testing()

@@ -39,37 +39,16 @@ wltcl_add_gtest(wltcl_core_calibration_test LABELS unit
           calibration/real_recording_test.cpp
   LIBRARIES wltcl_test_support ZLIB::ZLIB)
 
-# libFuzzer target for the readers of user files (site, locator parameters, PCD and PLY headers),
-# built with clang++ from the readers' own sources, and run briefly in the test suite.
-option(WLTCL_FUZZ "Build the fuzzers with clang++ and run them briefly in ctest" ON)
-if(WLTCL_FUZZ)
-  find_program(WLTCL_CLANGXX NAMES clang++ clang++-14)
-  if(WLTCL_CLANGXX)
-    set(fuzzer "${PROJECT_BINARY_DIR}/bin/wltcl_file_readers_fuzzer")
-    set(fuzz_sources ${PROJECT_SOURCE_DIR}/core/src/world_frame/site_file.cpp
-                     ${PROJECT_SOURCE_DIR}/core/src/keypoints/locator_parameters.cpp
-                     ${PROJECT_SOURCE_DIR}/core/src/io/json_document.cpp
-                     ${PROJECT_SOURCE_DIR}/core/src/io/atomic_file.cpp
-                     ${PROJECT_SOURCE_DIR}/core/src/io/pcd_header_check.cpp
-                     ${PROJECT_SOURCE_DIR}/core/src/io/ply_header_check.cpp
-                     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/file_readers_fuzzer.cpp)
-    get_target_property(eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
-    set(fuzz_includes ${PROJECT_SOURCE_DIR}/core/include ${eigen_includes} ${PCL_INCLUDE_DIRS})
-    list(REMOVE_DUPLICATES fuzz_includes)
-    list(TRANSFORM fuzz_includes PREPEND "-I")
-    file(GLOB_RECURSE fuzz_headers ${PROJECT_SOURCE_DIR}/core/include/wltcl/core/*.h)
-    add_custom_command(OUTPUT "${fuzzer}"
-      COMMAND "${WLTCL_CLANGXX}" -std=c++17 -O1 -g -fno-omit-frame-pointer
-              -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-              ${fuzz_includes} ${fuzz_sources} -o "${fuzzer}"
-      DEPENDS ${fuzz_sources} ${fuzz_headers}
-      COMMAND_EXPAND_LISTS
-      COMMENT "Building the file readers' fuzzer with clang++ and libFuzzer")
-    add_custom_target(wltcl_file_readers_fuzzer ALL DEPENDS "${fuzzer}")
-    add_test(NAME wltcl_file_readers_fuzzer_short_run
-             COMMAND "${fuzzer}" -runs=50000 -max_total_time=60 -seed=1 -max_len=4096 -rss_limit_mb=2048)
-    set_tests_properties(wltcl_file_readers_fuzzer_short_run PROPERTIES LABELS unit TIMEOUT 300)
-  else()
-    message(STATUS "WLTCL_FUZZ: no clang++ found, the file readers' fuzzer is not built")
-  endif()
-endif()
+# libFuzzer target for the readers of user files (site, locator parameters, PCD and PLY headers).
+get_target_property(eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+file(GLOB_RECURSE core_headers ${PROJECT_SOURCE_DIR}/core/include/wltcl/core/*.h)
+wltcl_add_fuzzer(wltcl_file_readers_fuzzer RUNS 50000 MAX_LEN 4096
+  SOURCES ${PROJECT_SOURCE_DIR}/core/src/world_frame/site_file.cpp
+          ${PROJECT_SOURCE_DIR}/core/src/keypoints/locator_parameters.cpp
+          ${PROJECT_SOURCE_DIR}/core/src/io/json_document.cpp
+          ${PROJECT_SOURCE_DIR}/core/src/io/atomic_file.cpp
+          ${PROJECT_SOURCE_DIR}/core/src/io/pcd_header_check.cpp
+          ${PROJECT_SOURCE_DIR}/core/src/io/ply_header_check.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/file_readers_fuzzer.cpp
+  INCLUDES ${PROJECT_SOURCE_DIR}/core/include ${eigen_includes} ${PCL_INCLUDE_DIRS}
+  DEPENDS ${core_headers})

@@ -20,8 +20,9 @@ protected:
     }
     void TearDown() override { std::filesystem::remove_all(folder_); }
 
-    std::map<std::string, ClassSummary> run(ScanVariant variant, std::size_t count, std::uint64_t seed,
-                                            TruckPopulation population = TruckPopulation::Classic) {
+    // Generates the scenes and locates each of them with the default parameters.
+    std::vector<TruckEvaluation> evaluate(ScanVariant variant, std::size_t count, std::uint64_t seed,
+                                          TruckPopulation population = TruckPopulation::Classic) {
         DatasetSettings settings;
         settings.count = count;
         settings.seed = seed;
@@ -31,7 +32,12 @@ protected:
         writeDataset(folder_, settings, progress);
         const auto entries = readDataset(folder_);
         EXPECT_EQ(entries.size(), count);
-        return summarise(evaluateDataset(entries, LocatorParameters{}, progress));
+        return evaluateDataset(entries, LocatorParameters{}, progress);
+    }
+
+    std::map<std::string, ClassSummary> run(ScanVariant variant, std::size_t count, std::uint64_t seed,
+                                            TruckPopulation population = TruckPopulation::Classic) {
+        return summarise(evaluate(variant, count, seed, population));
     }
 
     std::filesystem::path folder_;
@@ -78,14 +84,7 @@ TEST_F(SyntheticBenchmarkTest, AFlatbedsDeckOrANeighboursWallIsNotHandedOnAsAVan
 // short, its roof's outline stopping 1.3 m before the side wall's end. Such an end is not
 // measured: withheld, saying so.
 TEST_F(SyntheticBenchmarkTest, AVanWhoseRoofIsSeenShortOfItsWallIsWithheld) {
-    DatasetSettings settings;
-    settings.count = 13;
-    settings.seed = 5102;
-    settings.variant = ScanVariant::Box;
-    settings.yard.population = TruckPopulation::Wide;
-    NullProgress progress;
-    writeDataset(folder_, settings, progress);
-    const auto results = evaluateDataset(readDataset(folder_), LocatorParameters{}, progress);
+    const auto results = evaluate(ScanVariant::Box, 13, 5102, TruckPopulation::Wide);
     std::size_t withheldShort = 0;
     for (const auto& truck : results) {
         EXPECT_FALSE(truck.falseLocalisation()) << truck.id << " handed on more than 10 % off";
@@ -98,14 +97,7 @@ TEST_F(SyntheticBenchmarkTest, AVanWhoseRoofIsSeenShortOfItsWallIsWithheld) {
 // roof made a level top taken for a van's roof, handed on at confidence 1.0 with front and rear
 // swapped. No side wall reaches up under that top, as a van's near wall would.
 TEST_F(SyntheticBenchmarkTest, ALevelTopWithNoWallUnderItIsNoVansRoof) {
-    DatasetSettings settings;
-    settings.count = 9;
-    settings.seed = 5102;
-    settings.variant = ScanVariant::NoEnds;
-    settings.yard.population = TruckPopulation::Wide;
-    NullProgress progress;
-    writeDataset(folder_, settings, progress);
-    const auto results = evaluateDataset(readDataset(folder_), LocatorParameters{}, progress);
+    const auto results = evaluate(ScanVariant::NoEnds, 9, 5102, TruckPopulation::Wide);
     ASSERT_EQ(results.size(), 9u);
     EXPECT_FALSE(results[2].falseLocalisation()) << results[2].id << " handed on more than 10 % off";
     EXPECT_NE(results[2].reason.find("side wall under it"), std::string::npos) << results[2].reason;
