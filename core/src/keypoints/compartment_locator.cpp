@@ -79,9 +79,10 @@ BeyondEnd beyondEnd(const PointList& points, const Eigen::Vector3d& forward, con
         if (side < sideLow - kBeyondEndMargin || side > sideHigh + kBeyondEndMargin) continue;
         const double past = direction * (p.dot(forward) - end);
         if (past < kBeyondEndMargin || past > kCabReach) continue;
-        cells.emplace(cellOf(past), cellOf(side), cellOf(p.z()));
-        sides.insert(cellOf(side));
-        alongs.insert(cellOf(past));
+        const long sideCell = cellOf(side), alongCell = cellOf(past);
+        cells.emplace(alongCell, sideCell, cellOf(p.z()));
+        sides.insert(sideCell);
+        alongs.insert(alongCell);
     }
     BeyondEnd beyond;
     beyond.cells = cells.size();

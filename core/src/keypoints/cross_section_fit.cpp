@@ -520,7 +520,6 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
 }
 
 
-// The four longitudinal edges of the box: top-left, bottom-left, bottom-right, top-right.
 // A roof seen from 3.3 m at grazing incidence thins out towards its far end, and its outline
 // can stop metres short. A van's side walls run the body's full length right up to the roof:
 // where a wall's top band reaches past the roof's end, that end is not measured, and the points
@@ -592,6 +591,7 @@ void checkRoofAgainstWalls(const PointList& points, const Frame& frame, const Bo
     }
 }
 
+// The four longitudinal edges of the box: top-left, bottom-left, bottom-right, top-right.
 EdgeQuad edgesOf(const Box& box, const Frame& frame) {
     auto edge = [&](double side, double height) {
         return LineSegment{frame.point(box.rear, side, height), frame.point(box.front, side, height)};

@@ -96,9 +96,10 @@ TruckSpec randomClassicTruck(SizeClass size, BodyType body, std::mt19937_64& ran
 
 namespace {
 
-// The wider population's draws on top of a classic truck (docs/simulation.md, issue 11).
+// No truck cab is lower than this.
 constexpr double kLowestCab = 2.0;
 
+// The wider population's draws on top of a classic truck (docs/simulation.md, issue 11).
 void widen(TruckSpec& s, SizeClass size, std::mt19937_64& random) {
     auto chance = [&](double p) { return uniform(random, 0, 1) < p; };
     s.floorHeight = uniform(random, 0.9, 1.45);

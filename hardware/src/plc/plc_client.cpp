@@ -205,13 +205,10 @@ bool PlcClient::send(Command command, const PlcCommandArguments& arguments) {
     lastBeat_ = std::chrono::steady_clock::now();
 
     const auto deadline = std::chrono::steady_clock::now() + settings_.acknowledgeTimeout;
-    auto lastBeat = std::chrono::steady_clock::now();
     std::array<std::uint16_t, 2> reply{};  // CMD_ACK_SEQ, CMD_RESULT
+    // The wait holds the lock, so the heartbeat's thread cannot beat meanwhile: beat here.
     while (std::chrono::steady_clock::now() < deadline) {
-        if (std::chrono::steady_clock::now() - lastBeat >= kHeartbeatInterval) {
-            if (!beat()) return false;
-            lastBeat = std::chrono::steady_clock::now();
-        }
+        if (std::chrono::steady_clock::now() - lastBeat_ >= kHeartbeatInterval && !beat()) return false;
         if (modbus_read_registers(context_, kCmdAckSeq, 2, reply.data()) != 2) return failFromErrno("read CMD_ACK_SEQ");
         if (reply[0] == sequence) {
             const auto result = static_cast<CommandResult>(reply[1]);

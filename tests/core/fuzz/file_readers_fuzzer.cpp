@@ -7,6 +7,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 
@@ -29,14 +31,19 @@ void expectReadOrInputError(Read read) {
     // Any other exception escapes and libFuzzer reports it with the input.
 }
 
-// The header checks read a file: one per process, rewritten for every input.
-const std::string& scratchPath(const char* extension) {
-    static const std::string pcd = "/tmp/wltcl_fuzz_" + std::to_string(::getpid()) + ".pcd";
-    static const std::string ply = "/tmp/wltcl_fuzz_" + std::to_string(::getpid()) + ".ply";
-    return std::string(extension) == "pcd" ? pcd : ply;
+// The header checks read a file: one per process, rewritten for every input, removed at exit.
+std::string scratchPath(const std::string& extension) {
+    return "/tmp/wltcl_fuzz_" + std::to_string(::getpid()) + "." + extension;
+}
+
+void removeScratchFiles() {
+    std::remove(scratchPath("pcd").c_str());
+    std::remove(scratchPath("ply").c_str());
 }
 
 void writeScratch(const std::string& path, const std::uint8_t* data, std::size_t size) {
+    static const bool cleanupRegistered = std::atexit(removeScratchFiles) == 0;
+    (void)cleanupRegistered;
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
 }
@@ -51,14 +58,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     switch (which) {
         case 0: expectReadOrInputError([&] { parseSite(text, "fuzz.json"); }); break;
         case 1: expectReadOrInputError([&] { parseLocatorParameters(text, "fuzz.json"); }); break;
-        case 2:
-            writeScratch(scratchPath("pcd"), data + 1, size - 1);
-            expectReadOrInputError([&] { checkPcdHeader(scratchPath("pcd")); });
+        case 2: {
+            const std::string path = scratchPath("pcd");
+            writeScratch(path, data + 1, size - 1);
+            expectReadOrInputError([&] { checkPcdHeader(path); });
             break;
-        default:
-            writeScratch(scratchPath("ply"), data + 1, size - 1);
-            expectReadOrInputError([&] { checkPlyHeader(scratchPath("ply")); });
+        }
+        default: {
+            const std::string path = scratchPath("ply");
+            writeScratch(path, data + 1, size - 1);
+            expectReadOrInputError([&] { checkPlyHeader(path); });
             break;
+        }
     }
     return 0;
 }
