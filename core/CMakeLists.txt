@@ -26,6 +26,7 @@ add_library(wltcl_core
   src/keypoints/plane_labels.cpp
   src/keypoints/locator_parameters.cpp
   src/keypoints/end_profile.cpp
+  src/keypoints/far_top_rail.cpp
   src/keypoints/side_wall_body.cpp
   src/keypoints/cross_section_fit.cpp
   src/keypoints/vehicle_levelling.cpp

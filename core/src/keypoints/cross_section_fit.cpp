@@ -2,6 +2,7 @@
 #include "wltcl/core/keypoints/cross_section_fit.h"
 
 #include "wltcl/core/keypoints/end_profile.h"
+#include "wltcl/core/keypoints/far_top_rail.h"
 #include "wltcl/core/keypoints/side_wall_body.h"
 
 #include <algorithm>
@@ -285,7 +286,6 @@ void extendToEdges(const std::vector<Edge>& edges, double height, Box& box) {
     }
 }
 
-// The points along one top edge (a fence's top rail), as positions along the box.
 // The points along one top edge (a fence's top rail), as positions along the box; `above`
 // gets the positions of points standing over the rail at its side (a cab's side wall, a
 // headboard taller than the fences): the top rail is the top of its fence, so where something
@@ -600,6 +600,31 @@ EdgeQuad edgesOf(const Box& box, const Frame& frame) {
                     edge(box.right, box.topRight)};
 }
 
+// Only one fence's top found as a line (a slatted or cargo-hidden far fence breaks into pieces
+// too small for planes): the far fence's top from the points at its height, added as an edge.
+// The near rail is the highest edge; every edge must lie near its side, else the edges show
+// more than one fence and the pair failed for another reason.
+bool withFarRailFromPoints(const PointList& points, const Frame& frame, const CrossSectionSettings& settings,
+                           std::vector<Edge>& edges, std::vector<std::string>& evidence) {
+    constexpr double kOneSide = 0.3;
+    if (edges.empty()) return false;
+    const auto highest = std::max_element(edges.begin(), edges.end(),
+                                          [](const Edge& a, const Edge& b) { return a.height < b.height; });
+    for (const auto& e : edges)
+        if (std::abs(e.side - highest->side) > kOneSide) return false;
+    const TopRail nearRail{highest->side, highest->height, highest->first, highest->last, highest->covered};
+    FarRailSearch search;
+    search.minimumWidth = std::max(search.minimumWidth, settings.minimumWidth);
+    const auto far = findFarTopRail(points, frame.forward, frame.left, nearRail, search);
+    if (!far) return false;
+    edges.push_back({far->side, far->height, far->first, far->last, far->covered});
+    char text[160];
+    std::snprintf(text, sizeof text, "far top rail from the points at its height (%.2f m), no line found on it",
+                  far->height);
+    evidence.push_back(text);
+    return true;
+}
+
 // A closed body whose roof is out of sight (algorithm.md): the near side wall and an end face.
 CrossSectionFit fitFromSideWall(const std::vector<DetectedPlane>& planes, const PointList& points,
                                 const Frame& frame) {
@@ -653,7 +678,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     frame.left = frame.up.cross(frame.forward);
     alignWithSideWalls(planes, frame);
 
-    const auto edges = candidateEdges(lines, *longest, frame, settings);
+    auto edges = candidateEdges(lines, *longest, frame, settings);
     Box box;
     FaceLog faces;
     RailReach rails;
@@ -662,13 +687,20 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     fit.bodyType = isBox ? "box" : "fence";
     const Edge* leftTop = nullptr;
     const Edge* rightTop = nullptr;
+    bool railPair = !isBox && findTopPair(edges, settings, box, leftTop, rightTop);
+    bool farRailFromPoints = false;
+    if (!isBox && !railPair && withFarRailFromPoints(points, frame, settings, edges, fit.evidence))
+        railPair = farRailFromPoints = findTopPair(edges, settings, box, leftTop, rightTop);
+    auto railName = [&](const Edge* rail, const char* name) {
+        return std::string(name) + (farRailFromPoints && rail == &edges.back() ? ", from the points at its height" : "");
+    };
     if (isBox) {
         boxFromRoof(*roof, points, frame, box);
         fit.evidence.push_back("top, sides and ends from the roof plane");
         const double roofCover = std::min(1.0, roof->length / std::max(1e-9, box.front - box.rear));
         for (Face f : {Face::Left, Face::Right, Face::Top, Face::Front, Face::Rear})
             faces.set(f, "plane", "the roof's outline", roofCover);
-    } else if (findTopPair(edges, settings, box, leftTop, rightTop)) {
+    } else if (railPair) {
         const Box before = box;
         // The rails' reach depends on their sides and heights only, which stay fixed until the
         // wall planes refine the sides: measured once, for the ends, their support and the cut.
@@ -680,8 +712,8 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         const double length = std::max(1e-9, box.front - box.rear);
         const double leftCover = std::min(1.0, leftTop->covered / length);
         const double rightCover = std::min(1.0, rightTop->covered / length);
-        faces.set(Face::Left, "edge", "the left top rail", kRailBase + leftCover);
-        faces.set(Face::Right, "edge", "the right top rail", kRailBase + rightCover);
+        faces.set(Face::Left, "edge", railName(leftTop, "the left top rail"), kRailBase + leftCover);
+        faces.set(Face::Right, "edge", railName(rightTop, "the right top rail"), kRailBase + rightCover);
         faces.set(Face::Top, "edge", "both top rails", kRailBase + std::min(leftCover, rightCover));
         const double frontSpread = rails.valid ? rails.frontEither - rails.frontBoth : 0.0;
         const double rearSpread = rails.valid ? rails.rearBoth - rails.rearEither : 0.0;

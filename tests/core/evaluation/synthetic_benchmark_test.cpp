@@ -104,6 +104,19 @@ TEST_F(SyntheticBenchmarkTest, ALevelTopWithNoWallUnderItIsNoVansRoof) {
     for (const auto& truck : results) EXPECT_FALSE(truck.falseLocalisation()) << truck.id;
 }
 
+// truck_0035 of development seed 5101: a large truck with slatted fences, the scanner beside
+// it. Only the near fence's top and foot came out as lines; the far fence, slatted and behind
+// seven cargo items, formed no plane, and the truck was refused ("no pair of top edges"). Its
+// top rail is still in the points, one compartment width across.
+TEST_F(SyntheticBenchmarkTest, AFarFenceSeenOnlyAsScatteredPointsStillGivesItsTopRail) {
+    const auto results = evaluate(ScanVariant::Standard, 36, 5101, TruckPopulation::Wide);
+    ASSERT_EQ(results.size(), 36u);
+    const auto& truck = results[35];
+    EXPECT_TRUE(truck.located) << truck.id << ": " << truck.reason;
+    EXPECT_TRUE(truck.score.correctByLabelAt(0.05)) << truck.id;
+    for (const auto& each : results) EXPECT_FALSE(each.falseLocalisation()) << each.id;
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";
