@@ -79,21 +79,49 @@ std::vector<Edge> candidateEdges(const std::vector<LineSegment>& lines, const Li
     return kept;
 }
 
+// Nothing of the body stands between a fence top at `from` and an edge at `to` (sides), along
+// [first, last]: open ground, as between two vehicles parked side by side. Inside a compartment
+// the floor, the fences' inner faces and cargo fill that strip.
+bool openGroundBetween(const PointList& points, const Frame& frame, double from, double to, double first,
+                       double last) {
+    constexpr double kMargin = 0.15, kAboveGround = 0.5, kCell = 0.25, kOccupiedShare = 0.1;
+    const double low = std::min(from, to) + kMargin, high = std::max(from, to) - kMargin;
+    if (high <= low || last <= first) return false;
+    const int cells = std::max(1, static_cast<int>(std::ceil((last - first) / kCell)));
+    std::vector<unsigned char> occupied(static_cast<std::size_t>(cells), 0);
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        const double side = frame.side(p), along = frame.along(p);
+        if (p.z() < kAboveGround || side <= low || side >= high || along < first || along > last) continue;
+        occupied[static_cast<std::size_t>(std::min(cells - 1, static_cast<int>((along - first) / kCell)))] = 1;
+    }
+    return std::count(occupied.begin(), occupied.end(), 1) < kOccupiedShare * cells;
+}
+
 // The highest pair of edges at one level, a compartment's width apart, with every other
-// candidate between them sideways: the fence tops (or a van's roof edges).
-bool findTopPair(const std::vector<Edge>& edges, const CrossSectionSettings& settings, Box& box,
-                 const Edge*& leftTop, const Edge*& rightTop) {
+// candidate between them sideways: the fence tops (or a van's roof edges). An edge outside the
+// pair is allowed when open ground lies between (a vehicle parked beside); the pair is then no
+// wider than a truck.
+bool findTopPair(const std::vector<Edge>& edges, const CrossSectionSettings& settings, const PointList& points,
+                 const Frame& frame, Box& box, const Edge*& leftTop, const Edge*& rightTop) {
+    constexpr double kNeighbourGap = 0.4;
     double bestHeight = -1e300;
     for (const auto& a : edges)
         for (const auto& b : edges) {
             if (a.side - b.side < settings.minimumWidth) continue;
             if (std::abs(a.height - b.height) > settings.levelTolerance) continue;
-            const bool enclosesAll = std::all_of(edges.begin(), edges.end(), [&](const Edge& e) {
-                return e.side <= a.side + settings.levelTolerance &&
-                       e.side >= b.side - settings.levelTolerance;
-            });
             const double height = 0.5 * (a.height + b.height);
-            if (!enclosesAll || height <= bestHeight + 1e-9) continue;
+            if (height <= bestHeight + 1e-9) continue;
+            const double first = std::max(a.first, b.first), last = std::min(a.last, b.last);
+            const bool enclosesAll = std::all_of(edges.begin(), edges.end(), [&](const Edge& e) {
+                if (e.side <= a.side + settings.levelTolerance && e.side >= b.side - settings.levelTolerance)
+                    return true;
+                if (a.side - b.side > settings.maximumWidth) return false;
+                const Edge& nearer = e.side > a.side ? a : b;
+                return std::abs(e.side - nearer.side) >= kNeighbourGap &&
+                       openGroundBetween(points, frame, nearer.side, e.side, first, last);
+            });
+            if (!enclosesAll) continue;
             bestHeight = height;
             leftTop = &a;
             rightTop = &b;
@@ -687,10 +715,10 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     fit.bodyType = isBox ? "box" : "fence";
     const Edge* leftTop = nullptr;
     const Edge* rightTop = nullptr;
-    bool railPair = !isBox && findTopPair(edges, settings, box, leftTop, rightTop);
+    bool railPair = !isBox && findTopPair(edges, settings, points, frame, box, leftTop, rightTop);
     bool farRailFromPoints = false;
     if (!isBox && !railPair && withFarRailFromPoints(points, frame, settings, edges, fit.evidence))
-        railPair = farRailFromPoints = findTopPair(edges, settings, box, leftTop, rightTop);
+        railPair = farRailFromPoints = findTopPair(edges, settings, points, frame, box, leftTop, rightTop);
     auto railName = [&](const Edge* rail, const char* name) {
         return std::string(name) + (farRailFromPoints && rail == &edges.back() ? ", from the points at its height" : "");
     };

@@ -104,7 +104,8 @@ TEST_F(SyntheticBenchmarkTest, ALevelTopWithNoWallUnderItIsNoVansRoof) {
     for (const auto& truck : results) EXPECT_FALSE(truck.falseLocalisation()) << truck.id;
 }
 
-// truck_0035 of development seed 5101: a large truck with slatted fences, the scanner beside
+// truck_0035 of 36 trucks of development seed 5101 (a dataset's trucks depend on its count): a
+// large truck with slatted fences, the scanner beside
 // it. Only the near fence's top and foot came out as lines; the far fence, slatted and behind
 // seven cargo items, formed no plane, and the truck was refused ("no pair of top edges"). Its
 // top rail is still in the points, one compartment width across.
@@ -115,6 +116,17 @@ TEST_F(SyntheticBenchmarkTest, AFarFenceSeenOnlyAsScatteredPointsStillGivesItsTo
     EXPECT_TRUE(truck.located) << truck.id << ": " << truck.reason;
     EXPECT_TRUE(truck.score.correctByLabelAt(0.05)) << truck.id;
     for (const auto& each : results) EXPECT_FALSE(each.falseLocalisation()) << each.id;
+}
+
+// truck_0041 of 120 trucks of development seed 5101: a vehicle parked close beside the truck
+// added its own long edges outside the truck's fence tops, so no pair of edges enclosed every
+// other one and the truck was refused. Open ground between the two sets them apart.
+TEST_F(SyntheticBenchmarkTest, AVehicleParkedBesideDoesNotHideTheFenceTops) {
+    const auto results = evaluate(ScanVariant::Standard, 120, 5101, TruckPopulation::Wide);
+    ASSERT_EQ(results.size(), 120u);
+    const auto& truck = results[41];
+    EXPECT_TRUE(truck.located) << truck.id << ": " << truck.reason;
+    EXPECT_TRUE(truck.score.correctByLabelAt(0.05)) << truck.id;
 }
 
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {

@@ -16,6 +16,7 @@ struct CrossSectionSettings {
     double minimumLengthFraction = 0.5;   // of the longest line, after fusion
     double levelTolerance = 0.15;         // two top edges differ by less than this in height
     double minimumWidth = 1.0;            // a compartment is at least this wide
+    double maximumWidth = 2.8;            // and, with a vehicle's edges beside it, at most this
     double surfaceTolerance = 0.25;       // a wall or end plane this close to an edge refines it
     double endTolerance = 1.0;
     // When the floor is hidden (tall fences seen from one side) its top is taken this far above
