@@ -1,4 +1,4 @@
-# wltcl_add_fuzzer(<name> SOURCES <files...> INCLUDES <dirs...> DEPENDS <files...>)
+# wltcl_add_fuzzer(<name> SOURCES <files...> INCLUDES <dirs...> DEPENDS <files...> LIBS <-lname...>)
 #
 # A libFuzzer target under ASan/UBSan, built with clang++ from the parsers' own sources (so the
 # project itself may build with GCC), and a short run of it in ctest (label unit). Without
@@ -9,7 +9,7 @@ if(WLTCL_FUZZ)
 endif()
 
 function(wltcl_add_fuzzer name)
-  cmake_parse_arguments(ARG "" "MAX_LEN;RUNS" "SOURCES;INCLUDES;DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "MAX_LEN;RUNS" "SOURCES;INCLUDES;DEPENDS;LIBS" ${ARGN})
   if(NOT WLTCL_FUZZ)
     return()
   endif()
@@ -24,7 +24,8 @@ function(wltcl_add_fuzzer name)
   add_custom_command(OUTPUT "${fuzzer}"
     COMMAND "${WLTCL_CLANGXX}" -std=c++17 -O1 -g -fno-omit-frame-pointer
             -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-            ${includes} ${ARG_SOURCES} -o "${fuzzer}"
+            -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+            ${includes} ${ARG_SOURCES} ${ARG_LIBS} -o "${fuzzer}"
     DEPENDS ${ARG_SOURCES} ${ARG_DEPENDS}
     COMMAND_EXPAND_LISTS
     COMMENT "Building ${name} with clang++ and libFuzzer")

@@ -35,9 +35,11 @@ add_library(wltcl_core
   src/keypoints/locator_result_json.cpp
   src/measurement/measurement_model.cpp
   src/measurement/raw_sweep.cpp
+  src/measurement/raw_sweep_file.cpp
   src/measurement/clock_mapper.cpp
   src/measurement/sweep_assembler.cpp
   src/calibration/platform_calibration.cpp
+  src/calibration/calibration_file.cpp
   src/calibration/board_finder.cpp
   src/world_frame/board_detail_plan.cpp
   src/world_frame/board_rim.cpp
@@ -47,6 +49,7 @@ add_library(wltcl_core
   src/world_frame/parking_area.cpp
   src/world_frame/vehicle_presence.cpp
   src/world_frame/site_file.cpp
+  src/world_frame/board_boxes_file.cpp
   src/world_frame/site_setup.cpp
   src/world_frame/selection_region.cpp
   src/geometry/cloud_transform.cpp

@@ -5,12 +5,14 @@
 #include <iostream>
 
 #include "cli_command.h"
-#include "wltcl/core/io/json_document.h"
 #include "wltcl/core/calibration/board_finder.h"
+#include "wltcl/core/calibration/calibration_file.h"
 #include "wltcl/core/calibration/platform_calibration.h"
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/io/atomic_file.h"
 #include "wltcl/core/io/cloud_io.h"
+#include "wltcl/core/io/json_document.h"
+#include "wltcl/core/measurement/raw_sweep_file.h"
 #include "wltcl/core/simulation/raw_sweep_simulator.h"
 #include "wltcl/core/world_frame/site_file.h"
 
@@ -42,7 +44,7 @@ int runCalibrate(const QStringList& arguments) {
         for (const QString& file : parser.values(QStringLiteral("raw"))) sweeps.push_back(core::loadRawSweep(file.toStdString()));
         std::vector<core::SelectionRegion> boards;
         if (parser.isSet(QStringLiteral("boards"))) {
-            boards = readBoxFile(parser.value(QStringLiteral("boards")).toStdString());
+            boards = core::readBoardBoxes(parser.value(QStringLiteral("boards")).toStdString());
         } else {
             core::Cloud coarse;
             for (const auto& sweep : sweeps) coarse += core::assembleSweep(sweep, core::LidarMounting{});

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "wltcl/core/world_frame/selection_region.h"
+#include "wltcl/core/world_frame/board_boxes_file.h"
 
 namespace wltcl::cli {
 
@@ -36,9 +36,6 @@ void printError(const std::string& message);
 // when it is a file or cannot be created.
 std::filesystem::path outputFolder(const QCommandLineParser& parser, const QString& option = QStringLiteral("out"));
 
-// The boxes of a JSON file: {"boxes": [[x0, y0, z0, x1, y1, z1], ...]} or a site file's
-// "reflector_boxes". An InputError names the file and the box when one is malformed.
-std::vector<core::SelectionRegion> readBoxFile(const std::string& path);
 
 // Writes text to the file atomically, or to stdout when path is empty.
 void writeOutput(const QString& path, const std::string& text);

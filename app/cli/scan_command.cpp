@@ -11,11 +11,13 @@
 #include <cmath>
 
 #include "cli_command.h"
+#include "wltcl/core/calibration/calibration_file.h"
 #include "wltcl/core/calibration/platform_calibration.h"
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/evaluation/add_metric.h"
 #include "wltcl/core/io/cloud_io.h"
 #include "wltcl/core/keypoints/locator_result_json.h"
+#include "wltcl/core/measurement/raw_sweep_file.h"
 #include "wltcl/hardware/publishing/plc_result_publisher.h"
 #include "wltcl/hardware/simulation/simulated_devices.h"
 #include "wltcl/hardware/sweep/board_detail_sweep.h"
@@ -222,7 +224,7 @@ int runScan(const QStringList& arguments) {
         hardware::ScanSettings settings = scanSettings(parser);
         std::vector<Eigen::AlignedBox3d> detailBoxes;  // read first: bad input fails before any device moves
         if (parser.isSet(QStringLiteral("detail-boards"))) {
-            for (const auto& region : readBoxFile(parser.value(QStringLiteral("detail-boards")).toStdString()))
+            for (const auto& region : core::readBoardBoxes(parser.value(QStringLiteral("detail-boards")).toStdString()))
                 detailBoxes.emplace_back(region.low, region.high);
             core::boardDetailWindows(detailBoxes, settings.mounting);  // refuses a box around the scanner
         }

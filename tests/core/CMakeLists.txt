@@ -39,7 +39,8 @@ wltcl_add_gtest(wltcl_core_calibration_test LABELS unit
           calibration/real_recording_test.cpp
   LIBRARIES wltcl_test_support ZLIB::ZLIB)
 
-# libFuzzer target for the readers of user files (site, locator parameters, PCD and PLY headers).
+# libFuzzer target for the readers of user files (site, locator parameters, calibration, board
+# boxes, raw sweeps, PCD and PLY headers).
 get_target_property(eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 file(GLOB_RECURSE core_headers ${PROJECT_SOURCE_DIR}/core/include/wltcl/core/*.h)
 wltcl_add_fuzzer(wltcl_file_readers_fuzzer RUNS 50000 MAX_LEN 4096
@@ -49,6 +50,10 @@ wltcl_add_fuzzer(wltcl_file_readers_fuzzer RUNS 50000 MAX_LEN 4096
           ${PROJECT_SOURCE_DIR}/core/src/io/atomic_file.cpp
           ${PROJECT_SOURCE_DIR}/core/src/io/pcd_header_check.cpp
           ${PROJECT_SOURCE_DIR}/core/src/io/ply_header_check.cpp
+          ${PROJECT_SOURCE_DIR}/core/src/calibration/calibration_file.cpp
+          ${PROJECT_SOURCE_DIR}/core/src/world_frame/board_boxes_file.cpp
+          ${PROJECT_SOURCE_DIR}/core/src/measurement/raw_sweep_file.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/file_readers_fuzzer.cpp
   INCLUDES ${PROJECT_SOURCE_DIR}/core/include ${eigen_includes} ${PCL_INCLUDE_DIRS}
-  DEPENDS ${core_headers})
+  DEPENDS ${core_headers}
+  LIBS -lz)

@@ -361,27 +361,3 @@ std::string calibrationToJson(const CalibrationResult& r, const std::string& id,
 }
 
 }  // namespace wltcl::core
-
-namespace wltcl::core {
-
-CalibrationFile loadCalibration(const std::filesystem::path& path) {
-    using Json = nlohmann::json;
-    const std::string file = path.string();
-    const Json document = readJsonFile(path, "calibration file");
-    if (!document.is_object() || optionalText(document, "format", "", file) != "wltcl-calibration")
-        throw InputError(file + ": not a WLTCL calibration file (field 'format' must be \"wltcl-calibration\")");
-    // Returns a vector, not an Eigen expression: the expression would refer to a destroyed temporary.
-    auto vector = [&](const char* key, double scale) -> Eigen::Vector3d {
-        const Json& v = document.contains(key) ? document[key] : Json();
-        if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
-            throw InputError(file + ": field '" + key + "' must be three numbers");
-        return Eigen::Vector3d(v[0].get<double>(), v[1].get<double>(), v[2].get<double>()) * scale;
-    };
-    CalibrationFile calibration;
-    calibration.id = optionalText(document, "id", "", file);
-    calibration.mounting.rotation = vector("w_deg", M_PI / 180.0);
-    calibration.mounting.translation = vector("t_mm", 1e-3);
-    return calibration;
-}
-
-}  // namespace wltcl::core

@@ -6,11 +6,13 @@
 #include <filesystem>
 #include <fstream>
 
+#include "wltcl/core/calibration/calibration_file.h"
 #include "wltcl/core/calibration/platform_calibration.h"
 #include "wltcl/core/common/input_error.h"
-#include "wltcl/core/measurement/raw_sweep.h"
-#include "wltcl/core/simulation/raw_sweep_simulator.h"
 #include "wltcl/core/io/atomic_file.h"
+#include "wltcl/core/measurement/raw_sweep.h"
+#include "wltcl/core/measurement/raw_sweep_file.h"
+#include "wltcl/core/simulation/raw_sweep_simulator.h"
 
 namespace wltcl::core {
 namespace {

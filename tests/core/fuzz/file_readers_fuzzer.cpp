@@ -1,6 +1,6 @@
 // libFuzzer target for the readers of what a user or an integrator hands the program: the site
-// file, the locator parameters, and the PCD and PLY header checks that bound a cloud's
-// allocation by the file's size. Whatever the bytes, a reader either returns or throws
+// file, the locator parameters, the calibration file, the board boxes, the raw sweep, and the
+// PCD and PLY header checks that bound a cloud's allocation by the file's size. Whatever the bytes, a reader either returns or throws
 // InputError; anything else (another exception, a crash, an out-of-bounds read, an allocation
 // beyond the RSS limit) is a finding.
 #include <unistd.h>
@@ -11,11 +11,15 @@
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <vector>
 
+#include "wltcl/core/calibration/calibration_file.h"
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/io/pcd_header_check.h"
 #include "wltcl/core/io/ply_header_check.h"
 #include "wltcl/core/keypoints/locator_parameters.h"
+#include "wltcl/core/measurement/raw_sweep_file.h"
+#include "wltcl/core/world_frame/board_boxes_file.h"
 #include "wltcl/core/world_frame/site_file.h"
 
 namespace {
@@ -52,12 +56,19 @@ void writeScratch(const std::string& path, const std::uint8_t* data, std::size_t
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     if (size == 0) return 0;
-    // The first byte picks the reader, so one corpus explores all four.
-    const std::uint8_t which = data[0] % 4;
+    // The first byte picks the reader, so one corpus explores all seven.
+    const std::uint8_t which = data[0] % 7;
     const std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
     switch (which) {
         case 0: expectReadOrInputError([&] { parseSite(text, "fuzz.json"); }); break;
         case 1: expectReadOrInputError([&] { parseLocatorParameters(text, "fuzz.json"); }); break;
+        case 4: expectReadOrInputError([&] { parseCalibration(text, "fuzz.json"); }); break;
+        case 5: expectReadOrInputError([&] { parseBoardBoxes(text, "fuzz.json"); }); break;
+        case 6: {
+            const std::vector<unsigned char> bytes(data + 1, data + size);
+            expectReadOrInputError([&] { parseRawSweep(bytes, "fuzz.raw"); });
+            break;
+        }
         case 2: {
             const std::string path = scratchPath("pcd");
             writeScratch(path, data + 1, size - 1);

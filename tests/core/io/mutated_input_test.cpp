@@ -11,11 +11,13 @@
 #include <random>
 #include <string>
 
+#include "wltcl/core/calibration/calibration_file.h"
 #include "wltcl/core/calibration/platform_calibration.h"
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/io/cloud_io.h"
 #include "wltcl/core/keypoints/locator_parameters.h"
 #include "wltcl/core/measurement/raw_sweep.h"
+#include "wltcl/core/measurement/raw_sweep_file.h"
 #include "wltcl/core/world_frame/site_file.h"
 
 namespace wltcl::core {

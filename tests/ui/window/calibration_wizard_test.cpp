@@ -9,7 +9,9 @@
 
 #include <cmath>
 
+#include "wltcl/core/calibration/calibration_file.h"
 #include "wltcl/core/calibration/platform_calibration.h"
+#include "wltcl/core/measurement/raw_sweep_file.h"
 #include "wltcl/core/simulation/raw_sweep_simulator.h"
 #include "wltcl/ui/window/calibration_wizard.h"
 

@@ -1,3 +1,4 @@
+#include "wltcl/core/measurement/raw_sweep_file.h"
 #include "wltcl/ui/window/calibration_wizard.h"
 
 #include <QCheckBox>

@@ -1,3 +1,4 @@
+#include "wltcl/core/calibration/calibration_file.h"
 #include "wltcl/ui/window/device_session.h"
 
 #include <chrono>

@@ -8,6 +8,7 @@
 #include <QStatusBar>
 #include <QTimer>
 
+#include "wltcl/core/calibration/calibration_file.h"
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/geometry/cloud_transform.h"
 #include "wltcl/core/io/cloud_io.h"

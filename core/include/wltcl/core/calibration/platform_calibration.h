@@ -53,12 +53,5 @@ CalibrationResult calibratePlatform(const std::vector<RawSweep>& sweeps, const s
 // The calibration file: id, time, parameters, their 1-sigma, what is held, and the report.
 std::string calibrationToJson(const CalibrationResult& result, const std::string& id, const std::string& created);
 
-struct CalibrationFile {
-    std::string id;
-    LidarMounting mounting;
-};
-
-// Reads the id and the mounting back; InputError names the file and the field.
-CalibrationFile loadCalibration(const std::filesystem::path& path);
 
 }  // namespace wltcl::core

@@ -71,10 +71,4 @@ private:
     std::uint64_t wraps_ = 0;
 };
 
-// The raw-sweep file (docs/raw-sweep-format.md): "WLTCLRAW", version, counts, then the samples
-// and the angle readings, each section followed by its CRC-32. Writes atomically; the loader
-// refuses truncated or corrupt files with InputError naming the file and the section.
-void saveRawSweep(const RawSweep& sweep, const std::filesystem::path& path);
-RawSweep loadRawSweep(const std::filesystem::path& path);
-
 }  // namespace wltcl::core

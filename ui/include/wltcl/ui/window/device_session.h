@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "wltcl/core/calibration/calibration_file.h"
 #include "wltcl/core/common/point_types.h"
 
 #include "wltcl/core/keypoints/locator_parameters.h"
