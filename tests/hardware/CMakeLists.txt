@@ -28,3 +28,11 @@ wltcl_add_fuzzer(wltcl_msop_fuzzer RUNS 30000 MAX_LEN 2048
   SOURCES ${PROJECT_SOURCE_DIR}/hardware/src/lidar/msop_packet.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/msop_fuzzer.cpp
   INCLUDES ${PROJECT_SOURCE_DIR}/hardware/include
   DEPENDS ${PROJECT_SOURCE_DIR}/hardware/include/wltcl/hardware/lidar/msop_packet.h)
+
+# libFuzzer target for the result server's request path: raw bytes on its Modbus TCP port.
+wltcl_add_fuzzer(wltcl_result_server_fuzzer RUNS 1000 MAX_LEN 300
+  SOURCES ${PROJECT_SOURCE_DIR}/hardware/src/modbus/register_server.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/result_server_fuzzer.cpp
+  INCLUDES ${PROJECT_SOURCE_DIR}/hardware/include ${MODBUS_INCLUDE_DIRS}
+  DEPENDS ${PROJECT_SOURCE_DIR}/hardware/include/wltcl/hardware/modbus/register_server.h
+  LIBS ${MODBUS_LDFLAGS} -pthread)
