@@ -13,6 +13,7 @@ add_library(wltcl_hardware
   src/lidar/simulated_lakibeam.cpp
   src/lidar/lidar_emulator.cpp
   src/lidar/lakibeam_config.cpp
+  src/lidar/lakibeam_overview.cpp
   src/lidar/lakibeam_http_stub.cpp
   include/wltcl/hardware/lidar/lakibeam_http_stub.h
   src/plc/plc_emulator.cpp

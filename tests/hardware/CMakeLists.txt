@@ -36,3 +36,12 @@ wltcl_add_fuzzer(wltcl_result_server_fuzzer RUNS 1000 MAX_LEN 300
   INCLUDES ${PROJECT_SOURCE_DIR}/hardware/include ${MODBUS_INCLUDE_DIRS}
   DEPENDS ${PROJECT_SOURCE_DIR}/hardware/include/wltcl/hardware/modbus/register_server.h
   LIBS ${MODBUS_LDFLAGS} -pthread)
+
+# libFuzzer target for the LiDAR's HTTP answers (the overview), built against Qt6Core.
+get_target_property(qt_core_includes Qt6::Core INTERFACE_INCLUDE_DIRECTORIES)
+wltcl_add_fuzzer(wltcl_lidar_http_fuzzer RUNS 30000 MAX_LEN 2048
+  SOURCES ${PROJECT_SOURCE_DIR}/hardware/src/lidar/lakibeam_overview.cpp
+          ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/lidar_http_fuzzer.cpp
+  INCLUDES ${PROJECT_SOURCE_DIR}/hardware/include ${qt_core_includes}
+  DEPENDS ${PROJECT_SOURCE_DIR}/hardware/include/wltcl/hardware/lidar/lakibeam_config.h
+  LIBS -fPIC $<TARGET_FILE:Qt6::Core>)

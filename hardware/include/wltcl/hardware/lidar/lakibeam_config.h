@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QByteArray>
 #include <QString>
 #include <QUrl>
 
@@ -21,6 +22,10 @@ struct LakibeamOverview {
     // The firmware reports resolution 4.00 while the laser is stopped.
     bool laserStopped() const { return !laserEnabled || resolutionDegrees >= 4.0 || motorRpm == 0; }
 };
+
+// The sensor's answer to GET /api/v1/sensor/overview; empty, with the reason in `error`, when it
+// is not a JSON object. Fields that are missing or of another type read as 0 / false / empty.
+std::optional<LakibeamOverview> parseLakibeamOverview(const QByteArray& answer, QString& error);
 
 // The Lakibeam 1's HTTP configuration API (SDK LakiBeamHTTP.h): PUT the raw value as the body,
 // success is HTTP 200. The sensor's web server drops many requests while it streams, so every
