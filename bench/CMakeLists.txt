@@ -14,3 +14,7 @@ if(WLTCL_BUILD_GUI)
   add_executable(wltcl_bench_view view_bench.cpp)
   target_link_libraries(wltcl_bench_view PRIVATE wltcl::ui benchmark::benchmark wltcl::warnings)
 endif()
+
+# Not a Google Benchmark: many Locate-truck cycles with faults injected, memory reported (docs/benchmarks.md).
+add_executable(wltcl_bench_soak soak_locate.cpp heap_counter.cpp)
+target_link_libraries(wltcl_bench_soak PRIVATE wltcl::core wltcl::hardware wltcl::warnings)
