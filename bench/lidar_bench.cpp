@@ -62,6 +62,7 @@ void receiverLoadAt36kPointsPerSecond(benchmark::State& state) {
     const auto stream = packets(600);
     for (auto _ : state) {
         hardware::LakibeamReceiver receiver;
+        receiver.setQueueing(true);  // as during a sweep
         if (!receiver.start(QHostAddress::LocalHost, 0)) state.SkipWithError("cannot bind");
         const int sender = socket(AF_INET, SOCK_DGRAM, 0);
         sockaddr_in to{};

@@ -76,9 +76,10 @@ void LakibeamReceiver::readPending() {
         }
         for (std::size_t i = before; i < points.size(); ++i) points[i].pcTimeUs = clock_.toPc(points[i].sensorTimeUs);
     }
-    if (points.empty()) return;
+    if (points.empty() || !queueing_) return;
     {
         std::lock_guard<std::mutex> lock(mutex_);
+        if (!queueing_) return;  // turned off while this batch was decoded
         queue_.insert(queue_.end(), points.begin(), points.end());
         if (queue_.size() > kMaximumQueuedPoints) {
             const std::size_t excess = queue_.size() - kMaximumQueuedPoints / 2;
@@ -87,6 +88,12 @@ void LakibeamReceiver::readPending() {
         }
     }
     emit pointsAvailable();
+}
+
+void LakibeamReceiver::setQueueing(bool on) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    queueing_ = on;
+    if (!on) std::vector<LidarPoint>().swap(queue_);
 }
 
 std::vector<LidarPoint> LakibeamReceiver::takePoints() {

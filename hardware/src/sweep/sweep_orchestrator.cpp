@@ -54,9 +54,14 @@ private:
 class LidarFeed {
 public:
     LidarFeed(LakibeamReceiver& lidar, core::SweepAssembler& assembler) : lidar_(lidar), assembler_(assembler) {}
+    // However the sweep ends, the receiver stops keeping points until the next one.
+    ~LidarFeed() { lidar_.setQueueing(false); }
+    LidarFeed(const LidarFeed&) = delete;
+    LidarFeed& operator=(const LidarFeed&) = delete;
 
     void startAt(std::uint64_t pcUs) {
-        lidar_.takePoints();  // whatever came before the sweep belongs to no sweep
+        lidar_.setQueueing(false);  // whatever came before the sweep belongs to no sweep
+        lidar_.setQueueing(true);
         startUs_ = lastUs_ = pcUs;
     }
     void drain() {

@@ -93,6 +93,7 @@ TEST(LakibeamConfigTest, AnAbsentSensorIsReportedNotHung) {
 class SimulatedLidarTest : public ::testing::Test {
 protected:
     void start(bool laserEnabled) {
+        receiver.setQueueing(true);  // the tests read the stream directly, as a sweep does
         ASSERT_TRUE(receiver.start(QHostAddress::LocalHost, 0));
         SimulatedDevices::Settings settings;
         settings.lidarPort = receiver.boundPort();

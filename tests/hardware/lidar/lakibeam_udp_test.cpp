@@ -32,6 +32,7 @@ std::vector<LidarPoint> collect(LakibeamReceiver& receiver, std::size_t wanted) 
 
 TEST(LakibeamUdpTest, PacketsSentOverLoopbackArriveDecoded) {
     LakibeamReceiver receiver;
+    receiver.setQueueing(true);
     ASSERT_TRUE(receiver.start(QHostAddress::LocalHost, 0)) << receiver.errorString().toStdString();
     ASSERT_NE(receiver.boundPort(), 0);
     SimulatedLakibeam lidar([](double azimuth, std::uint64_t) {
@@ -52,6 +53,7 @@ TEST(LakibeamUdpTest, PacketsSentOverLoopbackArriveDecoded) {
 
 TEST(LakibeamUdpTest, HostileDatagramsAreCountedAndIgnored) {
     LakibeamReceiver receiver;
+    receiver.setQueueing(true);
     ASSERT_TRUE(receiver.start(QHostAddress::LocalHost, 0));
     QUdpSocket attacker;
     const QByteArray junk(1500, '\x5a');
@@ -72,6 +74,7 @@ TEST(LakibeamUdpTest, PacketsFromAnotherSenderThanTheSensorAreDropped) {
     SimulatedLakibeam lidar([](double, std::uint64_t) { return SimulatedLakibeam::Return{3.0, 10}; });
     LakibeamReceiver elsewhere;
     elsewhere.setSensorAddress(QHostAddress(QStringLiteral("192.168.198.2")));
+    elsewhere.setQueueing(true);
     ASSERT_TRUE(elsewhere.start(QHostAddress::LocalHost, 0));
     lidar.send(QHostAddress::LocalHost, elsewhere.boundPort(), 20);
     QElapsedTimer timer;
@@ -83,6 +86,7 @@ TEST(LakibeamUdpTest, PacketsFromAnotherSenderThanTheSensorAreDropped) {
 
     LakibeamReceiver here;
     here.setSensorAddress(QHostAddress::LocalHost);
+    here.setQueueing(true);
     ASSERT_TRUE(here.start(QHostAddress::LocalHost, 0));
     lidar.send(QHostAddress::LocalHost, here.boundPort(), 3);
     EXPECT_EQ(collect(here, 2 * 192).size(), 2u * 192u);
@@ -95,6 +99,30 @@ TEST(LakibeamUdpTest, ABusyPortIsReportedNotIgnored) {
     LakibeamReceiver receiver;
     EXPECT_FALSE(receiver.start(QHostAddress::LocalHost, holder.localPort()));
     EXPECT_TRUE(receiver.errorString().startsWith(QStringLiteral("cannot bind")));
+}
+
+// While no sweep runs nothing is kept: packets are decoded and counted (the clock mapping goes on
+// learning), but an idle receiver's memory does not grow with the stream.
+TEST(LakibeamUdpTest, AnIdleReceiverCountsPacketsButKeepsNoPoints) {
+    LakibeamReceiver receiver;
+    ASSERT_TRUE(receiver.start(QHostAddress::LocalHost, 0));
+    EXPECT_FALSE(receiver.queueing());
+    SimulatedLakibeam lidar([](double, std::uint64_t) { return SimulatedLakibeam::Return{3.0, 10}; });
+    lidar.send(QHostAddress::LocalHost, receiver.boundPort(), 50);
+    QElapsedTimer timer;
+    timer.start();
+    while (receiver.statistics().packets < 50 && timer.elapsed() < 5000) QThread::msleep(5);
+    EXPECT_EQ(receiver.statistics().packets, 50u);
+    EXPECT_TRUE(receiver.takePoints().empty());
+    EXPECT_EQ(receiver.droppedPoints(), 0u) << "points not kept are not losses";
+
+    receiver.setQueueing(true);
+    lidar.send(QHostAddress::LocalHost, receiver.boundPort(), 3);
+    EXPECT_EQ(collect(receiver, 3 * 192).size(), 3u * 192u);
+    receiver.setQueueing(false);
+    lidar.send(QHostAddress::LocalHost, receiver.boundPort(), 3);
+    QThread::msleep(100);
+    EXPECT_TRUE(receiver.takePoints().empty());
 }
 
 }  // namespace

@@ -17,8 +17,10 @@ namespace wltcl::hardware {
 
 // Receives the Lakibeam 1 UDP stream on its own thread (hardware-interface.md 2.2): binds
 // host:port (port 0 picks a free one), asks for a large socket buffer, decodes every datagram and
-// queues the points. The queue is bounded: when nobody takes points, the oldest go and are
-// counted, so hostile or unread traffic cannot grow memory. Every point also gets its time on the
+// queues the points while queueing is on (a sweep armed it). The queue is bounded: when nobody
+// takes points, the oldest go and are counted, so hostile or unread traffic cannot grow memory.
+// While queueing is off, packets are still decoded, counted and used for the clock mapping, but
+// their points are not kept: an idle receiver holds nothing. Every point also gets its time on the
 // PC clock: the sensor clock is mapped by the smallest arrival delay (core::ClockMapper).
 class LakibeamReceiver : public QObject {
     Q_OBJECT
@@ -37,6 +39,11 @@ public:
     // (the default) accepts any sender. Call before start().
     void setSensorAddress(const QHostAddress& sensor) { sensor_ = sensor; }
     std::uint64_t foreignDatagrams() const { return foreign_.load(); }
+
+    // Queue points from now on (true), or stop queueing and drop what is queued (false). Off
+    // until turned on: the sweep turns it on at its start and off at its end.
+    void setQueueing(bool on);
+    bool queueing() const { return queueing_.load(); }
 
     // Moves the queued points out.
     std::vector<LidarPoint> takePoints();
@@ -69,6 +76,7 @@ private:
     std::uint64_t restartsSeen_ = 0;
     QHostAddress sensor_;
     std::atomic<std::uint64_t> foreign_{0};
+    std::atomic<bool> queueing_{false};
 };
 
 }  // namespace wltcl::hardware
