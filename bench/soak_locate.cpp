@@ -1,7 +1,7 @@
 // Soak: many "Locate truck" cycles on the simulated bay (real Modbus TCP and UDP on loopback,
 // real time), with emergency stops and dropped PLC links injected mid-sweep at random. After
-// every cycle the block the robot reads must hold either this truck's corners (within 5 %) or
-// no result at all; heap in use and resident memory are reported along the way and must stay
+// every cycle the block the robot reads must hold either this truck's corners (within 5 % by
+// label) or no result at all; heap in use and resident memory are reported along the way and must stay
 // flat. Exit code 1 when a wrong result was published or memory grew.
 //
 //   wltcl_bench_soak [--cycles 100] [--seed 1] [--speed 30] [--fault-share 0.4]
@@ -111,10 +111,14 @@ int main(int argc, char** argv) {
                 const hardware::ResultBlock block = devices.plc().resultBlock();
                 const auto status = static_cast<hardware::ResultStatus>(block[1]);
                 const bool ok = status == hardware::ResultStatus::Ok;
-                const bool right = ok && outcome.located() &&
-                                   core::scoreKeyPoints(outcome.result->keyPoints, truth.keyPoints, truth.forward,
-                                                        truth.length, truth.width, truth.height)
-                                       .correctAt(0.05);
+                double error = 100.0;  // by label, percent; status OK without a located result is wrong
+                if (outcome.located())
+                    error = core::scoreKeyPoints(outcome.result->keyPoints, truth.keyPoints, truth.forward,
+                                                 truth.length, truth.width, truth.height)
+                                .labelledError;
+                const bool right = ok && error < 5.0;
+                if (ok && !right)
+                    std::printf("| %d | | ok, %.1f %% off by label: %s | | |\n", cycle, error, outcome.summary.c_str());
                 return std::pair<bool, bool>{ok, right};
             }();
             if (ok && !right) ++tally.wrong;
