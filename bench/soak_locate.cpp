@@ -139,6 +139,7 @@ int main(int argc, char** argv) {
         const std::size_t heapLast = bench::heapInUse() / 1024, residentLast = residentKilobytes();
         std::printf("\n%d cycles: %d located right, %d no result, %d wrong; heap in use %zu -> %zu kB, resident %zu -> %zu kB\n",
                     cycles, tally.located, tally.noResult, tally.wrong, heapFirst, heapLast, residentFirst, residentLast);
+        std::fflush(stdout);  // before a leak checker's report at exit
         // Flat: within 10 % (and 4 MB) of the first cycle's.
         const bool grew = heapLast > heapFirst + std::max<std::size_t>(heapFirst / 10, 4096);
         return tally.wrong == 0 && !grew ? 0 : 1;
