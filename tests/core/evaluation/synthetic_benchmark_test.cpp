@@ -40,6 +40,13 @@ protected:
         return summarise(evaluate(variant, count, seed, population));
     }
 
+    static void expectLocatedWithinFivePercent(const std::vector<TruckEvaluation>& results, std::size_t index) {
+        ASSERT_LT(index, results.size());
+        const auto& truck = results[index];
+        EXPECT_TRUE(truck.located) << truck.id << ": " << truck.reason;
+        EXPECT_TRUE(truck.score.correctByLabelAt(0.05)) << truck.id;
+    }
+
     std::filesystem::path folder_;
 };
 
@@ -111,10 +118,7 @@ TEST_F(SyntheticBenchmarkTest, ALevelTopWithNoWallUnderItIsNoVansRoof) {
 // top rail is still in the points, one compartment width across.
 TEST_F(SyntheticBenchmarkTest, AFarFenceSeenOnlyAsScatteredPointsStillGivesItsTopRail) {
     const auto results = evaluate(ScanVariant::Standard, 36, 5101, TruckPopulation::Wide);
-    ASSERT_EQ(results.size(), 36u);
-    const auto& truck = results[35];
-    EXPECT_TRUE(truck.located) << truck.id << ": " << truck.reason;
-    EXPECT_TRUE(truck.score.correctByLabelAt(0.05)) << truck.id;
+    expectLocatedWithinFivePercent(results, 35);
     for (const auto& each : results) EXPECT_FALSE(each.falseLocalisation()) << each.id;
 }
 
@@ -123,10 +127,7 @@ TEST_F(SyntheticBenchmarkTest, AFarFenceSeenOnlyAsScatteredPointsStillGivesItsTo
 // other one and the truck was refused. Open ground between the two sets them apart.
 TEST_F(SyntheticBenchmarkTest, AVehicleParkedBesideDoesNotHideTheFenceTops) {
     const auto results = evaluate(ScanVariant::Standard, 120, 5101, TruckPopulation::Wide);
-    ASSERT_EQ(results.size(), 120u);
-    const auto& truck = results[41];
-    EXPECT_TRUE(truck.located) << truck.id << ": " << truck.reason;
-    EXPECT_TRUE(truck.score.correctByLabelAt(0.05)) << truck.id;
+    expectLocatedWithinFivePercent(results, 41);
 }
 
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {

@@ -1,20 +1,15 @@
 // The closed-end profile: where a compartment's open top closes, seen from above.
 #include <gtest/gtest.h>
 
+#include "point_patches.h"
 #include "wltcl/core/keypoints/end_profile.h"
 
 namespace wltcl::core {
 namespace {
 
-constexpr double kStep = 0.04;
-constexpr double kLength = 6.0, kWidth = 2.2, kTop = 2.2;
+using test::addLevel;
 
-// Points on an axis-aligned rectangle of x in [x0, x1], y in [y0, y1] at height z.
-void addLevel(PointList& points, double x0, double x1, double y0, double y1, double z) {
-    for (double x = x0; x <= x1 + 1e-9; x += kStep)
-        for (double y = y0; y <= y1 + 1e-9; y += kStep)
-            points.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
-}
+constexpr double kLength = 6.0, kWidth = 2.2, kTop = 2.2;
 
 // A compartment from x = 0 to kLength between y = 0 and kWidth, rails at kTop: its floor, its
 // two rails running from x0 to x1.

@@ -1,25 +1,16 @@
 // The far fence's top rail from the points, when only the near one was found as a line.
 #include <gtest/gtest.h>
 
+#include "point_patches.h"
 #include "wltcl/core/keypoints/far_top_rail.h"
 
 namespace wltcl::core {
 namespace {
 
-constexpr double kStep = 0.04;
+using test::addLevel;
+using test::addWall;
+
 constexpr double kLength = 6.0, kWidth = 2.3, kRail = 2.2;
-
-void addWall(PointList& points, double x0, double x1, double y, double z0, double z1) {
-    for (double x = x0; x <= x1 + 1e-9; x += kStep)
-        for (double z = z0; z <= z1 + 1e-9; z += kStep)
-            points.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
-}
-
-void addLevel(PointList& points, double x0, double x1, double y0, double y1, double z) {
-    for (double x = x0; x <= x1 + 1e-9; x += kStep)
-        for (double y = y0; y <= y1 + 1e-9; y += kStep)
-            points.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
-}
 
 // The near fence at y = 0 (its rail the line already found), the far fence at y = side, seen
 // over the near one: slats at three heights with gaps between, and along one stretch only its
