@@ -75,6 +75,7 @@ void PlcEmulator::physics() {
         history_.push_back({tickTime_, motion_.angle, motion_.speed});
         if (history_.size() > kHistoryTicks) history_.pop_front();
         publishStatus();
+        ticked_.notify_all();
     }
 }
 
@@ -271,7 +272,13 @@ double PlcEmulator::angleDegrees() const {
 }
 
 double PlcEmulator::angleDegreesAt(std::chrono::steady_clock::time_point time) const {
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::unique_lock<std::mutex> lock(mutex_);
+    // On a loaded machine the physics thread can run late. The scanner must then see the angle the
+    // platform will have had, not a guess from the last speed (wrong on a ramp), or the simulated
+    // device measures a bay the PLC's own angle reports do not describe.
+    ticked_.wait_until(lock, time + kLongestExtrapolation, [&] {
+        return !running_ || frozen_ || history_.empty() || history_.back().time >= time;
+    });
     if (history_.empty()) return motion_.angle;
     const auto seconds = [](auto duration) { return std::chrono::duration<double>(duration).count(); };
     if (time >= history_.back().time) {

@@ -123,9 +123,18 @@ private slots:
                      qPrintable(QStringLiteral("P%1: %2 -> %3 points").arg(board + 1).arg(before[static_cast<std::size_t>(board)]).arg(after)));
             const Eigen::Vector3d truth = wltcl::core::zUpFromPlatform() *
                                           (simulated.platformFromWorld * simulated.scene.reflectorCentres[static_cast<std::size_t>(board)]);
-            // On a loaded machine the emulator keeps fewer lines; the fit's own sigma then says so.
-            const double allowed = std::max(0.01, 3.0 * dialog.fit(board)->uncertainty);
-            QVERIFY2((dialog.fit(board)->centre - truth).norm() < allowed, qPrintable(dialog.boardStatus(board)));
+            // The boards end with about a hundred points, so the sparse boards' target holds (issue 13:
+            // within 2 cm). On a loaded machine the simulated devices' clocks jitter by tens of
+            // milliseconds, which at 1 deg/s moves a board 10 m away by up to a centimetre; the
+            // emulator keeps fewer lines too, and the fit's own sigma then says so.
+            const double allowed = std::max(0.02, 3.0 * dialog.fit(board)->uncertainty);
+            const double error = (dialog.fit(board)->centre - truth).norm();
+            QVERIFY2(error < allowed, qPrintable(QStringLiteral("P%1 off by %2 m, allowed %3 m (%4 points): %5")
+                                                     .arg(board + 1)
+                                                     .arg(error)
+                                                     .arg(allowed)
+                                                     .arg(after)
+                                                     .arg(dialog.boardStatus(board))));
         }
     }
 

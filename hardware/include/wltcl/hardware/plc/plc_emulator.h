@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <deque>
 #include <mutex>
@@ -100,6 +101,7 @@ private:
         double angle, speed;
     };
     std::deque<AngleAt> history_;  // the last second of ticks
+    mutable std::condition_variable ticked_;  // a tick was added to history_
 };
 
 }  // namespace wltcl::hardware
