@@ -38,6 +38,7 @@ add_library(wltcl_core
   src/measurement/raw_sweep_file.cpp
   src/measurement/clock_mapper.cpp
   src/measurement/sweep_assembler.cpp
+  src/measurement/sweep_coverage.cpp
   src/calibration/platform_calibration.cpp
   src/calibration/calibration_file.cpp
   src/calibration/board_finder.cpp

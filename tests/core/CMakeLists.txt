@@ -8,6 +8,9 @@ wltcl_add_gtest(wltcl_core_common_test LABELS unit
 wltcl_add_gtest(wltcl_core_io_test LABELS unit
   SOURCES io/cloud_io_test.cpp io/atomic_file_test.cpp io/mutated_input_test.cpp
   LIBRARIES wltcl::core)
+wltcl_add_gtest(wltcl_core_measurement_test LABELS unit
+  SOURCES measurement/sweep_coverage_test.cpp
+  LIBRARIES wltcl::core)
 wltcl_add_gtest(wltcl_core_line_detection_test LABELS unit
   SOURCES line_detection/input_preparation_test.cpp line_detection/point_features_test.cpp
           line_detection/nearest_neighbours_test.cpp line_detection/box_hierarchy_test.cpp

@@ -28,6 +28,7 @@ bool SweepAssembler::steadyAround(std::size_t j) const {
 void SweepAssembler::closeLine() {
     if (anyLine_ && !lineSteady_) cloud_.erase(cloud_.begin() + static_cast<std::ptrdiff_t>(lineStart_), cloud_.end());
     if (anyLine_) {
+        if (lineSteady_ && !std::isnan(linePhi_)) keptLines_.push_back({linePhi_, lineSamples_, lineStart_});
         if (lineSteady_) ++linesKept_;
         else if (lineOffSpeed_) ++linesOffSpeed_;
         else ++linesOutside_;
@@ -35,6 +36,8 @@ void SweepAssembler::closeLine() {
     lineStart_ = cloud_.size();
     lineSteady_ = true;
     lineOffSpeed_ = false;
+    lineSamples_ = 0;
+    linePhi_ = std::nan("");
 }
 
 void SweepAssembler::assembleReady() {
@@ -49,6 +52,7 @@ void SweepAssembler::assembleReady() {
             anyLine_ = true;
         }
         ++next_;
+        ++lineSamples_;
         if (s.timeUs < angles.front().timeUs) {
             lineSteady_ = false;
             continue;
@@ -58,11 +62,12 @@ void SweepAssembler::assembleReady() {
             lineSteady_ = false;
             lineOffSpeed_ = true;
         }
-        if (s.range < settings_.minimumRange) continue;
         const auto& a = angles[interval_];
         const auto& b = angles[interval_ + 1];
         const double span = static_cast<double>(b.timeUs - a.timeUs);
         const double phi = a.phi + (span > 0 ? static_cast<double>(s.timeUs - a.timeUs) / span : 0.0) * (b.phi - a.phi);
+        if (std::isnan(linePhi_)) linePhi_ = phi;
+        if (s.range < settings_.minimumRange) continue;
         Point point;
         point.getVector3fMap() = (platformRotation(phi) * (rotation_ * lidarPoint(s.range, s.theta) + mounting_.translation)).cast<float>();
         point.intensity = s.intensity;

@@ -107,7 +107,12 @@ bool MsopDecoder::feed(const std::uint8_t* data, std::size_t size, std::vector<L
         const MsopBlock& last = held_->blocks[kMsopBlocks - 1];
         if (firstAzimuth && last.valid && lastStep_ > 0) {
             const std::uint32_t gap = (std::uint32_t{*firstAzimuth} + kFullCircle - last.azimuth) % kFullCircle;
-            if (gap > lastStep_ + lastStep_ / 2) statistics_.lostPackets += gap / (lastStep_ * kMsopBlocks);
+            std::uint64_t lost = gap > lastStep_ + lastStep_ / 2 ? gap / (lastStep_ * kMsopBlocks) : 0;
+            // The azimuth gap forgets whole revolutions; the stamps do not (a cable pulled for
+            // a quarter of a second loses several).
+            if (lastSpan_ > 0 && time > heldTime_ + lastSpan_ + lastSpan_ / 2)
+                lost = std::max<std::uint64_t>(lost, (time - heldTime_ + lastSpan_ / 2) / lastSpan_ - 1);
+            statistics_.lostPackets += lost;
         }
         const bool contiguous = firstAzimuth && last.valid &&
                                 (std::uint32_t{*firstAzimuth} + kFullCircle - last.azimuth) % kFullCircle <= kMaximumBlockStep;

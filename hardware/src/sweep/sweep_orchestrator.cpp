@@ -244,6 +244,7 @@ ScanOutcome SweepOrchestrator::run(PlcClient& plc, core::Progress& progress, con
     outcome.lastLineToCloudMs = stopwatch.totalMs();
     outcome.linesKept = assembler.linesKept();
     outcome.linesOffSpeed = assembler.linesOffSpeed();
+    outcome.lines = assembler.keptLines();
     outcome.platformUnsteady = platformTurnedUnsteadily(settings_.plan, outcome.linesKept, outcome.linesOffSpeed);
     outcome.raw = assembler.takeRaw();
     outcome.lidar = diagnosticsSince(lidar_, statisticsBefore, droppedBefore);

@@ -1,5 +1,7 @@
 #include "wltcl/hardware/sweep/truck_locating.h"
 
+#include <cstdio>
+
 #include "wltcl/core/world_frame/parking_area.h"
 #include "wltcl/core/world_frame/vehicle_presence.h"
 
@@ -7,10 +9,29 @@ namespace wltcl::hardware {
 namespace {
 
 constexpr double kScanShare = 0.8;  // of the progress bar; locating takes the rest
+// Lines missing across the vehicle beyond which the result is not sent. One line of a standard
+// sweep is 0.3 deg, a hand's width on a truck 10 m away; two missing side by side hide enough of
+// an end that the gap's edge can pass for the end itself.
+constexpr double kLargestTolerableHole = 1.5;
+constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
 void publishNoResult(ResultPublisher* publisher, ResultStatus status, std::uint16_t scanId, LocateTruckOutcome& outcome) {
     outcome.published = status;
     if (publisher && !publisher->publishNoResult(status, scanId)) outcome.publishFailed = true;
+}
+
+// Why the sweep cannot be trusted across the vehicle, or nothing: a hole of lost LiDAR packets
+// or of lines dropped off cruise speed, where the vehicle's end may lie unseen.
+std::string holeAcrossVehicle(const ScanOutcome& scan, const std::vector<int>& vehiclePoints) {
+    const std::optional<core::CoverageHole> hole = core::largestHoleAcross(scan.lines, vehiclePoints);
+    if (!hole || hole->missingLines < kLargestTolerableHole) return {};
+    char what[160];
+    std::snprintf(what, sizeof what, "the sweep misses %.1f lines across the vehicle (platform at %.1f-%.1f deg)",
+                  hole->missingLines, hole->fromPhi * kDegreesPerRadian, hole->toPhi * kDegreesPerRadian);
+    std::string cause = scan.lidar.lostPackets > 0 ? std::to_string(scan.lidar.lostPackets) + " LiDAR packets were lost"
+                        : scan.platformUnsteady    ? "lines were dropped where the platform left its cruise speed"
+                                                   : "lines were dropped";
+    return std::string(what) + ": " + cause + "; scan again";
 }
 
 }  // namespace
@@ -27,7 +48,8 @@ LocateTruckOutcome locateTruck(PlcClient& plc, SweepOrchestrator& orchestrator, 
                           outcome.scan.reason;
         return outcome;
     }
-    outcome.vehicle = core::cropToParkingArea(outcome.scan.cloud, site.worldFromPlatform, site.parkingArea);
+    std::vector<int> vehiclePoints;
+    outcome.vehicle = core::cropToParkingArea(outcome.scan.cloud, site.worldFromPlatform, site.parkingArea, vehiclePoints);
     const core::VehiclePresence presence = core::checkVehiclePresence(outcome.vehicle);
     if (!presence.present) {
         publishNoResult(publisher, ResultStatus::NoVehicle, scanId, outcome);
@@ -50,6 +72,11 @@ LocateTruckOutcome locateTruck(PlcClient& plc, SweepOrchestrator& orchestrator, 
         publishNoResult(publisher, ResultStatus::KeyPointsFailed, scanId, outcome);
         outcome.summary = std::string("No compartment found: ") + error.what();
         return outcome;
+    }
+    if (const std::string hole = holeAcrossVehicle(outcome.scan, vehiclePoints); !hole.empty() && outcome.result->located()) {
+        outcome.result->status = core::LocateStatus::Uncertain;
+        outcome.result->reason = hole;
+        outcome.result->doubts.push_back(hole);
     }
     if (outcome.result->uncertain()) {
         publishNoResult(publisher, ResultStatus::Uncertain, scanId, outcome);

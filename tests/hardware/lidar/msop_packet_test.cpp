@@ -107,6 +107,22 @@ TEST(MsopDecoderTest, UnwrapsTheStampAndCountsLostLateAndMalformedPackets) {
     for (std::size_t i = 1; i < points.size(); ++i) EXPECT_GE(points[i].sensorTimeUs, points[i - 1].sensorTimeUs);
 }
 
+// A cable pulled for longer than a revolution: the azimuth comes back where it might have been
+// one packet later, but the stamps tell how long the stream was gone.
+TEST(MsopDecoderTest, PacketsLostOverWholeRevolutionsAreCountedFromTheStamps) {
+    MsopDecoder decoder;
+    std::vector<LidarPoint> points;
+    auto feed = [&](const MsopPacket& p) {
+        const auto bytes = encodeMsop(p);
+        decoder.feed(bytes.data(), bytes.size(), points);
+    };
+    // 75 packets of 12 blocks 0.4 deg apart make a revolution; two revolutions and one packet go.
+    feed(makePacket(9000, 40, 1000));
+    feed(makePacket(9480, 40, 1000 + 5333));
+    feed(makePacket(9960 + 480, 40, 1000 + (2 + 151) * 5333));
+    EXPECT_EQ(decoder.statistics().lostPackets, 151u);
+}
+
 // A sensor that rebooted starts its clock again: its packets are not "late" (before, every one
 // was dropped as out of order until the clock passed the old stamp, up to 36 minutes).
 TEST(MsopDecoderTest, ARestartedSensorClockStartsTheStreamAfreshInsteadOfDroppingIt) {

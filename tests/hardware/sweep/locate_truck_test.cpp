@@ -2,6 +2,7 @@
 // assembled cloud -> world frame and crop from the commissioned site -> key points -> block R
 // written into the PLC -> read back by the integrator's own tools, mbpoll and pymodbus.
 #include <chrono>
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include <QCoreApplication>
@@ -151,6 +152,36 @@ TEST_F(LocateTruckTest, ALocateSlowerThanThePlcWatchdogKeepsTheHeartbeatGoing) {
     const auto status = plc_->poll();
     ASSERT_TRUE(status.has_value()) << plc_->lastError().message;
     EXPECT_FALSE(status->has(plc::kPcCommLost)) << "the PLC latched PC_COMM_LOST during the locate";
+}
+
+// A LiDAR cable pulled for a quarter of a second as the scan plane crosses the truck: a band of
+// lines is missing, and its edge could pass for the truck's end. The operator is told why and
+// the robot gets no corners.
+TEST_F(LocateTruckTest, PacketsLostAcrossTheTruckWithholdTheResult) {
+    const auto& truth = devices_.bay().scene.truth;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const auto& point : truth.keyPoints) centre += point / static_cast<double>(truth.keyPoints.size());
+    // The scan plane holds the platform's axis (y): a point lies in it at phi = atan2(-z, x).
+    const Eigen::Vector3d inPlatform = devices_.bay().platformFromWorld * centre;
+    double crossing = std::atan2(-inPlatform.z(), inPlatform.x()) * 180.0 / M_PI;
+    if (crossing < 0.0) crossing += 180.0;
+    std::thread unplug([&] {
+        waitUntil([this] { return devices_.plc().angleDegrees() < 5.0; });
+        waitUntil([&] { return devices_.plc().angleDegrees() > crossing; });
+        devices_.lidar().setSilent(true);
+        std::this_thread::sleep_for(std::chrono::milliseconds(250));
+        devices_.lidar().setSilent(false);
+    });
+    core::NullProgress progress;
+    const LocateTruckOutcome outcome = locate(progress);
+    unplug.join();
+    ASSERT_TRUE(outcome.result.has_value()) << outcome.summary;
+    EXPECT_TRUE(outcome.result->uncertain()) << outcome.summary;
+    EXPECT_EQ(outcome.published, ResultStatus::Uncertain);
+    EXPECT_NE(outcome.summary.find("the sweep misses"), std::string::npos) << outcome.summary;
+    EXPECT_NE(outcome.summary.find("LiDAR packets were lost"), std::string::npos) << outcome.summary;
+    EXPECT_GT(outcome.scan.lidar.lostPackets, 20u) << "a quarter of a second is about 47 packets";
+    EXPECT_EQ(publishedStatus(), static_cast<std::uint16_t>(ResultStatus::Uncertain));
 }
 
 TEST_F(LocateTruckTest, AnEmptyBayIsReportedAsNoVehicle) {

@@ -1,8 +1,10 @@
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "wltcl/core/measurement/raw_sweep.h"
+#include "wltcl/core/measurement/sweep_coverage.h"
 
 namespace wltcl::core {
 
@@ -27,6 +29,9 @@ public:
     std::size_t linesKept() const { return linesKept_; }
     std::size_t linesOffSpeed() const { return linesOffSpeed_; }
     std::size_t linesOutside() const { return linesOutside_; }
+    // The kept lines in sweep order, with where their points start in the cloud: what tells a
+    // hole in the sweep (lost packets, a platform off speed) from a surface that ends.
+    const std::vector<SweepLine>& keptLines() const { return keptLines_; }
     // No more data: samples after the last reading cannot be placed and are left out. The cloud
     // is moved out (cloud() is empty afterwards), so a 400 000-point sweep is not copied.
     Cloud finish();
@@ -52,6 +57,9 @@ private:
     bool anyLine_ = false;
     bool lineOffSpeed_ = false;
     std::size_t linesKept_ = 0, linesOffSpeed_ = 0, linesOutside_ = 0;
+    std::vector<SweepLine> keptLines_;
+    std::size_t lineSamples_ = 0;         // samples of the open line, returns or not
+    double linePhi_ = std::nan("");       // platform angle at its first placed sample
 };
 
 }  // namespace wltcl::core

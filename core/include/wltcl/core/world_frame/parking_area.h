@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Geometry>
 
 #include "wltcl/core/common/point_types.h"
@@ -18,5 +20,10 @@ struct ParkingArea {
 // parking area: the vehicle cloud.
 Cloud cropToParkingArea(const Cloud& platformCloud, const Eigen::Isometry3d& worldFromPlatform,
                         const ParkingArea& area);
+
+// The same, and where each kept point was in `platformCloud`: a vehicle point traced back to
+// the scan line that made it.
+Cloud cropToParkingArea(const Cloud& platformCloud, const Eigen::Isometry3d& worldFromPlatform,
+                        const ParkingArea& area, std::vector<int>& keptIndices);
 
 }  // namespace wltcl::core

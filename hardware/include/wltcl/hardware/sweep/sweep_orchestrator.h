@@ -4,10 +4,12 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "wltcl/core/common/point_types.h"
 #include "wltcl/core/common/progress.h"
 #include "wltcl/core/measurement/raw_sweep.h"
+#include "wltcl/core/measurement/sweep_coverage.h"
 #include "wltcl/hardware/lidar/lakibeam_receiver.h"
 #include "wltcl/hardware/plc/platform_sweep.h"
 
@@ -46,6 +48,7 @@ struct ScanOutcome {
     // steadily, and the cloud is thinner than it should be (check the drive's speed control).
     bool platformUnsteady = false;
     double lastLineToCloudMs = 0.0;       // from SWEEP_DONE to the finished cloud
+    std::vector<core::SweepLine> lines;   // the kept lines, for finding holes in the sweep
 };
 
 // One scan (hardware-interface.md 3.5): home when needed, then the platform sweep, with the
