@@ -94,6 +94,10 @@ int runDataset(const QStringList& arguments) {
                                      "sloped bays, a vehicle beside, the scanner anywhere 1-4 m "
                                      "beside either long side)."),
                       QStringLiteral("name")});
+    parser.addOption({QStringLiteral("only"),
+                      QStringLiteral("Only these trucks of the --count, by index (e.g. 150,197): one "
+                                     "truck of a dataset regenerated exactly as it was."),
+                      QStringLiteral("list")});
     if (!parseArguments(parser, arguments, {QStringLiteral("out")})) return kBadInput;
     core::DatasetSettings settings;
     if (parser.isSet(QStringLiteral("population"))) {
@@ -114,6 +118,18 @@ int runDataset(const QStringList& arguments) {
         return kBadInput;
     }
     settings.count = static_cast<std::size_t>(count);
+    if (parser.isSet(QStringLiteral("only"))) {
+        for (const QString& item : parser.value(QStringLiteral("only")).split(QLatin1Char(','))) {
+            bool ok = false;
+            const qulonglong index = item.trimmed().toULongLong(&ok);
+            if (!ok || index >= settings.count) {
+                printError("--only: '" + item.toStdString() + "' is not a truck index below --count " +
+                           std::to_string(settings.count));
+                return kBadInput;
+            }
+            settings.onlyScenes.push_back(static_cast<std::size_t>(index));
+        }
+    }
     try {
         if (parser.isSet(QStringLiteral("variant")))
             settings.variant = core::scanVariantFromString(parser.value(QStringLiteral("variant")).toStdString());

@@ -192,6 +192,9 @@ void writeDataset(const std::filesystem::path& folder, const DatasetSettings& se
     if (settings.writeScenes) writeYard(folder / "scenes", settings, platformFromWorld);
     const BodyType body = settings.variant == ScanVariant::Box ? BodyType::Box : BodyType::Fence;
     for (std::size_t i = 0; i < settings.count; ++i) {
+        if (!settings.onlyScenes.empty() &&
+            std::find(settings.onlyScenes.begin(), settings.onlyScenes.end(), i) == settings.onlyScenes.end())
+            continue;
         throwIfCancelled(progress);
         progress.report(static_cast<double>(i) / static_cast<double>(settings.count), "scanning trucks");
         const std::uint64_t sceneSeed = settings.seed * 1'000'003ull + i;

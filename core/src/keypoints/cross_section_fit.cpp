@@ -9,6 +9,8 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <optional>
 
 namespace wltcl::core {
 namespace {
@@ -251,7 +253,8 @@ constexpr double kMinimumWallCover = 0.6;
 bool refineWithPlanes(const std::vector<DetectedPlane>& planes, const Eigen::Vector3d& axis,
                       const Span& across, double& position, double centre, bool inner,
                       double tolerance, double bottom, double top, const char* name,
-                      std::vector<std::string>& evidence) {
+                      std::vector<std::string>& evidence,
+                      const std::function<bool(double)>& couldBeTheFace = {}) {
     double best = position;
     bool found = false;
     for (const auto& plane : planes) {
@@ -263,6 +266,7 @@ bool refineWithPlanes(const std::vector<DetectedPlane>& planes, const Eigen::Vec
         if (extentAlong(plane, across.axis) < kMinimumWallCover * (across.high - across.low)) continue;
         const double p = plane.centroid.dot(axis);
         if (std::abs(p - position) > tolerance) continue;
+        if (couldBeTheFace && !couldBeTheFace(p)) continue;
         const bool better = !found || (inner ? std::abs(p - centre) < std::abs(best - centre)
                                              : std::abs(p - centre) > std::abs(best - centre));
         if (better) {
@@ -293,6 +297,34 @@ void extendToFloorEnds(const DetectedPlane& floor, const PointList& points, cons
     const double front = quantile(alongs, 0.998), rear = quantile(alongs, 0.002);
     if (front > box.front && front < box.front + tolerance) box.front = front;
     if (rear < box.rear && rear > box.rear - tolerance) box.rear = rear;
+}
+
+// Whether the floor runs on past a face across the box at `at`: seen from above, a floor covers
+// the strip beyond the face row after row, where a cab's walls at the floor's height (its back
+// wall a hand's width behind the headboard, its sides) fill a row or two. Strip 0.15-0.65 m out,
+// rows of 10 cm, cells of 10 cm across, 15 cm in from the sides.
+bool floorRunsPast(const PointList& points, const Frame& frame, const Box& box, double floorHeight, double at,
+                   double outward) {
+    constexpr double kCell = 0.1, kFrom = 0.15, kInset = 0.15, kFilledShare = 0.3;
+    constexpr int kRows = 5, kFloorRows = 3;
+    const double right = box.right + kInset, width = box.left - kInset - right;
+    if (width < 2 * kCell) return false;
+    const int columns = static_cast<int>(width / kCell);
+    std::vector<char> filled(static_cast<std::size_t>(kRows * columns), 0);
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        if (std::abs(p.z() - floorHeight) > kRoofThickness) continue;
+        const double out = outward * (frame.along(p) - at) - kFrom;
+        const double across = frame.side(p) - right;
+        if (out < 0.0 || out >= kRows * kCell || across < 0.0 || across >= columns * kCell) continue;
+        filled[static_cast<std::size_t>(static_cast<int>(out / kCell) * columns + static_cast<int>(across / kCell))] = 1;
+    }
+    int floorRows = 0;
+    for (int row = 0; row < kRows; ++row) {
+        const auto first = filled.begin() + row * columns;
+        if (std::count(first, first + columns, 1) >= kFilledShare * columns) ++floorRows;
+    }
+    return floorRows >= kFloorRows;
 }
 
 std::string describe(const char* what, double before, double after) {
@@ -802,11 +834,17 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         faces.set(Face::Right, "plane", "the right wall's plane", 1.0);
     const double frontTolerance = faces.closed(Face::Front) ? kClosedEndTolerance : settings.endTolerance;
     const double rearTolerance = faces.closed(Face::Rear) ? kClosedEndTolerance : settings.endTolerance;
+    // A headboard or a gate ends the floor; a face with the floor running on past it stands
+    // inside the compartment: cargo, and the end lies beyond. (Not the rails: along a cab as
+    // high as the fences they run on past the headboard.)
+    const auto nothingRunsPast = [&](double outward) {
+        return [&, outward](double at) { return isBox || !floor || !floorRunsPast(points, frame, box, box.bottom, at, outward); };
+    };
     if (refineWithPlanes(planes, frame.forward, acrossBox, box.front, endCentre, inner, frontTolerance,
-                         box.bottom, top, "front end", fit.evidence))
+                         box.bottom, top, "front end", fit.evidence, nothingRunsPast(1.0)))
         faces.set(Face::Front, "plane", "the front end's plane", 1.0);
     if (refineWithPlanes(planes, frame.forward, acrossBox, box.rear, endCentre, inner, rearTolerance,
-                         box.bottom, top, "rear end", fit.evidence))
+                         box.bottom, top, "rear end", fit.evidence, nothingRunsPast(-1.0)))
         faces.set(Face::Rear, "plane", "the rear end's plane", 1.0);
     if (isBox) checkRoofAgainstWalls(points, frame, box, faces, fit.evidence);
     if (box.left - box.right < settings.minimumWidth || box.front - box.rear <= 0.0 ||

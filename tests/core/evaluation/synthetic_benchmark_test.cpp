@@ -21,17 +21,20 @@ protected:
     void TearDown() override { std::filesystem::remove_all(folder_); }
 
     // Generates the scenes and locates each of them with the default parameters.
+    // `only`: just those trucks of the `count` (the results then come in that order).
     std::vector<TruckEvaluation> evaluate(ScanVariant variant, std::size_t count, std::uint64_t seed,
-                                          TruckPopulation population = TruckPopulation::Classic) {
+                                          TruckPopulation population = TruckPopulation::Classic,
+                                          std::vector<std::size_t> only = {}) {
         DatasetSettings settings;
         settings.count = count;
         settings.seed = seed;
         settings.variant = variant;
         settings.yard.population = population;
+        settings.onlyScenes = only;
         NullProgress progress;
         writeDataset(folder_, settings, progress);
         const auto entries = readDataset(folder_);
-        EXPECT_EQ(entries.size(), count);
+        EXPECT_EQ(entries.size(), only.empty() ? count : only.size());
         return evaluateDataset(entries, LocatorParameters{}, progress);
     }
 
@@ -128,6 +131,17 @@ TEST_F(SyntheticBenchmarkTest, AFarFenceSeenOnlyAsScatteredPointsStillGivesItsTo
 TEST_F(SyntheticBenchmarkTest, AVehicleParkedBesideDoesNotHideTheFenceTops) {
     const auto results = evaluate(ScanVariant::Standard, 120, 5101, TruckPopulation::Wide);
     expectLocatedWithinFivePercent(results, 41);
+}
+
+// trucks 150 and 197 of 200 of development seed 5101: small trucks without a rear gate, cargo
+// standing across the compartment 0.7-0.8 m short of the rear. Its face was taken for the rear
+// end, and both were handed on at confidence 0.9, 14-18 % off. The floor runs on past a cargo
+// face, and never past a gate or a headboard.
+TEST_F(SyntheticBenchmarkTest, ACargoFaceWithTheFloorRunningOnPastItIsNotTheEnd) {
+    const auto results = evaluate(ScanVariant::Standard, 200, 5101, TruckPopulation::Wide, {150, 197});
+    ASSERT_EQ(results.size(), 2u);
+    expectLocatedWithinFivePercent(results, 0);
+    expectLocatedWithinFivePercent(results, 1);
 }
 
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {

@@ -41,6 +41,10 @@ struct DatasetSettings {
     // true centres and the true transform).
     bool writeScenes = false;
     double platformHeadingDegrees = 20.0;
+    // Only these scenes of the `count` (empty: all): one truck of a dataset regenerated as it
+    // was, for a test or a closer look. A scene's size class depends on the count, so the
+    // count stays that of the dataset.
+    std::vector<std::size_t> onlyScenes;
 };
 
 // The size class of scene `index` of `count`: large, medium, small blocks in the shares.
