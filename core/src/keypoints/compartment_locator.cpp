@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <set>
 #include <tuple>
 
@@ -187,6 +188,54 @@ Eigen::Vector3d centroidOf(const PointList& points) {
     return points.empty() ? sum : Eigen::Vector3d(sum / static_cast<double>(points.size()));
 }
 
+// Two fits of one vehicle whose corners lie this far apart, as a share of the box's mean size,
+// cannot both be right, and a result more than 5 % off is one a robot cannot load by.
+constexpr double kFramesDisagreement = 0.05;
+
+// The mean distance from each corner of one box to the nearest corner of the other, both ways
+// (the two fits may have named front and rear differently).
+double cornerDisagreement(const KeyPoints& a, const KeyPoints& b) {
+    double sum = 0.0;
+    for (const KeyPoints* from : {&a, &b}) {
+        const KeyPoints& to = from == &a ? b : a;
+        for (const auto& corner : *from) {
+            double nearest = std::numeric_limits<double>::infinity();
+            for (const auto& other : to) nearest = std::min(nearest, (corner - other).norm());
+            sum += nearest;
+        }
+    }
+    return sum / 16.0;
+}
+
+double meanSize(const KeyPoints& k) { return ((k[0] - k[3]).norm() + (k[0] - k[1]).norm() + (k[0] - k[4]).norm()) / 3.0; }
+
+// The lines show the vehicle pitched, yet the fit in the world frame beat the fit along that
+// slope. On a sloped bay the level fit's bands at one height (the rails', the floor's) lose the
+// rails towards the ends and take cargo for an end; on a level body the slope can be a shadow's
+// outline instead. Where the two boxes disagree by more than kFramesDisagreement, the level
+// result rests on the slope being unreal, which the cloud does not tell. (Where the fit along
+// the slope wins, the slope was seen on the box itself: on the development sets those results
+// were right 16 times in 18.) On wide development seeds 5101 and 5102 this withheld 6 results
+// 5-56 % off and 3 right ones.
+void withholdWhenFramesDisagree(LocatorResult& level, const LocatorResult& alongSlope, const ConfidenceSettings& settings) {
+    // A box along the slope that failed a consistency check (a roof inside it) is no rival.
+    if (!level.located() || !(alongSlope.located() || alongSlope.uncertain()) || !alongSlope.doubts.empty()) return;
+    LocatorResult& kept = level;
+    const LocatorResult& other = alongSlope;
+    const double apart = cornerDisagreement(kept.keyPoints, other.keyPoints);
+    if (apart <= kFramesDisagreement * meanSize(kept.keyPoints)) return;
+    char text[220];
+    std::snprintf(text, sizeof text,
+                  "the fit along the vehicle's slope and the level fit disagree: their corners are %.2f m apart "
+                  "(the rails' and the floor's ends move with the frame)",
+                  apart);
+    kept.doubts.push_back(text);
+    kept.confidence = std::min(kept.confidence, settings.doubtCap);
+    kept.status = LocateStatus::Uncertain;
+    std::snprintf(text, sizeof text, "uncertain (confidence %.2f below %.2f): ", kept.confidence, settings.threshold);
+    kept.reason = text + kept.doubts.back();
+}
+
 // A result handed on beats one withheld, which beats a failure; among equals, the higher
 // confidence wins.
 bool betterSupported(const LocatorResult& candidate, const LocatorResult& current) {
@@ -283,10 +332,12 @@ LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud, Progress& pr
     const auto segments = transformed(result.segments, levelling.levelFromWorld);
     const auto planes = transformed(result.planes, levelling.levelFromWorld);
     locateInLevelFrame(levelled, {points, segments, planes}, detection.globalScale);
+    returnToWorld(levelled, levelling);
     if (betterSupported(levelled, result)) {
-        returnToWorld(levelled, levelling);
         result = std::move(levelled);
+        return finish(result);
     }
+    withholdWhenFramesDisagree(result, levelled, parameters_.confidence);
     return finish(result);
 }
 

@@ -144,6 +144,20 @@ TEST_F(SyntheticBenchmarkTest, ACargoFaceWithTheFloorRunningOnPastItIsNotTheEnd)
     expectLocatedWithinFivePercent(results, 1);
 }
 
+// truck_0039 of 200 of development seed 5102: a 12.7 m truck on a sloped bay. Fitted in the
+// world frame, the rails' band at one height lost the rails 3 m from the rear and a cargo item
+// was taken for the end (15 % off, confidence 0.9); fitted along the slope, the rails reach the
+// rear. The world-frame fit won on its evidence. Two fits of one vehicle that disagree cannot
+// both be handed on.
+TEST_F(SyntheticBenchmarkTest, ALevelFitThatDisagreesWithTheFitAlongTheSlopeIsWithheld) {
+    const auto results = evaluate(ScanVariant::Standard, 200, 5102, TruckPopulation::Wide, {39});
+    ASSERT_EQ(results.size(), 1u);
+    EXPECT_FALSE(results[0].falseLocalisation());
+    EXPECT_TRUE(results[0].uncertain) << results[0].reason;
+    EXPECT_NE(results[0].reason.find("the fit along the vehicle's slope and the level fit disagree"), std::string::npos)
+        << results[0].reason;
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";
