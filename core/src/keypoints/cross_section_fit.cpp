@@ -481,6 +481,10 @@ constexpr double kWallEdgeSupport = 0.8;
 constexpr double kEndFaceWidthSupport = 0.7;
 // An end found where the top closes is refined onto a plane no farther than this.
 constexpr double kClosedEndTolerance = 0.3;
+// A face across the box with both rails running on this far past it, over a top open along at
+// least this share of that stretch, is cargo standing in the compartment.
+constexpr double kRailsPastEndFace = 0.5;
+constexpr double kOpenBeyondCargo = 0.5;
 // A fence box with a stretch this long covered across its width above the rails holds a roof
 // or a cab (the shortest cabs are about 1.4 m; cargo leaves gaps).
 constexpr double kMaximumClosedStretch = 0.8;
@@ -834,11 +838,19 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         faces.set(Face::Right, "plane", "the right wall's plane", 1.0);
     const double frontTolerance = faces.closed(Face::Front) ? kClosedEndTolerance : settings.endTolerance;
     const double rearTolerance = faces.closed(Face::Rear) ? kClosedEndTolerance : settings.endTolerance;
-    // A headboard or a gate ends the floor; a face with the floor running on past it stands
-    // inside the compartment: cargo, and the end lies beyond. (Not the rails: along a cab as
-    // high as the fences they run on past the headboard.)
+    // A headboard or a gate ends the floor and the rails; a face with the floor running on past
+    // it, or both rails running on over an open top, stands inside the compartment: cargo, and
+    // the end lies beyond. (Both rails can run on past a headboard along a cab as high as the
+    // fences, but the cab's roof closes the top there.)
     const auto nothingRunsPast = [&](double outward) {
-        return [&, outward](double at) { return isBox || !floor || !floorRunsPast(points, frame, box, box.bottom, at, outward); };
+        return [&, outward](double at) {
+            if (isBox) return true;
+            if (floor && floorRunsPast(points, frame, box, box.bottom, at, outward)) return false;
+            if (!rails.valid) return true;
+            const double railsEnd = outward > 0 ? rails.frontBoth : rails.rearBoth;
+            if (outward * (railsEnd - at) < kRailsPastEndFace) return true;
+            return openShareBetween(points, spanOf(box, frame), at, railsEnd) < kOpenBeyondCargo;
+        };
     };
     if (refineWithPlanes(planes, frame.forward, acrossBox, box.front, endCentre, inner, frontTolerance,
                          box.bottom, top, "front end", fit.evidence, nothingRunsPast(1.0)))

@@ -121,6 +121,19 @@ ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span) 
     return ends;
 }
 
+double openShareBetween(const PointList& points, const CompartmentSpan& span, double from, double to) {
+    if (span.left_ - span.right < 2 * kRailInset + kSideCell) return 0.0;
+    CompartmentSpan stretch = span;
+    stretch.rear = std::min(from, to);
+    stretch.front = std::max(from, to);
+    const Grid grid = highGrid(points, stretch, 0.0);
+    const int windows = grid.alongBins - kWindowBins + 1;
+    if (windows <= 0) return 0.0;
+    int open = 0;
+    for (int a = 0; a < windows; ++a) open += windowCover(grid, a) < kClosedShare;
+    return static_cast<double>(open) / windows;
+}
+
 double longestClosedStretch(const PointList& points, const CompartmentSpan& span) {
     if (span.left_ - span.right < 2 * kRailInset + kSideCell || span.front <= span.rear) return 0.0;
     const Grid grid = highGrid(points, span, 0.0);

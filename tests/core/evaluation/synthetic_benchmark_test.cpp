@@ -144,6 +144,16 @@ TEST_F(SyntheticBenchmarkTest, ACargoFaceWithTheFloorRunningOnPastItIsNotTheEnd)
     expectLocatedWithinFivePercent(results, 1);
 }
 
+// truck_0133 of 200 of development seed 5102: tall fences hide the floor, and a cargo item's
+// face 1 m inside the rear gate was taken for the rear (16 % off, confidence 0.6). Both rails
+// run on past it over an open top; past a headboard they run on only along a cab, whose roof
+// closes the top.
+TEST_F(SyntheticBenchmarkTest, ACargoFaceWithBothRailsRunningOnOverAnOpenTopIsNotTheEnd) {
+    const auto results = evaluate(ScanVariant::Standard, 200, 5102, TruckPopulation::Wide, {133});
+    ASSERT_EQ(results.size(), 1u);
+    expectLocatedWithinFivePercent(results, 0);
+}
+
 // truck_0039 of 200 of development seed 5102: a 12.7 m truck on a sloped bay. Fitted in the
 // world frame, the rails' band at one height lost the rails 3 m from the rear and a cargo item
 // was taken for the end (15 % off, confidence 0.9); fitted along the slope, the rails reach the

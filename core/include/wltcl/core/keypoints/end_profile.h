@@ -38,6 +38,11 @@ struct ClosedEnds {
 
 ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span);
 
+// The share of the stretch between `from` and `to` (along, either order) whose top is open:
+// 15 cm windows with points at or above the rails over less than 70 % of the width. Behind
+// cargo standing across the compartment the top opens again; over a cab it stays closed.
+double openShareBetween(const PointList& points, const CompartmentSpan& span, double from, double to);
+
 // The longest stretch inside the span (metres along) whose width is covered above the rails:
 // about 0 for an open compartment, even with cargo standing above the rails here and there; a
 // cab's or a van's length where a roof lies inside the box.
