@@ -229,11 +229,7 @@ void withholdWhenFramesDisagree(LocatorResult& level, const LocatorResult& along
                   "the fit along the vehicle's slope and the level fit disagree: their corners are %.2f m apart "
                   "(the rails' and the floor's ends move with the frame)",
                   apart);
-    kept.doubts.push_back(text);
-    kept.confidence = std::min(kept.confidence, settings.doubtCap);
-    kept.status = LocateStatus::Uncertain;
-    std::snprintf(text, sizeof text, "uncertain (confidence %.2f below %.2f): ", kept.confidence, settings.threshold);
-    kept.reason = text + kept.doubts.back();
+    withholdForDoubt(kept, text, settings);
 }
 
 // A result handed on beats one withheld, which beats a failure; among equals, the higher

@@ -49,4 +49,14 @@ void assessConfidence(LocatorResult& result, bool frontAlongFit, const Confidenc
     }
 }
 
+void withholdForDoubt(LocatorResult& result, const std::string& doubt, const ConfidenceSettings& settings) {
+    result.doubts.push_back(doubt);
+    result.confidence = std::min(result.confidence, settings.doubtCap);
+    if (!result.located()) return;
+    result.status = LocateStatus::Uncertain;
+    char text[80];
+    std::snprintf(text, sizeof text, "uncertain (confidence %.2f below %.2f): ", result.confidence, settings.threshold);
+    result.reason = text + doubt;
+}
+
 }  // namespace wltcl::core

@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace wltcl::core {
 namespace {
 
 constexpr std::size_t kKeptMinima = 32;
+// A window whose smallest delay lies this far above the clocks' line came late as a whole.
+constexpr double kLateWindowUs = 2000.0;
+constexpr int kEnvelopePasses = 3;
 
 }  // namespace
 
@@ -31,19 +35,35 @@ void ClockMapper::observe(std::uint64_t deviceUs, std::uint64_t pcUs) {
 }
 
 void ClockMapper::refit() {
-    // Least-squares line through the window minima: offset at the reference time and drift.
-    const double n = static_cast<double>(minima_.size());
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (const auto& m : minima_) {
-        const double x = static_cast<double>(m.deviceUs - reference_);
-        sx += x;
-        sy += m.offsetUs;
-        sxx += x * x;
-        sxy += x * m.offsetUs;
+    // Least-squares line through the window minima, then again through those on its lower
+    // envelope: a delay only ever adds, so a window in which every packet came late (the PC
+    // starved for seconds) lies above the line and says nothing about the clocks.
+    std::vector<bool> used(minima_.size(), true);
+    for (int pass = 0; pass < kEnvelopePasses; ++pass) {
+        double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+        for (std::size_t i = 0; i < minima_.size(); ++i) {
+            if (!used[i]) continue;
+            const double x = static_cast<double>(minima_[i].deviceUs - reference_);
+            n += 1;
+            sx += x;
+            sy += minima_[i].offsetUs;
+            sxx += x * x;
+            sxy += x * minima_[i].offsetUs;
+        }
+        const double denominator = n * sxx - sx * sx;
+        drift_ = n >= 2 && denominator > 0 ? (n * sxy - sx * sy) / denominator : 0.0;
+        offset_ = (sy - drift_ * sx) / n;
+        std::size_t kept = 0;
+        bool dropped = false;
+        for (std::size_t i = 0; i < minima_.size(); ++i) {
+            const double residual = minima_[i].offsetUs - offset_ - drift_ * static_cast<double>(minima_[i].deviceUs - reference_);
+            const bool late = residual > kLateWindowUs;
+            dropped |= used[i] && late;
+            used[i] = used[i] && !late;
+            kept += used[i];
+        }
+        if (!dropped || kept < 2) break;
     }
-    const double denominator = n * sxx - sx * sx;
-    drift_ = minima_.size() >= 2 && denominator > 0 ? (n * sxy - sx * sy) / denominator : 0.0;
-    offset_ = (sy - drift_ * sx) / n;
 }
 
 std::uint64_t ClockMapper::toPc(std::uint64_t deviceUs) const {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "wltcl/core/common/quantile.h"
+
 namespace wltcl::core {
 namespace {
 
@@ -13,25 +15,18 @@ constexpr double kStepTolerance = 0.5;
 // sensor's line boundaries falling between packets.
 constexpr double kShortLineShare = 0.97;
 
-double median(std::vector<double> values) {
-    if (values.empty()) return 0.0;
-    const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-    std::nth_element(values.begin(), middle, values.end());
-    return *middle;
-}
-
 double usualStep(const std::vector<SweepLine>& lines) {
     std::vector<double> steps;
     steps.reserve(lines.size());
     for (std::size_t i = 1; i < lines.size(); ++i) steps.push_back(std::abs(lines[i].phi - lines[i - 1].phi));
-    return median(std::move(steps));
+    return steps.empty() ? 0.0 : quantile(steps, 0.5);
 }
 
 double usualSamples(const std::vector<SweepLine>& lines) {
     std::vector<double> samples;
     samples.reserve(lines.size());
     for (const SweepLine& line : lines) samples.push_back(static_cast<double>(line.samples));
-    return median(std::move(samples));
+    return samples.empty() ? 0.0 : quantile(samples, 0.5);
 }
 
 // What one line lacks, in lines: the share of its samples that never came.

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "wltcl/core/keypoints/result_confidence.h"
 #include "wltcl/core/world_frame/parking_area.h"
 #include "wltcl/core/world_frame/vehicle_presence.h"
 
@@ -73,11 +74,8 @@ LocateTruckOutcome locateTruck(PlcClient& plc, SweepOrchestrator& orchestrator, 
         outcome.summary = std::string("No compartment found: ") + error.what();
         return outcome;
     }
-    if (const std::string hole = holeAcrossVehicle(outcome.scan, vehiclePoints); !hole.empty() && outcome.result->located()) {
-        outcome.result->status = core::LocateStatus::Uncertain;
-        outcome.result->reason = hole;
-        outcome.result->doubts.push_back(hole);
-    }
+    if (const std::string hole = holeAcrossVehicle(outcome.scan, vehiclePoints); !hole.empty())
+        core::withholdForDoubt(*outcome.result, hole, locator.parameters().confidence);
     if (outcome.result->uncertain()) {
         publishNoResult(publisher, ResultStatus::Uncertain, scanId, outcome);
         outcome.summary = "Uncertain, not sent to the robot: " + outcome.result->reason;

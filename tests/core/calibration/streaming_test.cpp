@@ -100,5 +100,23 @@ TEST(ClockMapperTest, MinimumLatencyFilterFollowsOffsetAndDrift) {
     EXPECT_NEAR(mapper.driftPpm(), 50.0, 5.0);
 }
 
+// A PC starved for seconds (every packet of several windows 50-80 ms late) must not move the
+// mapping: the sweep's points would take the platform angle of 50 ms later, 1.5 deg at 30 deg/s.
+TEST(ClockMapperTest, WindowsInWhichEveryPacketCameLateDoNotMoveTheMapping) {
+    std::mt19937_64 random(7);
+    std::exponential_distribution<double> latency(1.0 / 1500.0);
+    std::uniform_real_distribution<double> starved(50'000.0, 80'000.0);
+    ClockMapper mapper;
+    const double offset = 2'000'000.0, drift = 20e-6;
+    double worst = 0.0;
+    for (std::uint64_t device = 0; device < 60'000'000; device += 1000) {
+        const bool late = device >= 40'000'000 && device < 48'000'000;
+        const double truePc = static_cast<double>(device) * (1.0 + drift) + offset;
+        mapper.observe(device, static_cast<std::uint64_t>(truePc + 150.0 + (late ? starved(random) : latency(random))));
+        if (device > 40'000'000) worst = std::max(worst, std::abs(static_cast<double>(mapper.toPc(device)) - truePc));
+    }
+    EXPECT_LT(worst, 1000.0);  // microseconds; without the envelope the late windows pull it by ~10 ms
+}
+
 }  // namespace
 }  // namespace wltcl::core

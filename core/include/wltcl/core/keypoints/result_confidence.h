@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 #include "wltcl/core/keypoints/locator_result.h"
 
 namespace wltcl::core {
@@ -19,5 +21,10 @@ struct ConfidenceSettings {
 // the box residual, and turns a Located result below the threshold into Uncertain with the
 // weakest evidence as its reason. Names the faces in the vehicle's frame (front = cab end).
 void assessConfidence(LocatorResult& result, bool frontAlongFit, const ConfidenceSettings& settings);
+
+// A check the box failed after its confidence was assessed (two fits that disagree, a hole in
+// the sweep across the vehicle): the doubt is recorded, the confidence capped at doubtCap and a
+// Located result withheld as Uncertain with the doubt as its reason.
+void withholdForDoubt(LocatorResult& result, const std::string& doubt, const ConfidenceSettings& settings);
 
 }  // namespace wltcl::core
