@@ -18,6 +18,12 @@ MsopPacket makePacket(std::uint32_t azimuth, std::uint32_t step, std::uint32_t s
     return packet;
 }
 
+// The packet as the sensor sends it, through the decoder.
+bool feedPacket(MsopDecoder& decoder, const MsopPacket& packet, std::vector<LidarPoint>& points) {
+    const auto bytes = encodeMsop(packet);
+    return decoder.feed(bytes.data(), bytes.size(), points);
+}
+
 TEST(MsopPacketTest, EncodesAndDecodesLittleEndian) {
     const auto bytes = encodeMsop(makePacket(4500, 40, 123456));
     ASSERT_EQ(bytes.size(), 1206u);
@@ -88,10 +94,7 @@ TEST(MsopDecoderTest, HandlesTheAzimuthWrapAndCountsARevolution) {
 TEST(MsopDecoderTest, UnwrapsTheStampAndCountsLostLateAndMalformedPackets) {
     MsopDecoder decoder;
     std::vector<LidarPoint> points;
-    auto feed = [&](const MsopPacket& p) {
-        const auto bytes = encodeMsop(p);
-        decoder.feed(bytes.data(), bytes.size(), points);
-    };
+    auto feed = [&](const MsopPacket& p) { feedPacket(decoder, p, points); };
     feed(makePacket(9000, 40, 0xFFFFF000u));
     feed(makePacket(9480, 40, 0xFFFFF000u + 5333));             // wraps the u32 clock
     feed(makePacket(9960 + 480, 40, 0xFFFFF000u + 3 * 5333));   // one packet lost
@@ -112,10 +115,7 @@ TEST(MsopDecoderTest, UnwrapsTheStampAndCountsLostLateAndMalformedPackets) {
 TEST(MsopDecoderTest, PacketsLostOverWholeRevolutionsAreCountedFromTheStamps) {
     MsopDecoder decoder;
     std::vector<LidarPoint> points;
-    auto feed = [&](const MsopPacket& p) {
-        const auto bytes = encodeMsop(p);
-        decoder.feed(bytes.data(), bytes.size(), points);
-    };
+    auto feed = [&](const MsopPacket& p) { feedPacket(decoder, p, points); };
     // 75 packets of 12 blocks 0.4 deg apart make a revolution; two revolutions and one packet go.
     feed(makePacket(9000, 40, 1000));
     feed(makePacket(9480, 40, 1000 + 5333));
@@ -128,10 +128,7 @@ TEST(MsopDecoderTest, PacketsLostOverWholeRevolutionsAreCountedFromTheStamps) {
 TEST(MsopDecoderTest, ARestartedSensorClockStartsTheStreamAfreshInsteadOfDroppingIt) {
     MsopDecoder decoder;
     std::vector<LidarPoint> points;
-    auto feed = [&](const MsopPacket& p) {
-        const auto bytes = encodeMsop(p);
-        return decoder.feed(bytes.data(), bytes.size(), points);
-    };
+    auto feed = [&](const MsopPacket& p) { return feedPacket(decoder, p, points); };
     feed(makePacket(9000, 40, 600'000'000u));
     feed(makePacket(9480, 40, 600'005'333u));
     EXPECT_TRUE(feed(makePacket(0, 40, 1'000u)));  // rebooted
