@@ -220,16 +220,14 @@ double meanSize(const KeyPoints& k) { return ((k[0] - k[3]).norm() + (k[0] - k[1
 void withholdWhenFramesDisagree(LocatorResult& level, const LocatorResult& alongSlope, const ConfidenceSettings& settings) {
     // A box along the slope that failed a consistency check (a roof inside it) is no rival.
     if (!level.located() || !(alongSlope.located() || alongSlope.uncertain()) || !alongSlope.doubts.empty()) return;
-    LocatorResult& kept = level;
-    const LocatorResult& other = alongSlope;
-    const double apart = cornerDisagreement(kept.keyPoints, other.keyPoints);
-    if (apart <= kFramesDisagreement * meanSize(kept.keyPoints)) return;
+    const double apart = cornerDisagreement(level.keyPoints, alongSlope.keyPoints);
+    if (apart <= kFramesDisagreement * meanSize(level.keyPoints)) return;
     char text[220];
     std::snprintf(text, sizeof text,
                   "the fit along the vehicle's slope and the level fit disagree: their corners are %.2f m apart "
                   "(the rails' and the floor's ends move with the frame)",
                   apart);
-    withholdForDoubt(kept, text, settings);
+    withholdForDoubt(level, text, settings);
 }
 
 // A result handed on beats one withheld, which beats a failure; among equals, the higher

@@ -17,6 +17,13 @@ void nameInVehicleFrame(std::vector<FaceEvidence>& faces) {
     }
 }
 
+// "uncertain (confidence 0.40 below 0.55): " and why.
+std::string uncertainReason(double confidence, const ConfidenceSettings& settings, const std::string& why) {
+    char text[80];
+    std::snprintf(text, sizeof text, "uncertain (confidence %.2f below %.2f): ", confidence, settings.threshold);
+    return text + why;
+}
+
 }  // namespace
 
 void assessConfidence(LocatorResult& result, bool frontAlongFit, const ConfidenceSettings& settings) {
@@ -43,9 +50,7 @@ void assessConfidence(LocatorResult& result, bool frontAlongFit, const Confidenc
     result.confidence = confidence;
     if (result.located() && confidence < settings.threshold) {
         result.status = LocateStatus::Uncertain;
-        std::snprintf(text, sizeof text, "uncertain (confidence %.2f below %.2f): ", confidence,
-                      settings.threshold);
-        result.reason = text + weakest;
+        result.reason = uncertainReason(confidence, settings, weakest);
     }
 }
 
@@ -54,9 +59,7 @@ void withholdForDoubt(LocatorResult& result, const std::string& doubt, const Con
     result.confidence = std::min(result.confidence, settings.doubtCap);
     if (!result.located()) return;
     result.status = LocateStatus::Uncertain;
-    char text[80];
-    std::snprintf(text, sizeof text, "uncertain (confidence %.2f below %.2f): ", result.confidence, settings.threshold);
-    result.reason = text + doubt;
+    result.reason = uncertainReason(result.confidence, settings, doubt);
 }
 
 }  // namespace wltcl::core

@@ -74,7 +74,8 @@ std::optional<CoverageHole> largestHoleAcross(const std::vector<SweepLine>& line
                                             [](std::size_t p, const SweepLine& line) { return p < line.firstPoint; });
         return static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, std::distance(lines.begin(), after) - 1));
     };
-    const std::size_t first = lineOf(*lowest) > 0 ? lineOf(*lowest) - 1 : 0;
+    const std::size_t lowestLine = lineOf(*lowest);
+    const std::size_t first = lowestLine > 0 ? lowestLine - 1 : 0;
     const std::size_t last = std::min(lines.size() - 1, lineOf(*highest) + 1);
     std::optional<CoverageHole> largest;
     for (const CoverageHole& hole : coverageHoles(lines, first, last))
