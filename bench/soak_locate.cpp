@@ -4,7 +4,7 @@
 // label) or no result at all; heap in use and resident memory are reported along the way and must stay
 // flat. Exit code 1 when a wrong result was published or memory grew.
 //
-//   wltcl_bench_soak [--cycles 100] [--seed 1] [--speed 30] [--fault-share 0.4]
+//   wltcl_bench_soak [--cycles 100] [--seed 1] [--speed 30] [--fault-share 0.4] [--keep-wrong DIR]
 #include <QCommandLineParser>
 #include <QCoreApplication>
 
@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <utility>
@@ -20,6 +21,7 @@
 
 #include "heap_counter.h"
 #include "wltcl/core/evaluation/add_metric.h"
+#include "wltcl/core/io/cloud_io.h"
 #include "wltcl/hardware/publishing/plc_result_publisher.h"
 #include "wltcl/hardware/simulation/simulated_devices.h"
 #include "wltcl/hardware/sweep/truck_locating.h"
@@ -55,7 +57,9 @@ int main(int argc, char** argv) {
     parser.addOptions({{"cycles", "Locate cycles.", "n", "100"},
                        {"seed", "Bay and fault seed.", "s", "1"},
                        {"speed", "Sweep speed, deg/s.", "v", "30"},
-                       {"fault-share", "Share of cycles with a fault injected.", "p", "0.4"}});
+                       {"fault-share", "Share of cycles with a fault injected.", "p", "0.4"},
+                       {"keep-wrong", "Save the vehicle cloud of every cycle published wrong here (cycle_N.pcd), to study.",
+                        "dir"}});
     parser.process(app);
     const int cycles = parser.value("cycles").toInt();
     const auto seed = parser.value("seed").toULongLong();
@@ -117,8 +121,12 @@ int main(int argc, char** argv) {
                                                  truth.length, truth.width, truth.height)
                                 .labelledError;
                 const bool right = ok && error < 5.0;
-                if (ok && !right)
+                if (ok && !right) {
                     std::printf("| %d | | ok, %.1f %% off by label: %s | | |\n", cycle, error, outcome.summary.c_str());
+                    if (parser.isSet("keep-wrong"))
+                        core::saveCloud(outcome.vehicle, std::filesystem::path(parser.value("keep-wrong").toStdString()) /
+                                                             ("cycle_" + std::to_string(cycle) + ".pcd"));
+                }
                 return std::pair<bool, bool>{ok, right};
             }();
             if (ok && !right) ++tally.wrong;

@@ -18,6 +18,7 @@ add_library(wltcl_hardware
   include/wltcl/hardware/lidar/lakibeam_http_stub.h
   src/plc/plc_emulator.cpp
   src/plc/plc_client.cpp
+  src/plc/plc_clock_mapping.cpp
   src/plc/platform_sweep.cpp
   src/plc/plc_link.cpp
   src/sweep/sweep_orchestrator.cpp

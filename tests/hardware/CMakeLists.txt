@@ -12,7 +12,7 @@ wltcl_add_gtest(wltcl_hardware_udp_test QT_MAIN LABELS integration
   SOURCES lidar/lakibeam_udp_test.cpp lidar/lakibeam_config_test.cpp
   LIBRARIES wltcl::hardware)
 wltcl_add_gtest(wltcl_hardware_plc_test LABELS integration
-  SOURCES plc/plc_emulator_test.cpp plc/plc_client_test.cpp plc/platform_sweep_test.cpp plc/plc_link_test.cpp
+  SOURCES plc/plc_emulator_test.cpp plc/plc_client_test.cpp plc/platform_sweep_test.cpp plc/plc_link_test.cpp plc/plc_clock_mapping_test.cpp
   LIBRARIES wltcl::hardware PkgConfig::MODBUS)
 wltcl_add_gtest(wltcl_hardware_external_clients_test LABELS integration
   SOURCES publishing/external_clients_test.cpp

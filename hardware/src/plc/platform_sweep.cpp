@@ -4,7 +4,6 @@
 #include <cmath>
 #include <thread>
 
-#include "wltcl/core/measurement/clock_mapper.h"
 
 namespace wltcl::hardware {
 namespace {
@@ -44,25 +43,22 @@ std::string abortReason(const PlcStatus& status) {
     return "the PLC ended the sweep before its end angle";
 }
 
-// Maps PLC readings to the PC clock and keeps them strictly in time order.
+// Keeps the PLC readings strictly in time order; the client has mapped them to the PC clock with
+// the mapping it keeps across sweeps.
 class AngleRecorder {
 public:
     explicit AngleRecorder(const std::function<void(const core::AngleSample&)>& onAngle) : onAngle_(onAngle) {}
 
-    void record(const PlcStatus& status, std::uint64_t receivedUs, std::vector<core::AngleSample>& angles) {
-        const std::uint64_t plcUs = unwrapper_.unwrap(status.angleTimeMs) * 1000;
-        mapper_.observe(plcUs, receivedUs);
-        const core::AngleSample sample{mapper_.toPc(plcUs), status.angleMdeg * kRadiansPerMilliDegree, plcUs};
+    void record(const PlcStatus& status, std::vector<core::AngleSample>& angles) {
+        const core::AngleSample sample{status.angleTimePcUs, status.angleMdeg * kRadiansPerMilliDegree, status.angleTimeUs};
         // The same latch read twice (or the mapping moved back past it): keep time order.
-        if (!angles.empty() && (plcUs <= angles.back().deviceTimeUs || sample.timeUs <= angles.back().timeUs)) return;
+        if (!angles.empty() && (sample.deviceTimeUs <= angles.back().deviceTimeUs || sample.timeUs <= angles.back().timeUs)) return;
         angles.push_back(sample);
         if (onAngle_) onAngle_(sample);
     }
 
 private:
     const std::function<void(const core::AngleSample&)>& onAngle_;
-    core::SensorClockUnwrapper unwrapper_;
-    core::ClockMapper mapper_;
 };
 
 class SweepRun {
@@ -195,7 +191,7 @@ PlatformSweepResult runPlatformSweep(PlcClient& plc, const SweepPlan& plan, core
     AngleRecorder recorder(onAngle);
     const auto atStart = plc.poll();
     if (!atStart) return run.failFromClient(), run.result;
-    recorder.record(*atStart, pcClockMicroseconds(), run.result.angles);
+    recorder.record(*atStart, run.result.angles);
     if (beforeStart) beforeStart();
     if (!plc.send(Command::StartSweep, {0, plan.speedMdps, plan.accelerationMdps2, plan.startMdeg, plan.endMdeg}))
         return run.stopAfterFailedCommand(), run.result;
@@ -203,7 +199,7 @@ PlatformSweepResult runPlatformSweep(PlcClient& plc, const SweepPlan& plan, core
 
     const double span = static_cast<double>(plan.endMdeg - plan.startMdeg);
     const auto record = [&](const PlcStatus& s) {
-        recorder.record(s, pcClockMicroseconds(), run.result.angles);
+        recorder.record(s, run.result.angles);
         run.result.sweepId = s.sweepId;
         progress.report(span == 0.0 ? 1.0 : std::clamp((s.angleMdeg - plan.startMdeg) / span, 0.0, 1.0), "Sweeping");
     };

@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <thread>
 
+#include "wltcl/hardware/common/pc_clock.h"
 #include "wltcl/hardware/publishing/register_codec.h"
 
 namespace wltcl::hardware {
@@ -137,6 +138,7 @@ bool PlcClient::connect() {
     std::uint16_t acknowledged = 0;
     if (modbus_read_registers(context_, kCmdAckSeq, 1, &acknowledged) != 1) return failFromErrno("read CMD_ACK_SEQ");
     sequence_ = acknowledged;  // the next command is CMD_ACK_SEQ + 1, never a replay
+    clock_.reset();
     error_ = {};
     return true;
 }
@@ -166,12 +168,16 @@ std::optional<PlcStatus> PlcClient::poll() {
         failFromErrno("read the status block");
         return std::nullopt;
     }
-    const PlcStatus status = decodePlcStatus(registers.data());
+    const std::uint64_t receivedUs = pcClockMicroseconds();
+    PlcStatus status = decodePlcStatus(registers.data());
     if (status.protocolVersion != kProtocolVersion) {
         fail(PlcErrorKind::Protocol, "PLC speaks register map version " + std::to_string(status.protocolVersion >> 8) + "." +
                                          std::to_string(status.protocolVersion & 0xFF) + ", expected 1.0");
         return std::nullopt;
     }
+    const PlcClockMapping::Reading latched = clock_.observe(status.angleTimeMs, receivedUs);
+    status.angleTimeUs = latched.plcUs;
+    status.angleTimePcUs = latched.pcUs;
     if (observer_) observer_(status);
     return status;
 }

@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "wltcl/hardware/plc/plc_clock_mapping.h"
 #include "wltcl/hardware/plc/register_map.h"
 #include "wltcl/hardware/publishing/result_block.h"
 
@@ -23,6 +24,9 @@ struct PlcStatus {
     std::uint16_t heartbeatEcho = 0, plcAlive = 0;
     std::int32_t angleMdeg = 0, speedMdps = 0, limitMinMdeg = 0, limitMaxMdeg = 0;
     std::uint32_t angleTimeMs = 0, sweepId = 0;
+    // Filled by PlcClient::poll, not by the registers: ANGLE_TIME unwrapped to microseconds, and
+    // the instant the angle was latched on the PC clock (PlcClockMapping).
+    std::uint64_t angleTimeUs = 0, angleTimePcUs = 0;
 
     bool has(plc::StatusBit bit) const { return (bits & bit) != 0; }
     // What step 1 of the sweep sequence (3.5) requires before any motion.
@@ -124,6 +128,7 @@ private:
     modbus_t* context_ = nullptr;
     PlcError error_;
     std::function<void(const PlcStatus&)> observer_;
+    PlcClockMapping clock_;
     std::uint16_t sequence_ = 0, heartbeat_ = 0;
     std::chrono::steady_clock::time_point lastBeat_{}, lastUse_{};
     bool stopping_ = false;
