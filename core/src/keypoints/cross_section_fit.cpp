@@ -82,23 +82,41 @@ std::vector<Edge> candidateEdges(const std::vector<LineSegment>& lines, const Li
 }
 
 // Nothing of the body stands between a fence top at `from` and an edge at `to` (sides), along
-// [first, last]: open ground, as between two vehicles parked side by side. Inside a compartment
-// the floor, the fences' inner faces and cargo fill that strip.
+// [first, last]: a corridor of open ground at least kOpenCorridor wide runs the whole length, as
+// between two vehicles parked side by side. Inside a compartment the floor, the fences' inner
+// faces and cargo fill the strip from side to side. A corridor, not the whole strip: the
+// neighbour's own body leans or bulges towards us below and above its edge (a car's roof, a
+// second vehicle's edges behind its first).
 bool openGroundBetween(const PointList& points, const Frame& frame, double from, double to, double first,
                        double last) {
-    constexpr double kMargin = 0.15, kAboveGround = 0.5, kCell = 0.25, kOccupiedShare = 0.1;
+    constexpr double kMargin = 0.15, kAboveGround = 0.5, kCell = 0.25, kColumn = 0.05, kOccupiedShare = 0.1;
+    constexpr double kOpenCorridor = 0.25;
     const double low = std::min(from, to) + kMargin, high = std::max(from, to) - kMargin;
     if (high <= low || last <= first) return false;
     const int cells = std::max(1, static_cast<int>(std::ceil((last - first) / kCell)));
-    std::vector<unsigned char> occupied(static_cast<std::size_t>(cells), 0);
+    const int columns = std::max(1, static_cast<int>(std::ceil((high - low) / kColumn)));
+    std::vector<unsigned char> occupied(static_cast<std::size_t>(cells * columns), 0);
     for (const auto& point : points) {
         const Eigen::Vector3d p = point.cast<double>();
         const double side = frame.side(p), along = frame.along(p);
         if (p.z() < kAboveGround || side <= low || side >= high || along < first || along > last) continue;
-        occupied[static_cast<std::size_t>(std::min(cells - 1, static_cast<int>((along - first) / kCell)))] = 1;
+        const int column = std::min(columns - 1, static_cast<int>((side - low) / kColumn));
+        const int cell = std::min(cells - 1, static_cast<int>((along - first) / kCell));
+        occupied[static_cast<std::size_t>(column * cells + cell)] = 1;
     }
-    return std::count(occupied.begin(), occupied.end(), 1) < kOccupiedShare * cells;
+    int run = 0, longestRun = 0;
+    for (int column = 0; column < columns; ++column) {
+        const auto start = occupied.begin() + column * cells;
+        const bool open = std::count(start, start + cells, 1) < kOccupiedShare * cells;
+        run = open ? run + 1 : 0;
+        longestRun = std::max(longestRun, run);
+    }
+    // A narrow strip (edges 0.4-0.55 m apart) must be open across all of it.
+    return longestRun * kColumn >= std::min(kOpenCorridor, columns * kColumn) - 1e-9;
 }
+
+// An edge this far outside a fence belongs to something beside the body.
+constexpr double kNeighbourGap = 0.4;
 
 // The highest pair of edges at one level, a compartment's width apart, with every other
 // candidate between them sideways: the fence tops (or a van's roof edges). An edge outside the
@@ -106,7 +124,6 @@ bool openGroundBetween(const PointList& points, const Frame& frame, double from,
 // wider than a truck.
 bool findTopPair(const std::vector<Edge>& edges, const CrossSectionSettings& settings, const PointList& points,
                  const Frame& frame, Box& box, const Edge*& leftTop, const Edge*& rightTop) {
-    constexpr double kNeighbourGap = 0.4;
     double bestHeight = -1e300;
     for (const auto& a : edges)
         for (const auto& b : edges) {
@@ -220,18 +237,45 @@ const DetectedPlane* findFloor(const std::vector<DetectedPlane>& planes, const B
 // seen. Edges between the sides are the chassis under the floor, not a wall's foot.
 constexpr double kFootSideTolerance = 0.25;
 
-bool findBottomEdge(const std::vector<Edge>& edges, const Box& box, double& bottom) {
+const Edge* findBottomEdge(const std::vector<Edge>& edges, const Box& box) {
     const double top = std::min(box.topLeft, box.topRight);
-    bool found = false;
+    const Edge* lowest = nullptr;
     for (const auto& e : edges) {
         const bool alongSide = std::abs(e.side - box.left) < kFootSideTolerance ||
                                std::abs(e.side - box.right) < kFootSideTolerance;
-        if (alongSide && e.height < top - 0.2 && (!found || e.height < bottom)) {
-            bottom = e.height;
-            found = true;
-        }
+        if (alongSide && e.height < top - 0.2 && (!lowest || e.height < lowest->height)) lowest = &e;
     }
-    return found;
+    return lowest;
+}
+
+// Points of the vehicle seen under a wall's lowest edge, at its side, over the box's length:
+// wheels, mudguards, steps.
+std::size_t pointsUnderFoot(const PointList& points, const Frame& frame, const Edge& foot, const Box& box) {
+    constexpr double kBelow = 0.1, kLowest = 0.3, kSideBand = 0.3;
+    std::size_t count = 0;
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        if (p.z() > foot.height - kBelow || p.z() < kLowest) continue;
+        const double a = frame.along(p);
+        if (a < box.rear || a > box.front || std::abs(frame.side(p) - foot.side) > kSideBand) continue;
+        ++count;
+    }
+    return count;
+}
+
+// The lowest edge along a fence is its foot only where nothing beside the body stands higher
+// than it: a vehicle parked between the scanner and the fence hides the fence's lower part, and
+// the line where the fence comes into sight over the neighbour is an edge like a foot. Returns
+// the neighbour's edge, if any.
+const Edge* shadowOverFoot(const std::vector<Edge>& edges, const Edge& foot, const Box& box) {
+    const double outward = foot.side > 0.5 * (box.left + box.right) ? 1.0 : -1.0;
+    const Edge* nearest = nullptr;
+    for (const auto& e : edges) {
+        const double out = outward * (e.side - foot.side);
+        if (out >= kNeighbourGap && e.height > foot.height && (!nearest || out < outward * (nearest->side - foot.side)))
+            nearest = &e;
+    }
+    return nearest;
 }
 
 // Moves a side or end onto the plane nearest the box centre (an inner face) or farthest from
@@ -457,6 +501,8 @@ enum class Face { Left, Right, Bottom, Top, Front, Rear };
 // measured; a floor plane can be the wrong level plane; a rail's end can be a thinned-out
 // rail, and when the two rails' ends disagree, one of them is.
 constexpr double kPriorSupport = 0.6;
+// A foot that may be the shadow line of a vehicle beside the body is not even a prior.
+constexpr double kShadowedFootSupport = 0.3;
 constexpr double kFloorPlaneSupport = 0.9;
 constexpr double kRailBase = 0.5;
 constexpr double kRailEndSupport = 0.7;
@@ -791,8 +837,9 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     const double top = std::min(box.topLeft, box.topRight);
     const double sideCentre = 0.5 * (box.left + box.right);
 
-    double foot = 0.0;
-    const bool hasFoot = findBottomEdge(edges, box, foot);
+    const Edge* footEdge = findBottomEdge(edges, box);
+    const bool hasFoot = footEdge != nullptr;
+    const double foot = hasFoot ? footEdge->height : 0.0;
     const DetectedPlane* floor =
         isBox ? nullptr : findFloor(planes, box, frame, settings, hasFoot ? &foot : nullptr);
     if (floor) {
@@ -820,7 +867,22 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     } else if (hasFoot) {
         box.bottom = foot + settings.typicalFloorThickness;
         fit.evidence.push_back("floor not seen: bottom from the wall foot plus a typical floor slab");
-        faces.set(Face::Bottom, "prior", "the wall foot plus a typical floor slab", kPriorSupport);
+        char text[200];
+        if (const Edge* shadow = shadowOverFoot(edges, *footEdge, box)) {
+            std::snprintf(text, sizeof text,
+                          "the wall's lowest edge plus a typical floor slab, but something %.1f m beside the wall "
+                          "stands %.2f m higher and may hide the wall's foot",
+                          std::abs(shadow->side - footEdge->side), shadow->height - footEdge->height);
+            faces.set(Face::Bottom, "prior", text, kShadowedFootSupport);
+        } else if (pointsUnderFoot(points, frame, *footEdge, box) == 0) {
+            faces.set(Face::Bottom, "prior",
+                      "the wall's lowest edge plus a typical floor slab, but nothing of the vehicle is seen under "
+                      "that edge (no wheel, no step): it may be where the wall comes into sight over a nearer "
+                      "fence, not its foot",
+                      kShadowedFootSupport);
+        } else {
+            faces.set(Face::Bottom, "prior", "the wall foot plus a typical floor slab", kPriorSupport);
+        }
     } else {
         fit.failure = "fewer than 4 longitudinal edges found (no floor and no bottom edge)";
         return fit;

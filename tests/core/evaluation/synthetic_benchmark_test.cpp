@@ -168,6 +168,41 @@ TEST_F(SyntheticBenchmarkTest, ALevelFitThatDisagreesWithTheFitAlongTheSlopeIsWi
         << results[0].reason;
 }
 
+// truck_0058 of 200 of development seed 5101: a vehicle parked close beside, its body showing
+// two long edges, the second behind the first, and the truck was refused ("no pair of top
+// edges"): the strip up to the second held the neighbour's own body. A corridor of open ground
+// along the whole truck is enough to set the two apart.
+TEST_F(SyntheticBenchmarkTest, ANeighbourWithTwoEdgesLeavesACorridorOfOpenGround) {
+    const auto results = evaluate(ScanVariant::Standard, 200, 5101, TruckPopulation::Wide, {58});
+    ASSERT_EQ(results.size(), 1u);
+    expectLocatedWithinFivePercent(results, 0);
+}
+
+// truck_0152 of 200 of development seed 5102: the neighbour's body leans towards the truck above
+// its long edge, into the strip beside the fence top; a corridor 0.4 m wide stays open.
+TEST_F(SyntheticBenchmarkTest, ANeighbourLeaningTowardsTheTruckLeavesACorridorOfOpenGround) {
+    const auto results = evaluate(ScanVariant::Standard, 200, 5102, TruckPopulation::Wide, {152});
+    ASSERT_EQ(results.size(), 1u);
+    expectLocatedWithinFivePercent(results, 0);
+}
+
+// truck_0194 of 200 of development seed 5102: a small truck with its floor out of sight and a
+// vehicle parked between it and the scanner. The near fence's lowest edge was the line where the
+// fence came into sight over the neighbour, the far fence's where it came into sight over the
+// near fence; taken for the foot, the bottom lay 0.6 m too high (11 % off, confidence 0.6). A
+// foot with something taller beside it, or with nothing of the vehicle under it, is no foot.
+TEST_F(SyntheticBenchmarkTest, AWallsLowestEdgeThatMayBeAShadowLineIsNotTakenForItsFoot) {
+    for (const ScanVariant variant : {ScanVariant::Standard, ScanVariant::NoEnds}) {
+        std::filesystem::remove_all(folder_);
+        const auto results = evaluate(variant, 200, 5102, TruckPopulation::Wide, {194});
+        ASSERT_EQ(results.size(), 1u);
+        EXPECT_FALSE(results[0].falseLocalisation()) << results[0].id;
+        EXPECT_TRUE(results[0].uncertain) << results[0].reason;
+        EXPECT_NE(results[0].reason.find("the bottom rests on the wall's lowest edge"), std::string::npos)
+            << results[0].reason;
+    }
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";
