@@ -48,6 +48,20 @@ struct Tally {
     int located = 0, noResult = 0, wrong = 0;
 };
 
+// The vehicle cloud of a cycle published wrong, and the truth beside it in the dataset's truth
+// format, so `wltcl-cli locate` and the evaluation scripts can study it.
+void keepWrongCycle(const std::filesystem::path& folder, int cycle, const core::Cloud& vehicle, const core::TruckTruth& truth) {
+    const std::string name = "cycle_" + std::to_string(cycle);
+    core::saveCloud(vehicle, folder / (name + ".pcd"));
+    std::ofstream out(folder / (name + ".json"));
+    out << "{\"id\": \"" << name << "\", \"length\": " << truth.length << ", \"width\": " << truth.width
+        << ", \"height\": " << truth.height << ", \"forward\": [" << truth.forward.x() << ", " << truth.forward.y() << ", "
+        << truth.forward.z() << "], \"keypoints\": [";
+    for (std::size_t i = 0; i < truth.keyPoints.size(); ++i)
+        out << (i ? ", " : "") << "[" << truth.keyPoints[i].x() << ", " << truth.keyPoints[i].y() << ", " << truth.keyPoints[i].z() << "]";
+    out << "]}\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -124,8 +138,7 @@ int main(int argc, char** argv) {
                 if (ok && !right) {
                     std::printf("| %d | | ok, %.1f %% off by label: %s | | |\n", cycle, error, outcome.summary.c_str());
                     if (parser.isSet("keep-wrong"))
-                        core::saveCloud(outcome.vehicle, std::filesystem::path(parser.value("keep-wrong").toStdString()) /
-                                                             ("cycle_" + std::to_string(cycle) + ".pcd"));
+                        keepWrongCycle(std::filesystem::path(parser.value("keep-wrong").toStdString()), cycle, outcome.vehicle, truth);
                 }
                 return std::pair<bool, bool>{ok, right};
             }();
