@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <functional>
 #include <optional>
+#include <set>
 
 namespace wltcl::core {
 namespace {
@@ -217,33 +218,73 @@ constexpr double kMaximumFloorAboveFoot = 0.35;
 // narrow top of a frame rail is a plane too.
 constexpr double kMinimumFloorWidth = 0.5;
 
+// Cargo's top is a level plane inside the box too, and between cargo items the floor shows only as
+// strips, which a large item's top can outgrow. Seen from 3.3 m above, any level surface well inside
+// the box is the top-most surface there, so a sizeable one clearly lower than the largest is the
+// floor between the cargo (a fuel tank or a frame under the floor is hidden by it, or sticks out
+// at the sides).
+constexpr double kFloorUnderCargo = 0.1;
+constexpr double kFloorWellInside = 0.2;
+constexpr double kMinimumFloorStrip = 0.5;  // square metres
+
 const DetectedPlane* findFloor(const std::vector<DetectedPlane>& planes, const Box& box,
                                const Frame& frame, const CrossSectionSettings& settings,
                                const double* wallFoot) {
     const double top = std::min(box.topLeft, box.topRight);
-    const DetectedPlane* floor = nullptr;
+    std::vector<const DetectedPlane*> candidates;
     for (const auto& plane : planes) {
         if (std::abs(plane.normal.z()) < kAxisCosine || plane.pointCount < kMinimumSurfacePoints) continue;
         if (plane.centroid.z() > top - settings.levelTolerance) continue;
         if (plane.width < kMinimumFloorWidth) continue;
         if (!isInside(box, frame, plane.centroid, 0.1)) continue;
         if (wallFoot && plane.centroid.z() > *wallFoot + kMaximumFloorAboveFoot) continue;
-        if (!floor || plane.length * plane.width > floor->length * floor->width) floor = &plane;
+        candidates.push_back(&plane);
     }
-    return floor;
+    if (candidates.empty()) return nullptr;
+    const auto area = [](const DetectedPlane* p) { return p->length * p->width; };
+    const DetectedPlane* largest = nullptr;
+    for (const DetectedPlane* plane : candidates)
+        if (!largest || area(plane) > area(largest)) largest = plane;
+    const DetectedPlane* lowest = largest;
+    for (const DetectedPlane* plane : candidates)
+        if (plane->centroid.z() < std::min(lowest->centroid.z(), largest->centroid.z() - kFloorUnderCargo) &&
+            area(plane) >= kMinimumFloorStrip && isInside(box, frame, plane->centroid, kFloorWellInside))
+            lowest = plane;
+    return lowest;
 }
 
 // Lowest long edge below the top along either side: the foot of the near wall when no floor is
 // seen. Edges between the sides are the chassis under the floor, not a wall's foot.
 constexpr double kFootSideTolerance = 0.25;
 
-const Edge* findBottomEdge(const std::vector<Edge>& edges, const Box& box) {
+// A wall's foot has the wall standing on it: its side's points cover most of the box's length just
+// above the edge. Wheels, guards and steps along the side make long pooled edges too, with only
+// their own short stretches above them.
+constexpr double kWallAboveFootBand = 0.2;
+constexpr double kWallAboveFootCover = 0.5;
+
+double wallCoverAbove(const PointList& points, const Frame& frame, const Box& box, const Edge& edge) {
+    constexpr double kCell = 0.25;
+    const int cells = std::max(1, static_cast<int>((box.front - box.rear) / kCell));
+    std::vector<char> seen(static_cast<std::size_t>(cells), 0);
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        if (p.z() <= edge.height + 0.02 || p.z() > edge.height + kWallAboveFootBand) continue;
+        if (std::abs(frame.side(p) - edge.side) > kFootSideTolerance) continue;
+        const int cell = static_cast<int>((frame.along(p) - box.rear) / kCell);
+        if (cell >= 0 && cell < cells) seen[static_cast<std::size_t>(cell)] = 1;
+    }
+    return static_cast<double>(std::count(seen.begin(), seen.end(), 1)) / cells;
+}
+
+const Edge* findBottomEdge(const std::vector<Edge>& edges, const Box& box, const PointList& points, const Frame& frame) {
     const double top = std::min(box.topLeft, box.topRight);
     const Edge* lowest = nullptr;
     for (const auto& e : edges) {
         const bool alongSide = std::abs(e.side - box.left) < kFootSideTolerance ||
                                std::abs(e.side - box.right) < kFootSideTolerance;
-        if (alongSide && e.height < top - 0.2 && (!lowest || e.height < lowest->height)) lowest = &e;
+        if (!alongSide || e.height >= top - 0.2 || (lowest && e.height >= lowest->height)) continue;
+        if (wallCoverAbove(points, frame, box, e) >= kWallAboveFootCover) lowest = &e;
     }
     return lowest;
 }
@@ -325,16 +366,52 @@ bool refineWithPlanes(const std::vector<DetectedPlane>& planes, const Eigen::Vec
     return found;
 }
 
+// The floor between cargo items, from its points when it formed no plane of its own (at coarse
+// line spacing its strips break into pieces too small for one): the lowest 4 cm band of points
+// well inside the box, below `below`, holding at least kMinimumSurfacePoints points over
+// kFloorBandReach along and across. Frame rails and tanks under the floor show their side faces
+// from beside the truck, spread over their height, not a level band.
+constexpr double kFloorBand = 0.04;
+constexpr double kFloorBandReach = 0.5;
+
+std::optional<double> floorBandBelow(const PointList& points, const Frame& frame, const Box& box, double below, double lowest) {
+    constexpr double kBin = 0.02, kCell = 0.1;
+    if (below <= lowest) return std::nullopt;
+    const int bins = static_cast<int>(std::ceil((below - lowest) / kBin));
+    std::vector<std::vector<Eigen::Vector3d>> byBin(static_cast<std::size_t>(bins));
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        if (p.z() < lowest || p.z() >= below || !isInside(box, frame, p, kFloorWellInside)) continue;
+        const double along = frame.along(p);
+        if (along < box.rear + kFloorWellInside || along > box.front - kFloorWellInside) continue;
+        byBin[static_cast<std::size_t>(std::min(bins - 1, static_cast<int>((p.z() - lowest) / kBin)))].push_back(p);
+    }
+    const int window = static_cast<int>(std::lround(kFloorBand / kBin));
+    for (int bin = 0; bin + window <= bins; ++bin) {
+        std::vector<double> heights;
+        std::set<long> alongCells, sideCells;
+        for (int k = bin; k < bin + window; ++k)
+            for (const auto& p : byBin[static_cast<std::size_t>(k)]) {
+                heights.push_back(p.z());
+                alongCells.insert(std::lround(std::floor(frame.along(p) / kCell)));
+                sideCells.insert(std::lround(std::floor(frame.side(p) / kCell)));
+            }
+        if (heights.size() >= kMinimumSurfacePoints && alongCells.size() * kCell >= kFloorBandReach &&
+            sideCells.size() * kCell >= kFloorBandReach)
+            return quantile(heights, 0.5);
+    }
+    return std::nullopt;
+}
+
 // Far from the scanner the fence tops thin out and their lines stop short; the floor seen up to
 // an end moves that end out (never in). The floor's points are measured directly: its plane's
 // rectangle leans with the plane's principal axis.
-void extendToFloorEnds(const DetectedPlane& floor, const PointList& points, const Frame& frame,
-                       double tolerance, Box& box) {
+void extendToFloorEnds(double floorHeight, const PointList& points, const Frame& frame, double tolerance, Box& box) {
     std::vector<double> alongs;
     for (const auto& point : points) {
         const Eigen::Vector3d p = point.cast<double>();
         const double s = frame.side(p);
-        if (std::abs(p.z() - floor.centroid.z()) < kRoofThickness && s < box.left - 0.05 && s > box.right + 0.05)
+        if (std::abs(p.z() - floorHeight) < kRoofThickness && s < box.left - 0.05 && s > box.right + 0.05)
             alongs.push_back(frame.along(p));
     }
     if (alongs.size() < kMinimumSurfacePoints) return;
@@ -837,19 +914,29 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     const double top = std::min(box.topLeft, box.topRight);
     const double sideCentre = 0.5 * (box.left + box.right);
 
-    const Edge* footEdge = findBottomEdge(edges, box);
+    const Edge* footEdge = findBottomEdge(edges, box, points, frame);
     const bool hasFoot = footEdge != nullptr;
     const double foot = hasFoot ? footEdge->height : 0.0;
     const DetectedPlane* floor =
         isBox ? nullptr : findFloor(planes, box, frame, settings, hasFoot ? &foot : nullptr);
     if (floor) {
         box.bottom = floor->centroid.z();
-        fit.evidence.push_back("bottom from the floor plane");
+        const double lowest = hasFoot ? foot - kFloorUnderCargo : box.bottom - kMaximumFloorAboveFoot - 0.3;
+        if (const auto under = floorBandBelow(points, frame, box, box.bottom - kFloorUnderCargo, lowest)) {
+            char text[160];
+            std::snprintf(text, sizeof text, "the floor's points between the cargo, %.2f m under a cargo top's plane",
+                          box.bottom - *under);
+            box.bottom = *under;
+            fit.evidence.push_back(std::string("bottom from ") + text);
+            faces.set(Face::Bottom, "points", text, kFloorPlaneSupport);
+        } else {
+            fit.evidence.push_back("bottom from the floor plane");
+            faces.set(Face::Bottom, "plane", "the floor plane", kFloorPlaneSupport);
+        }
         const Box before = box;
-        extendToFloorEnds(*floor, points, frame, settings.endTolerance, box);
+        extendToFloorEnds(box.bottom, points, frame, settings.endTolerance, box);
         fit.evidence.push_back(describe("front end to the floor's end", before.front, box.front));
         fit.evidence.push_back(describe("rear end to the floor's end", before.rear, box.rear));
-        faces.set(Face::Bottom, "plane", "the floor plane", kFloorPlaneSupport);
     } else if (hasFoot && isBox) {
         if (box.topLeft - foot < kLowestClosedBody) {
             char text[200];

@@ -6,7 +6,10 @@
 #include <fstream>
 
 #include "wltcl/core/common/input_error.h"
+#include "wltcl/core/evaluation/add_metric.h"
 #include "wltcl/core/evaluation/dataset.h"
+#include "wltcl/core/keypoints/compartment_locator.h"
+#include "wltcl/core/simulation/loading_bay.h"
 
 namespace wltcl::core {
 namespace {
@@ -200,6 +203,32 @@ TEST_F(SyntheticBenchmarkTest, AWallsLowestEdgeThatMayBeAShadowLineIsNotTakenFor
         EXPECT_TRUE(results[0].uncertain) << results[0].reason;
         EXPECT_NE(results[0].reason.find("the bottom rests on the wall's lowest edge"), std::string::npos)
             << results[0].reason;
+    }
+}
+
+// The soak's bay (seed 1): a medium truck with 0.8 m fences and cargo, swept at 30 deg/s
+// (1.2 deg between lines). In about one sweep in 30 the lines fell so that a cargo item's top
+// made a larger level plane than the floor strips between the items, or the floor formed no
+// plane at all, and the top was taken for the floor: handed on 7-8.5 % off at confidence 0.7.
+// With the floor unseen, a wheel's long edge was taken for the wall's foot (9.4 % off). Whatever
+// the lines' phase (48 phases), the floor is the lowest sizeable level surface well inside the
+// box, and a foot has the wall standing on it.
+TEST_F(SyntheticBenchmarkTest, ACargoTopLargerThanTheFloorStripsBetweenCargoIsNotTheFloor) {
+    const LoadingBay bay = makeLoadingBay(1);
+    ASSERT_TRUE(bay.hasTruck);
+    ScannerSettings scanner = bay.scanner;
+    scanner.phiStepDegrees = 1.2;
+    const CompartmentLocator locator;
+    for (int phase = 0; phase < 48; ++phase) {
+        scanner.phiStartDegrees = 0.025 * phase;
+        const Cloud cloud = scanVehicle(bay.scene, ScanVariant::Standard, bay.yard, scanner, 100 + phase);
+        const LocatorResult result = locator.locate(cloud);
+        const auto& truth = bay.scene.truth;
+        const AddScore score =
+            scoreKeyPoints(result.keyPoints, truth.keyPoints, truth.forward, truth.length, truth.width, truth.height);
+        EXPECT_TRUE(!result.located() || score.correctByLabelAt(0.05))
+            << "phase " << 0.025 * phase << " deg: handed on " << score.labelledError << " % off; "
+            << ::testing::PrintToString(result.evidence);
     }
 }
 
