@@ -1,6 +1,8 @@
 #include "cli_command.h"
 
+#include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <iostream>
 
 #include "wltcl/core/common/input_error.h"
@@ -44,6 +46,18 @@ std::filesystem::path outputFolder(const QCommandLineParser& parser, const QStri
     std::filesystem::create_directories(folder, error);
     if (error) throw core::InputError(name + ": cannot create the folder (" + error.message() + ")");
     return folder;
+}
+
+double numberOption(const QCommandLineParser& parser, const QString& name, double fallback, double low, double high) {
+    if (!parser.isSet(name)) return fallback;
+    bool ok = false;
+    const double value = parser.value(name).toDouble(&ok);
+    if (ok && std::isfinite(value) && value >= low && value <= high) return value;
+    std::ostringstream expected;
+    if (low > -1e300 && high < 1e300) expected << "a number from " << low << " to " << high;
+    else expected << "a finite number";
+    throw core::InputError("--" + name.toStdString() + " expects " + expected.str() + ", not '" +
+                           parser.value(name).toStdString() + "'");
 }
 
 void printError(const std::string& message) {

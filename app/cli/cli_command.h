@@ -37,6 +37,12 @@ void printError(const std::string& message);
 std::filesystem::path outputFolder(const QCommandLineParser& parser, const QString& option = QStringLiteral("out"));
 
 
+// The number an option names, `fallback` when it is not given; an InputError naming the option,
+// the range and what was given when it is not a number in [low, high] (Qt reads "nan" and "inf"
+// as numbers; no option of ours means them).
+double numberOption(const QCommandLineParser& parser, const QString& name, double fallback,
+                    double low = -1e300, double high = 1e300);
+
 // Writes text to the file atomically, or to stdout when path is empty.
 void writeOutput(const QString& path, const std::string& text);
 

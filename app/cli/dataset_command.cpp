@@ -64,7 +64,8 @@ nlohmann::json evaluationsToJson(const std::vector<core::TruckEvaluation>& truck
                                       {"false_localisation", t.falseLocalisation()},
                                       {"labels_valid", t.score.labelsValid},
                                       {"runtime_ms", t.runtimeMs},
-                                      {"points", t.points}});
+                                      {"points", t.points},
+                                      {"far_line_spacing_m", t.farLineSpacing}});
     return document;
 }
 
@@ -98,6 +99,10 @@ int runDataset(const QStringList& arguments) {
                       QStringLiteral("Only these trucks of the --count, by index (e.g. 150,197): one "
                                      "truck of a dataset regenerated exactly as it was."),
                       QStringLiteral("list")});
+    parser.addOption({QStringLiteral("line-step"),
+                      QStringLiteral("Platform degrees between scan lines (default 0.3: 7.5 deg/s at 25 Hz); "
+                                     "coarser lines are a faster sweep, for the accuracy against line spacing."),
+                      QStringLiteral("deg")});
     if (!parseArguments(parser, arguments, {QStringLiteral("out")})) return kBadInput;
     core::DatasetSettings settings;
     if (parser.isSet(QStringLiteral("population"))) {
@@ -131,6 +136,7 @@ int runDataset(const QStringList& arguments) {
         }
     }
     try {
+        settings.scanner.phiStepDegrees = numberOption(parser, QStringLiteral("line-step"), settings.scanner.phiStepDegrees, 0.05, 5.0);
         if (parser.isSet(QStringLiteral("variant")))
             settings.variant = core::scanVariantFromString(parser.value(QStringLiteral("variant")).toStdString());
         StderrProgress progress;

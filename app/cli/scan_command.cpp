@@ -62,16 +62,6 @@ public:
     bool cancelRequested() const override { return stopRequested.load(); }
 };
 
-double degreesOption(const QCommandLineParser& parser, const QString& name, double fallback, double low, double high) {
-    if (!parser.isSet(name)) return fallback;
-    bool ok = false;
-    const double value = parser.value(name).toDouble(&ok);
-    if (!ok || !(value >= low && value <= high))  // NaN fails both
-        throw core::InputError("--" + name.toStdString() + " expects degrees in [" + std::to_string(low) + ", " +
-                               std::to_string(high) + "], not '" + parser.value(name).toStdString() + "'");
-    return value;
-}
-
 const char* statusName(hardware::ResultStatus status) {
     switch (status) {
         case hardware::ResultStatus::None: return "no_result";
@@ -188,9 +178,9 @@ int runDetailSweep(const QCommandLineParser& parser, hardware::PlcClient& plc, h
 
 hardware::ScanSettings scanSettings(const QCommandLineParser& parser) {
     hardware::ScanSettings settings;
-    const double start = degreesOption(parser, QStringLiteral("start"), 0.0, -5.0, 365.0);
-    const double end = degreesOption(parser, QStringLiteral("end"), 180.0, -5.0, 365.0);
-    const double speed = degreesOption(parser, QStringLiteral("speed"), 7.5, 0.5, 90.0);
+    const double start = numberOption(parser, QStringLiteral("start"), 0.0, -5.0, 365.0);
+    const double end = numberOption(parser, QStringLiteral("end"), 180.0, -5.0, 365.0);
+    const double speed = numberOption(parser, QStringLiteral("speed"), 7.5, 0.5, 90.0);
     if (end <= start) throw core::InputError("--end must be above --start");
     settings.plan.startMdeg = static_cast<std::int32_t>(std::lround(start * 1000));
     settings.plan.endMdeg = static_cast<std::int32_t>(std::lround(end * 1000));

@@ -27,15 +27,6 @@ std::array<double, 6> parseBox(const QString& text, int board) {
     return box;
 }
 
-double readNumber(const QCommandLineParser& parser, const QString& name, double fallback) {
-    if (!parser.isSet(name)) return fallback;
-    bool ok = false;
-    const double value = parser.value(name).toDouble(&ok);
-    // Qt reads "nan" and "inf" as numbers; no option of ours means them.
-    if (!ok || !std::isfinite(value)) throw core::InputError("--" + name.toStdString() + " must be a finite number");
-    return value;
-}
-
 // What the engineer checks before trusting the site: per board how many points it rests on and
 // how sure its centre is, and how well the four make a rectangle.
 nlohmann::json siteReport(const core::SiteSetupResult& result, const std::string& path) {
@@ -102,15 +93,15 @@ int runSite(const QStringList& arguments) {
         core::LoadedCloud loaded = core::loadCloud(parser.values(QStringLiteral("cloud")).constFirst().toStdString());
         for (const QString& more : parser.values(QStringLiteral("cloud")).mid(1)) *loaded.cloud += *core::loadCloud(more.toStdString()).cloud;
         core::SiteSetupRequest request;
-        request.fit.intensityThreshold = readNumber(parser, QStringLiteral("intensity-threshold"), 0.0);
-        request.fit.nominalRadius = readNumber(parser, QStringLiteral("radius"), request.fit.nominalRadius);
+        request.fit.intensityThreshold = numberOption(parser, QStringLiteral("intensity-threshold"), 0.0);
+        request.fit.nominalRadius = numberOption(parser, QStringLiteral("radius"), request.fit.nominalRadius);
         for (int i = 0; i < 4; ++i) {
             const auto box = parseBox(boxes[i], i + 1);
             request.boards[static_cast<std::size_t>(i)] =
                 core::SelectionRegion::box({box[0], box[1], box[2]}, {box[3], box[4], box[5]});
         }
-        request.cropLowest = readNumber(parser, QStringLiteral("zmin"), 0.3);
-        request.cropHighest = readNumber(parser, QStringLiteral("zmax"), 4.0);
+        request.cropLowest = numberOption(parser, QStringLiteral("zmin"), 0.3);
+        request.cropHighest = numberOption(parser, QStringLiteral("zmax"), 4.0);
         if (parser.isSet(QStringLiteral("calibration-id")))
             request.calibrationId = parser.value(QStringLiteral("calibration-id")).toStdString();
         const core::SiteSetupResult result = core::setUpSite(*loaded.cloud, request);

@@ -109,12 +109,7 @@ int runSiteEval(const QStringList& arguments) {
         settings.survey.detailSweeps = !parser.isSet(QStringLiteral("no-detail"));
         settings.endToEnd = parser.isSet(QStringLiteral("end-to-end"));
         if (parser.isSet(QStringLiteral("out"))) settings.writeFolder = outputFolder(parser);
-        if (parser.isSet(QStringLiteral("stray-share"))) {
-            bool ok = false;
-            settings.survey.strayShare = parser.value(QStringLiteral("stray-share")).toDouble(&ok);
-            if (!ok || !(settings.survey.strayShare >= 0.0 && settings.survey.strayShare <= 1.0))
-                throw core::InputError("--stray-share must be a number from 0 to 1");
-        }
+        settings.survey.strayShare = numberOption(parser, QStringLiteral("stray-share"), settings.survey.strayShare, 0.0, 1.0);
         std::vector<core::SiteEvaluation> sites;
         for (std::uint64_t i = 0; i < count; ++i) {
             sites.push_back(core::evaluateSite(seed + i, settings));

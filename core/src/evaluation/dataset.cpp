@@ -30,7 +30,7 @@ std::string sceneId(std::size_t index) {
 }
 
 Json truthDocument(const std::string& id, const TruckScene& scene, ScanVariant variant,
-                   std::uint64_t seed, std::size_t points) {
+                   std::uint64_t seed, std::size_t points, const ScannerSettings& scanner) {
     Json keyPoints = Json::array();
     for (const auto& p : scene.truth.keyPoints) keyPoints.push_back(toJson(p));
     const auto& s = scene.spec;
@@ -54,6 +54,7 @@ Json truthDocument(const std::string& id, const TruckScene& scene, ScanVariant v
                 {"width", scene.truth.width},
                 {"height", scene.truth.height},
                 {"forward", toJson(scene.truth.forward)},
+                {"scanner", {{"position", toJson(scanner.position)}, {"line_step_deg", scanner.phiStepDegrees}}},
                 {"reflector_centres", {toJson(scene.reflectorCentres[0]), toJson(scene.reflectorCentres[1]),
                                        toJson(scene.reflectorCentres[2]), toJson(scene.reflectorCentres[3])}},
                 {"truck", {{"floor_height", s.floorHeight}, {"wall_thickness", s.wallThickness},
@@ -75,6 +76,14 @@ double readNumber(const Json& document, const std::string& key, const std::strin
     if (!document.contains(key) || !document[key].is_number())
         throw InputError(file + ": field '" + key + "' must be a number");
     return document[key].get<double>();
+}
+
+// The platform turns about the vertical axis through the scanner, so neighbouring scan lines lie
+// the horizontal distance times the platform step apart.
+double farLineSpacing(const KeyPointSet& keyPoints, const Eigen::Vector3d& scanner, double stepDegrees) {
+    double farthest = 0.0;
+    for (const auto& p : keyPoints) farthest = std::max(farthest, (p - scanner).head<2>().norm());
+    return farthest * stepDegrees * M_PI / 180.0;
 }
 
 DatasetEntry readEntry(const std::filesystem::path& path) {
@@ -105,6 +114,12 @@ DatasetEntry readEntry(const std::filesystem::path& path) {
     entry.length = readNumber(document, "length", file);
     entry.width = readNumber(document, "width", file);
     entry.height = readNumber(document, "height", file);
+    if (document.contains("scanner")) {
+        const Json& scanner = document["scanner"];
+        if (!scanner.is_object()) throw InputError(file + ": field 'scanner' must be an object");
+        entry.farLineSpacing = farLineSpacing(entry.keyPoints, readVector(scanner.value("position", Json()), file + ": field 'scanner.position'"),
+                                              readNumber(scanner, "line_step_deg", file + " (scanner)"));
+    }
     return entry;
 }
 
@@ -149,6 +164,15 @@ std::optional<DatasetEntry> readIndependentScene(const std::filesystem::path& pa
     entry.length = readNumber(document, "l", file);
     entry.width = readNumber(document, "w", file);
     entry.height = readNumber(document, "h", file);
+    if (document.contains("lidar") && document["lidar"].is_object()) {
+        const Json& lidar = document["lidar"];
+        const Json phi = lidar.value("phi_deg", Json());
+        if (phi.is_array() && phi.size() == 3 && phi[2].is_number())
+            entry.farLineSpacing = farLineSpacing(entry.keyPoints,
+                                                  {readNumber(lidar, "x", file + " (lidar)"), readNumber(lidar, "y", file + " (lidar)"),
+                                                   readNumber(lidar, "z", file + " (lidar)")},
+                                                  phi[2].get<double>());
+    }
     return entry;
 }
 
@@ -216,7 +240,7 @@ void writeDataset(const std::filesystem::path& folder, const DatasetSettings& se
             saveCloud(scanScene(scene, scanner, platformFromWorld, sceneSeed),
                       folder / "scenes" / (id + "_scene.pcd"));
         writeTextAtomically(folder / (id + ".json"),
-                            truthDocument(id, scene, settings.variant, sceneSeed, cloud.size()).dump(2) + "\n");
+                            truthDocument(id, scene, settings.variant, sceneSeed, cloud.size(), scanner).dump(2) + "\n");
     }
     progress.report(1.0, "dataset written");
 }
@@ -262,6 +286,7 @@ std::vector<TruckEvaluation> evaluateDataset(const std::vector<DatasetEntry>& en
         evaluation.sizeClass = entry.sizeClass;
         evaluation.points = loaded.cloud->size();
         evaluation.expectsCompartment = entry.expectsCompartment;
+        evaluation.farLineSpacing = entry.farLineSpacing;
         const auto start = std::chrono::steady_clock::now();
         LocatorResult result;
         try {

@@ -25,6 +25,9 @@ struct DatasetEntry {
     Eigen::Vector3d forward = Eigen::Vector3d::UnitX();
     double length = 0.0, width = 0.0, height = 0.0;
     bool expectsCompartment = true;  // false: a flatbed or an empty bay, "no compartment" is right
+    // Metres between neighbouring scan lines at the compartment's corner farthest from the
+    // scanner (issue 14: the accuracy against line spacing); 0 when the truth does not say.
+    double farLineSpacing = 0.0;
 };
 
 struct DatasetSettings {

@@ -21,6 +21,7 @@ struct TruckEvaluation {
     AddScore score;          // meaningful when located
     double runtimeMs = 0.0;  // loaded cloud to result
     std::size_t points = 0;
+    double farLineSpacing = 0.0;  // metres between scan lines at the farthest corner; 0 = not known
 
     // Handed to the robot but more than 10 % off by label: it would load into the wrong place.
     bool falseLocalisation() const {
