@@ -1,18 +1,29 @@
 #!/usr/bin/env bash
 # Accuracy and timing of whole scans on the simulated devices (real Modbus TCP and UDP on
-# loopback, real time): `bench/device_scan_eval.sh BUILD_DIR SPEED_DEG_PER_S FIRST_SEED COUNT`.
+# loopback, real time): `bench/device_scan_eval.sh BUILD_DIR SPEED FIRST_SEED COUNT`, SPEED in deg/s,
+# or fine / fast: the speed the site's plan picks for that line spacing (issue 14).
 set -euo pipefail
 build=${1:-build}; speed=${2:-30}; first=${3:-7101}; count=${4:-10}
 out=$(mktemp -d)
 for ((seed = first; seed < first + count; ++seed)); do
-  "$build/bin/wltcl-cli" scan --simulated --seed "$seed" --speed "$speed" --output "$out/$seed.json" 2>/dev/null || true
+  case "$speed" in
+    fine|fast) how=(--density "$speed") ;;
+    *) how=(--speed "$speed") ;;
+  esac
+  "$build/bin/wltcl-cli" scan --simulated --seed "$seed" "${how[@]}" --output "$out/$seed.json" 2>/dev/null || true
 done
 python3 - "$out" "$speed" <<'PY'
 import json, pathlib, statistics, sys
 rows = [json.load(open(p)) for p in sorted(pathlib.Path(sys.argv[1]).glob("*.json"))]
 errors = [r["simulation"]["relative_error_percent"] for r in rows if "relative_error_percent" in r.get("simulation", {})]
 located = sum(1 for r in rows if r.get("result", {}).get("status") == "ok")
-print(f"speed {sys.argv[2]} deg/s, {len(rows)} scans, {located} located")
+print(f"sweep {sys.argv[2]}, {len(rows)} scans, {located} located")
+plans = [r["scan"]["plan"] for r in rows if "summary" in r["scan"].get("plan", {})]
+if plans:
+    print("plan, first scan:", plans[0]["summary"])
+times = [r["press_to_corners_s"] for r in rows if "press_to_corners_s" in r]
+if times:
+    print(f"press to corners s: median {statistics.median(times):.1f}, max {max(times):.1f}")
 print(f"within 5 %: {sum(e < 5 for e in errors)}/{len(rows)}, within 10 %: {sum(e < 10 for e in errors)}/{len(rows)}")
 if errors:
     print(f"relative error %: mean {statistics.mean(errors):.2f}, median {statistics.median(errors):.2f}, max {max(errors):.2f}")

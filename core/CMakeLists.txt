@@ -43,6 +43,7 @@ add_library(wltcl_core
   src/calibration/calibration_file.cpp
   src/calibration/board_finder.cpp
   src/world_frame/board_detail_plan.cpp
+  src/world_frame/locate_sweep_plan.cpp
   src/world_frame/board_rim.cpp
   src/world_frame/known_circle_fit.cpp
   src/world_frame/reflector_fit.cpp

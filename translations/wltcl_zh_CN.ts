@@ -456,6 +456,10 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
             <source>Sweep %1-%2 deg at %3 deg/s; %4 s from press to result</source>
             <translation>扫描 %1-%2 度，%3 度/秒；从按下到结果 %4 秒</translation>
         </message>
+        <message>
+            <source>Plan from the site: %1</source>
+            <translation>按场地规划：%1</translation>
+        </message>
     </context>
     <context>
         <name>wltcl::ui::ResultDock</name>
@@ -779,6 +783,10 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
             <source>The sweep speed must be above 0</source>
             <translation>扫描速度必须大于 0</translation>
         </message>
+        <message>
+            <source>The Locate truck sweep must be fine, fast or fixed, not &apos;%1&apos;</source>
+            <translation>定位扫描方式必须是精细、快速或固定，而不是“%1”</translation>
+        </message>
     </context>
     <context>
         <name>wltcl::ui::SettingsDialog</name>
@@ -841,6 +849,26 @@ Locates fenced truck compartments with a rotating 2-D LiDAR.</source>
         <message>
             <source>Speed</source>
             <translation>速度</translation>
+        </message>
+        <message>
+            <source>Fine: 6 cm between scan lines at the parking area&apos;s far corner</source>
+            <translation>精细：停车区最远角处扫描线间距 6 厘米</translation>
+        </message>
+        <message>
+            <source>Fast: 8 cm, quicker; about one truck in ten is withheld instead</source>
+            <translation>快速：8 厘米，更快；约十分之一的车辆改为保留不交付</translation>
+        </message>
+        <message>
+            <source>Fixed: always the speed above</source>
+            <translation>固定：始终使用上面的速度</translation>
+        </message>
+        <message>
+            <source>With a site, Locate truck sweeps only the angles that see the parking area, at the fastest speed that keeps this spacing (docs/benchmarks.md, line spacing).</source>
+            <translation>有场地时，定位卡车只扫描能看到停车区的角度，并以保持此间距的最快速度扫描（docs/benchmarks.md，扫描线间距）。</translation>
+        </message>
+        <message>
+            <source>Locate truck sweep</source>
+            <translation>定位扫描</translation>
         </message>
         <message>
             <source>Results for the robot</source>

@@ -8,6 +8,8 @@
 #include <signal.h>
 
 #include <atomic>
+#include <chrono>
+#include <utility>
 #include <cmath>
 
 #include "cli_command.h"
@@ -18,6 +20,7 @@
 #include "wltcl/core/io/cloud_io.h"
 #include "wltcl/core/keypoints/locator_result_json.h"
 #include "wltcl/core/measurement/raw_sweep_file.h"
+#include "wltcl/core/world_frame/locate_sweep_plan.h"
 #include "wltcl/hardware/publishing/plc_result_publisher.h"
 #include "wltcl/hardware/simulation/simulated_devices.h"
 #include "wltcl/hardware/sweep/board_detail_sweep.h"
@@ -61,6 +64,13 @@ public:
     void report(double, std::string_view) override {}
     bool cancelRequested() const override { return stopRequested.load(); }
 };
+
+std::pair<std::string, core::SweepDensity> densityOption(const QCommandLineParser& parser) {
+    const std::string name = parser.isSet(QStringLiteral("density")) ? parser.value(QStringLiteral("density")).toStdString() : "fine";
+    if (name == "fine") return {name, core::SweepDensity::fine()};
+    if (name == "fast") return {name, core::SweepDensity::fast()};
+    throw core::InputError("--density expects fine or fast, not '" + name + "'");
+}
 
 const char* statusName(hardware::ResultStatus status) {
     switch (status) {
@@ -127,7 +137,14 @@ void addOptions(QCommandLineParser& parser) {
     parser.addOption({QStringLiteral("params"), QStringLiteral("Locator parameters (JSON)."), QStringLiteral("file")});
     parser.addOption({QStringLiteral("start"), QStringLiteral("Sweep start, degrees (default 0)."), QStringLiteral("deg")});
     parser.addOption({QStringLiteral("end"), QStringLiteral("Sweep end, degrees (default 180)."), QStringLiteral("deg")});
-    parser.addOption({QStringLiteral("speed"), QStringLiteral("Sweep speed, deg/s (default 7.5)."), QStringLiteral("deg/s")});
+    parser.addOption({QStringLiteral("speed"),
+                      QStringLiteral("Sweep speed, deg/s (default: with a site, the fastest the --density allows; "
+                                     "without one, 7.5)."),
+                      QStringLiteral("deg/s")});
+    parser.addOption({QStringLiteral("density"),
+                      QStringLiteral("With a site: fine (6 cm between scan lines at the parking area's far corner, "
+                                     "the default) or fast (8 cm: quicker, about one truck in ten withheld instead)."),
+                      QStringLiteral("name")});
     parser.addOption({QStringLiteral("no-publish"), QStringLiteral("Locate, but leave the PLC's result block alone.")});
     parser.addOption({QStringLiteral("cloud-out"), QStringLiteral("Save the platform-frame cloud (.pcd/.ply)."),
                       QStringLiteral("file")});
@@ -262,16 +279,30 @@ int runScan(const QStringList& arguments) {
             if (!plcAddress) throw core::InputError("--plc expects <IPv4 address>[:port], e.g. 192.168.0.10:502");
         }
 
-        // With a site, Locate truck sweeps only the angles that see the parking area (issue 14).
-        Json plan;
-        if (site && !parser.isSet(QStringLiteral("start")) && !parser.isSet(QStringLiteral("end")) &&
-            !parser.isSet(QStringLiteral("detail-boards"))) {
-            settings.plan = hardware::narrowedTo(settings.plan, core::parkingAreaWindow(*site, settings.mounting));
+        // With a site, Locate truck sweeps only the angles that see the parking area, at the fastest
+        // speed that keeps the line spacing the locator needs at the area's far corner (issue 14).
+        const bool fromSite = site && !parser.isSet(QStringLiteral("start")) && !parser.isSet(QStringLiteral("end")) &&
+                              !parser.isSet(QStringLiteral("detail-boards"));
+        Json plan = {{"from_site", fromSite}};
+        if (fromSite) {
+            const auto [densityName, density] = densityOption(parser);
+            const core::LocateSweepPlan located =
+                parser.isSet(QStringLiteral("speed"))
+                    ? core::planLocateSweepAt(*site, settings.mounting, settings.plan.speedMdps / 1000.0, density)
+                    : core::planLocateSweep(*site, settings.mounting, density);
+            settings.plan = hardware::narrowedTo(settings.plan, located.window);
+            settings.plan.speedMdps = static_cast<std::int32_t>(std::lround(located.speedDegreesPerSecond * 1000.0));
+            settings.plan.accelerationMdps2 = static_cast<std::int32_t>(std::lround(located.accelerationDegreesPerSecond2 * 1000.0));
+            plan.update({{"density", parser.isSet(QStringLiteral("speed")) ? "speed given" : densityName},
+                         {"line_spacing_m", located.lineSpacingMetres},
+                         {"farthest_m", located.farthestMetres},
+                         {"expected_s", located.seconds},
+                         {"summary", located.summary()}});
+            std::cerr << "wltcl-cli: plan: " << located.summary() << '\n';
         }
-        plan = {{"start_deg", settings.plan.startMdeg / 1000.0},
-                {"end_deg", settings.plan.endMdeg / 1000.0},
-                {"speed_deg_per_s", settings.plan.speedMdps / 1000.0},
-                {"from_site", site && !parser.isSet(QStringLiteral("start")) && !parser.isSet(QStringLiteral("end"))}};
+        plan.update({{"start_deg", settings.plan.startMdeg / 1000.0},
+                     {"end_deg", settings.plan.endMdeg / 1000.0},
+                     {"speed_deg_per_s", settings.plan.speedMdps / 1000.0}});
         hardware::PlcClient plc(*plcAddress);
         if (!plc.connect()) {
             printError(plc.lastError().message);
@@ -297,8 +328,11 @@ int runScan(const QStringList& arguments) {
             hardware::PlcResultPublisher publisher(plc);
             const bool publish = !parser.isSet(QStringLiteral("no-publish")) && publisher.begin();
             const core::CompartmentLocator locator(parameters);
+            const auto pressed = std::chrono::steady_clock::now();
             const hardware::LocateTruckOutcome outcome =
                 hardware::locateTruck(plc, orchestrator, *site, locator, publish ? &publisher : nullptr, progress);
+            // Press to corners at the PLC: what the operator and the robot wait for.
+            document["press_to_corners_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - pressed).count();
             scan = outcome.scan;
             document["summary"] = outcome.summary;
             document["published"] = publish && !outcome.publishFailed ? statusName(outcome.published) : "not_published";

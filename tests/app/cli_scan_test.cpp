@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+
 #include "cli_runner.h"
 
 namespace wltcl::testing {
@@ -35,9 +37,21 @@ TEST(CliScanTest, ScansTheSimulatedBayInProcessAndLocatesTheTruck) {
     EXPECT_GT(plan["start_deg"].get<double>(), 0.0) << plan.dump();
     EXPECT_LT(plan["end_deg"].get<double>(), 180.0) << plan.dump();
     EXPECT_LT(document["simulation"]["relative_error_percent"].get<double>(), 5.0);
+    // The speed was given, so the plan says what spacing it buys: 1.2 deg between lines at 25 Hz.
+    EXPECT_EQ(plan["density"], "speed given");
+    EXPECT_NEAR(plan["line_spacing_m"].get<double>(), plan["farthest_m"].get<double>() * 1.2 * M_PI / 180.0, 1e-6);
+    EXPECT_NE(plan["summary"].get<std::string>().find("at 30.0 deg/s"), std::string::npos) << plan.dump();
+    EXPECT_NE(run.standardError.find("plan: sweep"), std::string::npos) << "the plan is logged";
+    EXPECT_GT(document["press_to_corners_s"].get<double>(), plan["expected_s"].get<double>() * 0.8);
     EXPECT_NE(run.standardError.find("sweeping"), std::string::npos) << "state changes are logged";
     EXPECT_TRUE(std::filesystem::exists(cloud));
     std::filesystem::remove(cloud);
+}
+
+TEST(CliScanTest, AnUnknownSweepDensityIsRefusedNamingTheChoices) {
+    const CliRun run = runCli({"scan", "--simulated", "--density", "quick"});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.standardError.find("--density expects fine or fast, not 'quick'"), std::string::npos) << run.standardError;
 }
 
 TEST(CliScanTest, ScansTheDevicesOfASeparateSimulatorProcess) {

@@ -35,7 +35,7 @@ wltcl_add_gtest(wltcl_core_independent_scenes_test LABELS integration
 wltcl_add_gtest(wltcl_core_world_frame_test LABELS unit
   SOURCES world_frame/world_frame_test.cpp world_frame/vehicle_presence_test.cpp
           world_frame/known_circle_fit_test.cpp world_frame/board_fit_test.cpp
-          world_frame/board_detail_plan_test.cpp
+          world_frame/board_detail_plan_test.cpp world_frame/locate_sweep_plan_test.cpp
   LIBRARIES wltcl_test_support)
 wltcl_add_gtest(wltcl_core_calibration_test LABELS unit
   SOURCES calibration/calibration_test.cpp calibration/streaming_test.cpp

@@ -1,5 +1,6 @@
 // Settings: the dialog refuses values that cannot work and says why; settings persist; the
 // window follows them (devices, result destination).
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QRadioButton>
@@ -46,6 +47,22 @@ private slots:
         QVERIFY(dialog.problemText().contains(QStringLiteral("sweep")));
     }
 
+    // "Fast" versus "fine" is the trade-off of a shift supervisor counting trucks per hour; the
+    // dialog offers the three ways and a hand-edited settings file with another word is refused.
+    void theLocateSweepDensityIsChosenInTheDialogAndChecked() {
+        AppSettings settings;
+        settings.sweepDensity = QStringLiteral("fast");
+        wltcl::ui::SettingsDialog dialog(settings);
+        QCOMPARE(dialog.settings().sweepDensity, QStringLiteral("fast"));
+        auto* combo = dialog.findChild<QComboBox*>(QStringLiteral("sweepDensity"));
+        QVERIFY(combo);
+        QCOMPARE(combo->count(), 3);
+        combo->setCurrentIndex(combo->findData(QStringLiteral("fixed")));
+        QCOMPARE(dialog.settings().sweepDensity, QStringLiteral("fixed"));
+        settings.sweepDensity = QStringLiteral("quick");
+        QVERIFY(settings.problem().contains(QStringLiteral("'quick'")));
+    }
+
     void aParametersFileIsCheckedAndUsed() {
         QTemporaryDir folder;
         const QString bad = folder.filePath(QStringLiteral("bad.json")), good = folder.filePath(QStringLiteral("good.json"));
@@ -79,6 +96,7 @@ private slots:
         chosen.siteFile = QStringLiteral("/srv/bay3/site.json");
         chosen.parametersFile = QStringLiteral("/srv/bay3/locator.json");
         chosen.sweepSpeedDegreesPerSecond = 10.0;
+        chosen.sweepDensity = QStringLiteral("fast");
         chosen.resultTarget = AppSettings::ResultTarget::OwnServer;
         chosen.language = QStringLiteral("zh_CN");
         chosen.metres = true;
@@ -94,6 +112,7 @@ private slots:
         QCOMPARE(loaded.siteFile, chosen.siteFile);
         QCOMPARE(loaded.parametersFile, chosen.parametersFile);
         QCOMPARE(loaded.sweepSpeedDegreesPerSecond, 10.0);
+        QCOMPARE(loaded.sweepDensity, QStringLiteral("fast"));
         QCOMPARE(loaded.resultTarget, AppSettings::ResultTarget::OwnServer);
         QCOMPARE(loaded.language, QStringLiteral("zh_CN"));
         QVERIFY(loaded.metres);

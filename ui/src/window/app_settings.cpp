@@ -39,6 +39,7 @@ AppSettings AppSettings::load(const QSettings& store) {
     s.sweepStartDegrees = store.value(QStringLiteral("sweep/start_deg"), s.sweepStartDegrees).toDouble();
     s.sweepEndDegrees = store.value(QStringLiteral("sweep/end_deg"), s.sweepEndDegrees).toDouble();
     s.sweepSpeedDegreesPerSecond = store.value(QStringLiteral("sweep/speed_deg_s"), s.sweepSpeedDegreesPerSecond).toDouble();
+    s.sweepDensity = store.value(QStringLiteral("sweep/density"), s.sweepDensity).toString();
     s.resultTarget = store.value(QStringLiteral("results/target")).toString() == QLatin1String("server") ? ResultTarget::OwnServer
                                                                                                       : ResultTarget::Plc;
     s.resultServerAddress = store.value(QStringLiteral("results/server_address"), s.resultServerAddress).toString();
@@ -61,6 +62,7 @@ void AppSettings::save(QSettings& store) const {
     store.setValue(QStringLiteral("sweep/start_deg"), sweepStartDegrees);
     store.setValue(QStringLiteral("sweep/end_deg"), sweepEndDegrees);
     store.setValue(QStringLiteral("sweep/speed_deg_s"), sweepSpeedDegreesPerSecond);
+    store.setValue(QStringLiteral("sweep/density"), sweepDensity);
     store.setValue(QStringLiteral("results/target"), resultTarget == ResultTarget::OwnServer ? QStringLiteral("server") : QStringLiteral("plc"));
     store.setValue(QStringLiteral("results/server_address"), resultServerAddress);
     store.setValue(QStringLiteral("results/server_port"), resultServerPort);
@@ -98,6 +100,9 @@ QString AppSettings::problem() const {
         return QCoreApplication::translate("wltcl::ui::AppSettings", "The sweep must end above its start angle");
     if (!(sweepSpeedDegreesPerSecond > 0.0))
         return QCoreApplication::translate("wltcl::ui::AppSettings", "The sweep speed must be above 0");
+    if (sweepDensity != QLatin1String("fine") && sweepDensity != QLatin1String("fast") && sweepDensity != QLatin1String("fixed"))
+        return QCoreApplication::translate("wltcl::ui::AppSettings", "The Locate truck sweep must be fine, fast or fixed, not '%1'")
+            .arg(sweepDensity);
     return {};
 }
 

@@ -48,8 +48,10 @@ void DeviceSession::publishToPlc() {
 
 int DeviceSession::resultServerPort() const { return resultServer_ ? resultServer_->port() : 0; }
 
-void DeviceSession::setSweep(double startDegrees, double endDegrees, double speedDegreesPerSecond) {
+void DeviceSession::setSweep(double startDegrees, double endDegrees, double speedDegreesPerSecond,
+                             std::optional<core::SweepDensity> locateDensity) {
     if (simulated_) return;
+    locateDensity_ = locateDensity;
     scanSettings_.plan.startMdeg = static_cast<std::int32_t>(std::lround(startDegrees * 1000));
     scanSettings_.plan.endMdeg = static_cast<std::int32_t>(std::lround(endDegrees * 1000));
     scanSettings_.plan.speedMdps = static_cast<std::int32_t>(std::lround(speedDegreesPerSecond * 1000));
@@ -172,20 +174,31 @@ bool DeviceSession::start(bool locate, QtProgress* progress) {
     const auto site = site_;
     const auto parameters = locatorParameters_;
     bool planFromSite = false;
+    std::string planSummary;
     if (locate && site) {
-        // Locate truck sweeps only the angles that see the parking area, within the configured sweep.
-        const hardware::SweepPlan narrowed = hardware::narrowedTo(settings.plan, core::parkingAreaWindow(*site, settings.mounting));
-        planFromSite = narrowed.startMdeg != settings.plan.startMdeg || narrowed.endMdeg != settings.plan.endMdeg;
+        // Locate truck sweeps only the angles that see the parking area, within the configured sweep,
+        // and, with a density, at the fastest speed that keeps it (issue 14).
+        const core::LocateSweepPlan located =
+            locateDensity_ ? core::planLocateSweep(*site, settings.mounting, *locateDensity_)
+                           : core::planLocateSweepAt(*site, settings.mounting, settings.plan.speedMdps / 1000.0, core::SweepDensity{});
+        const hardware::SweepPlan narrowed = hardware::narrowedTo(settings.plan, located.window);
+        planFromSite = narrowed.startMdeg != settings.plan.startMdeg || narrowed.endMdeg != settings.plan.endMdeg || locateDensity_;
         settings.plan = narrowed;
+        if (locateDensity_) {
+            settings.plan.speedMdps = static_cast<std::int32_t>(std::lround(located.speedDegreesPerSecond * 1000.0));
+            settings.plan.accelerationMdps2 = static_cast<std::int32_t>(std::lround(located.accelerationDegreesPerSecond2 * 1000.0));
+        }
+        planSummary = located.summary();
     }
     hardware::LakibeamReceiver* lidar = lidar_.get();
     hardware::ResultServer* server = resultServer_.get();
     const auto pressed = std::chrono::steady_clock::now();
-    link_->post([this, locate, settings, site, parameters, lidar, server, progress, planFromSite, pressed](hardware::PlcClient& plc) {
+    link_->post([this, locate, settings, site, parameters, lidar, server, progress, planFromSite, planSummary, pressed](hardware::PlcClient& plc) {
         auto result = std::make_shared<DeviceJobResult>();
         result->locate = locate;
         result->plan = settings.plan;
         result->planFromSite = planFromSite;
+        result->planSummary = planSummary;
         hardware::SweepOrchestrator orchestrator(*lidar, settings, [this](hardware::SweepState state, const std::string& detail) {
             const QString name = QString::fromUtf8(hardware::toString(state)), text = QString::fromStdString(detail);
             QMetaObject::invokeMethod(this, [this, name, text] { emit sweepStateChanged(name, text); }, Qt::QueuedConnection);

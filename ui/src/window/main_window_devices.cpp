@@ -122,7 +122,11 @@ bool MainWindow::applySettings(const AppSettings& settings) {
             deviceDock_->setLidarSource({});
             break;
     }
-    devices_->setSweep(settings.sweepStartDegrees, settings.sweepEndDegrees, settings.sweepSpeedDegreesPerSecond);
+    const std::optional<core::SweepDensity> density =
+        settings.sweepDensity == QLatin1String("fast")   ? std::optional(core::SweepDensity::fast())
+        : settings.sweepDensity == QLatin1String("fine") ? std::optional(core::SweepDensity::fine())
+                                                         : std::nullopt;
+    devices_->setSweep(settings.sweepStartDegrees, settings.sweepEndDegrees, settings.sweepSpeedDegreesPerSecond, density);
     if (!settings.calibrationFile.isEmpty() && settings.devices == AppSettings::Devices::Real) {
         QString problem;
         if (devices_->loadCalibration(settings.calibrationFile, &problem)) log(tr("Calibration %1 in use").arg(settings.calibrationFile));
@@ -244,6 +248,7 @@ void MainWindow::onDeviceJobDone(const DeviceJobResult& job) {
         job.locate ? emit locateFinished(false) : emit scanFinished(false);
         return;
     }
+    if (!job.planSummary.empty()) log(tr("Plan from the site: %1").arg(QString::fromStdString(job.planSummary)));
     log((job.planFromSite ? tr("Sweep %1-%2 deg at %3 deg/s, the angles that see the parking area; %4 s from press to result")
                           : tr("Sweep %1-%2 deg at %3 deg/s; %4 s from press to result"))
             .arg(job.plan.startMdeg / 1000.0, 0, 'f', 1)

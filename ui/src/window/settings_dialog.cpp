@@ -121,6 +121,15 @@ QWidget* SettingsDialog::sweepGroup(const AppSettings& s) {
     form->addRow(tr("Start angle"), sweepStart_);
     form->addRow(tr("End angle"), sweepEnd_);
     form->addRow(tr("Speed"), sweepSpeed_);
+    sweepDensity_ = new QComboBox;
+    sweepDensity_->setObjectName(QStringLiteral("sweepDensity"));
+    sweepDensity_->addItem(tr("Fine: 6 cm between scan lines at the parking area's far corner"), QStringLiteral("fine"));
+    sweepDensity_->addItem(tr("Fast: 8 cm, quicker; about one truck in ten is withheld instead"), QStringLiteral("fast"));
+    sweepDensity_->addItem(tr("Fixed: always the speed above"), QStringLiteral("fixed"));
+    sweepDensity_->setCurrentIndex(std::max(0, sweepDensity_->findData(s.sweepDensity)));
+    sweepDensity_->setToolTip(tr("With a site, Locate truck sweeps only the angles that see the parking area, at the "
+                                 "fastest speed that keeps this spacing (docs/benchmarks.md, line spacing)."));
+    form->addRow(tr("Locate truck sweep"), sweepDensity_);
     return group;
 }
 
@@ -162,6 +171,7 @@ AppSettings SettingsDialog::settings() const {
     s.sweepStartDegrees = sweepStart_->value();
     s.sweepEndDegrees = sweepEnd_->value();
     s.sweepSpeedDegreesPerSecond = sweepSpeed_->value();
+    s.sweepDensity = sweepDensity_->currentData().toString();
     s.resultTarget = resultTarget_->currentIndex() == 1 ? AppSettings::ResultTarget::OwnServer : AppSettings::ResultTarget::Plc;
     s.resultServerAddress = serverAddress_->text().trimmed();
     s.resultServerPort = static_cast<quint16>(serverPort_->value());

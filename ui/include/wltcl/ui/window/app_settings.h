@@ -27,6 +27,10 @@ struct AppSettings {
     QString parametersFile;                 // empty: the locator's defaults (docs/parameters.md)
     std::uint64_t simulatedSeed = 1;
     double sweepStartDegrees = 0.0, sweepEndDegrees = 180.0, sweepSpeedDegreesPerSecond = 7.5;
+    // How Locate truck sweeps with a site: "fine" or "fast" plan the speed from the line spacing
+    // the locator needs at the parking area's far corner (core::SweepDensity); "fixed" keeps the
+    // speed above.
+    QString sweepDensity = QStringLiteral("fine");
     ResultTarget resultTarget = ResultTarget::Plc;
     QString resultServerAddress = QStringLiteral("127.0.0.1");
     quint16 resultServerPort = 1502;

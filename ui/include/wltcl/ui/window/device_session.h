@@ -14,6 +14,7 @@
 #include "wltcl/core/common/point_types.h"
 
 #include "wltcl/core/keypoints/locator_parameters.h"
+#include "wltcl/core/world_frame/locate_sweep_plan.h"
 #include "wltcl/core/world_frame/site_file.h"
 #include "wltcl/hardware/plc/plc_client.h"
 #include "wltcl/hardware/sweep/truck_locating.h"
@@ -35,6 +36,7 @@ struct DeviceJobResult {
     hardware::LocateTruckOutcome outcome; // outcome.scan always; the rest when locating
     hardware::SweepPlan plan;             // what the platform was asked to sweep
     bool planFromSite = false;            // narrowed to the angles that see the parking area
+    std::string planSummary;              // the site's plan in words, when planned from the site
     double seconds = 0.0;                 // press to result
 };
 
@@ -64,7 +66,9 @@ public:
     // The LiDAR's mounting from a calibration file (wltcl-cli calibrate or the wizard).
     bool loadCalibration(const QString& path, QString* problem);
     // The sweep for real devices (the simulated bay keeps its quick 30 deg/s).
-    void setSweep(double startDegrees, double endDegrees, double speedDegreesPerSecond);
+    // With a density, Locate truck plans its speed from the site (core::planLocateSweep).
+    void setSweep(double startDegrees, double endDegrees, double speedDegreesPerSecond,
+                  std::optional<core::SweepDensity> locateDensity = std::nullopt);
 
     hardware::PlcLink* link() const { return link_.get(); }
     hardware::LakibeamReceiver* lidar() const { return lidar_.get(); }
@@ -109,6 +113,7 @@ private:
     std::unique_ptr<hardware::ResultServer> resultServer_;  // used from the PLC worker during jobs
     std::optional<core::Site> site_;
     hardware::ScanSettings scanSettings_;
+    std::optional<core::SweepDensity> locateDensity_;
     core::LocatorParameters locatorParameters_;
     QString description_, lidarProblem_;
     QString lidarConfiguration_;  // host[:port] of the LiDAR's HTTP API

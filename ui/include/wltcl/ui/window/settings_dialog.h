@@ -47,6 +47,7 @@ private:
     QLineEdit* siteFile_ = nullptr;
     QLineEdit* parametersFile_ = nullptr;
     QDoubleSpinBox *sweepStart_ = nullptr, *sweepEnd_ = nullptr, *sweepSpeed_ = nullptr;
+    QComboBox* sweepDensity_ = nullptr;
     QComboBox* resultTarget_ = nullptr;
     QLineEdit* serverAddress_ = nullptr;
     QSpinBox* serverPort_ = nullptr;
