@@ -31,5 +31,8 @@ print("points per scan: median", statistics.median(r["scan"]["points"] for r in 
 print("last line to cloud ms: median", round(statistics.median(r["scan"]["last_line_to_cloud_ms"] for r in rows), 1))
 print("locate ms: median", round(statistics.median(r["result"]["timing_ms"]["total"] for r in rows if "result" in r), 1))
 print("lost LiDAR packets:", sum(r["scan"]["lidar"]["lost_packets"] for r in rows))
+for path, r in zip(sorted(pathlib.Path(sys.argv[1]).glob("*.json")), rows):
+    if r.get("result", {}).get("status") != "ok":
+        print(f"seed {path.stem}: {r.get('result', {}).get('status', r['scan']['state'])}: {r.get('summary', r['scan'].get('reason', ''))}")
 PY
 rm -rf "$out"

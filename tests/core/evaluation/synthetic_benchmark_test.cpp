@@ -41,6 +41,18 @@ protected:
         return evaluateDataset(entries, LocatorParameters{}, progress);
     }
 
+    // One truck of a wide development dataset, regenerated exactly as it was in the dataset of
+    // `count` trucks (a dataset's trucks depend on its count).
+    TruckEvaluation developmentTruck(ScanVariant variant, std::uint64_t seed, std::size_t index, std::size_t count = 200) {
+        std::filesystem::remove_all(folder_);
+        const auto results = evaluate(variant, count, seed, TruckPopulation::Wide, {index});
+        if (results.size() != 1) {
+            ADD_FAILURE() << "truck " << index << " of " << count << " of seed " << seed << " was not generated";
+            return {};
+        }
+        return results.front();
+    }
+
     std::map<std::string, ClassSummary> run(ScanVariant variant, std::size_t count, std::uint64_t seed,
                                             TruckPopulation population = TruckPopulation::Classic) {
         return summarise(evaluate(variant, count, seed, population));
@@ -152,9 +164,7 @@ TEST_F(SyntheticBenchmarkTest, ACargoFaceWithTheFloorRunningOnPastItIsNotTheEnd)
 // run on past it over an open top; past a headboard they run on only along a cab, whose roof
 // closes the top.
 TEST_F(SyntheticBenchmarkTest, ACargoFaceWithBothRailsRunningOnOverAnOpenTopIsNotTheEnd) {
-    const auto results = evaluate(ScanVariant::Standard, 200, 5102, TruckPopulation::Wide, {133});
-    ASSERT_EQ(results.size(), 1u);
-    expectLocatedWithinFivePercent(results, 0);
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5102, 133)}, 0);
 }
 
 // truck_0039 of 200 of development seed 5102: a 12.7 m truck on a sloped bay. Fitted in the
@@ -163,12 +173,11 @@ TEST_F(SyntheticBenchmarkTest, ACargoFaceWithBothRailsRunningOnOverAnOpenTopIsNo
 // rear. The world-frame fit won on its evidence. Two fits of one vehicle that disagree cannot
 // both be handed on.
 TEST_F(SyntheticBenchmarkTest, ALevelFitThatDisagreesWithTheFitAlongTheSlopeIsWithheld) {
-    const auto results = evaluate(ScanVariant::Standard, 200, 5102, TruckPopulation::Wide, {39});
-    ASSERT_EQ(results.size(), 1u);
-    EXPECT_FALSE(results[0].falseLocalisation());
-    EXPECT_TRUE(results[0].uncertain) << results[0].reason;
-    EXPECT_NE(results[0].reason.find("the fit along the vehicle's slope and the level fit disagree"), std::string::npos)
-        << results[0].reason;
+    const TruckEvaluation truck = developmentTruck(ScanVariant::Standard, 5102, 39);
+    EXPECT_FALSE(truck.falseLocalisation());
+    EXPECT_TRUE(truck.uncertain) << truck.reason;
+    EXPECT_NE(truck.reason.find("the fit along the vehicle's slope and the level fit disagree"), std::string::npos)
+        << truck.reason;
 }
 
 // truck_0058 of 200 of development seed 5101: a vehicle parked close beside, its body showing
@@ -176,17 +185,13 @@ TEST_F(SyntheticBenchmarkTest, ALevelFitThatDisagreesWithTheFitAlongTheSlopeIsWi
 // edges"): the strip up to the second held the neighbour's own body. A corridor of open ground
 // along the whole truck is enough to set the two apart.
 TEST_F(SyntheticBenchmarkTest, ANeighbourWithTwoEdgesLeavesACorridorOfOpenGround) {
-    const auto results = evaluate(ScanVariant::Standard, 200, 5101, TruckPopulation::Wide, {58});
-    ASSERT_EQ(results.size(), 1u);
-    expectLocatedWithinFivePercent(results, 0);
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5101, 58)}, 0);
 }
 
 // truck_0152 of 200 of development seed 5102: the neighbour's body leans towards the truck above
 // its long edge, into the strip beside the fence top; a corridor 0.4 m wide stays open.
 TEST_F(SyntheticBenchmarkTest, ANeighbourLeaningTowardsTheTruckLeavesACorridorOfOpenGround) {
-    const auto results = evaluate(ScanVariant::Standard, 200, 5102, TruckPopulation::Wide, {152});
-    ASSERT_EQ(results.size(), 1u);
-    expectLocatedWithinFivePercent(results, 0);
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5102, 152)}, 0);
 }
 
 // truck_0194 of 200 of development seed 5102: a small truck with its floor out of sight and a
@@ -196,13 +201,10 @@ TEST_F(SyntheticBenchmarkTest, ANeighbourLeaningTowardsTheTruckLeavesACorridorOf
 // foot with something taller beside it, or with nothing of the vehicle under it, is no foot.
 TEST_F(SyntheticBenchmarkTest, AWallsLowestEdgeThatMayBeAShadowLineIsNotTakenForItsFoot) {
     for (const ScanVariant variant : {ScanVariant::Standard, ScanVariant::NoEnds}) {
-        std::filesystem::remove_all(folder_);
-        const auto results = evaluate(variant, 200, 5102, TruckPopulation::Wide, {194});
-        ASSERT_EQ(results.size(), 1u);
-        EXPECT_FALSE(results[0].falseLocalisation()) << results[0].id;
-        EXPECT_TRUE(results[0].uncertain) << results[0].reason;
-        EXPECT_NE(results[0].reason.find("the bottom rests on the wall's lowest edge"), std::string::npos)
-            << results[0].reason;
+        const TruckEvaluation truck = developmentTruck(variant, 5102, 194);
+        EXPECT_FALSE(truck.falseLocalisation()) << truck.id;
+        EXPECT_TRUE(truck.uncertain) << truck.reason;
+        EXPECT_NE(truck.reason.find("the bottom rests on the wall's lowest edge"), std::string::npos) << truck.reason;
     }
 }
 
