@@ -277,14 +277,16 @@ double wallCoverAbove(const PointList& points, const Frame& frame, const Box& bo
     return static_cast<double>(std::count(seen.begin(), seen.end(), 1)) / cells;
 }
 
-const Edge* findBottomEdge(const std::vector<Edge>& edges, const Box& box, const PointList& points, const Frame& frame) {
+// `points` null: any lowest edge (a van's body ends at its lowest edge; only a fence's foot feeds
+// the floor's prior).
+const Edge* findBottomEdge(const std::vector<Edge>& edges, const Box& box, const PointList* points, const Frame& frame) {
     const double top = std::min(box.topLeft, box.topRight);
     const Edge* lowest = nullptr;
     for (const auto& e : edges) {
         const bool alongSide = std::abs(e.side - box.left) < kFootSideTolerance ||
                                std::abs(e.side - box.right) < kFootSideTolerance;
         if (!alongSide || e.height >= top - 0.2 || (lowest && e.height >= lowest->height)) continue;
-        if (wallCoverAbove(points, frame, box, e) >= kWallAboveFootCover) lowest = &e;
+        if (!points || wallCoverAbove(*points, frame, box, e) >= kWallAboveFootCover) lowest = &e;
     }
     return lowest;
 }
@@ -914,7 +916,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     const double top = std::min(box.topLeft, box.topRight);
     const double sideCentre = 0.5 * (box.left + box.right);
 
-    const Edge* footEdge = findBottomEdge(edges, box, points, frame);
+    const Edge* footEdge = findBottomEdge(edges, box, isBox ? nullptr : &points, frame);
     const bool hasFoot = footEdge != nullptr;
     const double foot = hasFoot ? footEdge->height : 0.0;
     const DetectedPlane* floor =
