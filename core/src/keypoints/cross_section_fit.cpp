@@ -408,7 +408,11 @@ std::optional<double> floorBandBelow(const PointList& points, const Frame& frame
 // Far from the scanner the fence tops thin out and their lines stop short; the floor seen up to
 // an end moves that end out (never in). The floor's points are measured directly: its plane's
 // rectangle leans with the plane's principal axis.
-void extendToFloorEnds(double floorHeight, const PointList& points, const Frame& frame, double tolerance, Box& box) {
+struct FloorReach {
+    double rear = 0.0, front = 0.0;
+};
+
+std::optional<FloorReach> floorReach(double floorHeight, const PointList& points, const Frame& frame, const Box& box) {
     std::vector<double> alongs;
     for (const auto& point : points) {
         const Eigen::Vector3d p = point.cast<double>();
@@ -416,10 +420,14 @@ void extendToFloorEnds(double floorHeight, const PointList& points, const Frame&
         if (std::abs(p.z() - floorHeight) < kRoofThickness && s < box.left - 0.05 && s > box.right + 0.05)
             alongs.push_back(frame.along(p));
     }
-    if (alongs.size() < kMinimumSurfacePoints) return;
-    const double front = quantile(alongs, 0.998), rear = quantile(alongs, 0.002);
-    if (front > box.front && front < box.front + tolerance) box.front = front;
-    if (rear < box.rear && rear > box.rear - tolerance) box.rear = rear;
+    if (alongs.size() < kMinimumSurfacePoints) return std::nullopt;
+    return FloorReach{quantile(alongs, 0.002), quantile(alongs, 0.998)};
+}
+
+void extendToFloorEnds(const std::optional<FloorReach>& reach, double tolerance, Box& box) {
+    if (!reach) return;
+    if (reach->front > box.front && reach->front < box.front + tolerance) box.front = reach->front;
+    if (reach->rear < box.rear && reach->rear > box.rear - tolerance) box.rear = reach->rear;
 }
 
 // Whether the floor runs on past a face across the box at `at`: seen from above, a floor covers
@@ -656,6 +664,26 @@ std::string railEndDetail(double spread) {
 double railEndSupport(double spread, double boxScale) {
     if (spread < kRailEndAgreement) return kRailEndSupport;
     return spread > kRailSpreadShare * boxScale ? kRailEndSpreadSupport : kRailEndDisagreeSupport;
+}
+
+// Where the two rails' ends disagree, the end at the longer one is the one seen: the other rail
+// thinned out or hid behind cargo. The floor is a surface of its own; when it ends there too,
+// within kFloorConfirmsEnd, two independent faces show the end.
+constexpr double kFloorConfirmsEnd = 0.2;
+
+void confirmRailEndsByTheFloor(const RailReach& rails, const std::optional<FloorReach>& floor, const Box& box, FaceLog& faces) {
+    if (!rails.valid || !floor) return;
+    auto confirm = [&](Face face, double end, double either, double both, double floorEnd) {
+        const double spread = std::abs(either - both);
+        if (spread < kRailEndAgreement || std::abs(end - either) > kFloorConfirmsEnd || std::abs(end - floorEnd) > kFloorConfirmsEnd)
+            return;
+        char text[160];
+        std::snprintf(text, sizeof text, "where the floor and the longer top rail end (the other rail's points stop %.1f m short)",
+                      spread);
+        faces.set(face, "edge", text, kRailEndSupport);
+    };
+    confirm(Face::Front, box.front, rails.frontEither, rails.frontBoth, floor->front);
+    confirm(Face::Rear, box.rear, rails.rearEither, rails.rearBoth, floor->rear);
 }
 
 CompartmentSpan spanOf(const Box& box, const Frame& frame) {
@@ -921,6 +949,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     const double foot = hasFoot ? footEdge->height : 0.0;
     const DetectedPlane* floor =
         isBox ? nullptr : findFloor(planes, box, frame, settings, hasFoot ? &foot : nullptr);
+    std::optional<FloorReach> floorEnds;
     if (floor) {
         box.bottom = floor->centroid.z();
         const double lowest = hasFoot ? foot - kFloorUnderCargo : box.bottom - kMaximumFloorAboveFoot - 0.3;
@@ -936,7 +965,9 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
             faces.set(Face::Bottom, "plane", "the floor plane", kFloorPlaneSupport);
         }
         const Box before = box;
-        extendToFloorEnds(box.bottom, points, frame, settings.endTolerance, box);
+        floorEnds = floorReach(box.bottom, points, frame, box);
+        extendToFloorEnds(floorEnds, settings.endTolerance, box);
+        confirmRailEndsByTheFloor(rails, floorEnds, box, faces);
         fit.evidence.push_back(describe("front end to the floor's end", before.front, box.front));
         fit.evidence.push_back(describe("rear end to the floor's end", before.rear, box.rear));
     } else if (hasFoot && isBox) {

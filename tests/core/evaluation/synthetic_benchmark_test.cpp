@@ -234,6 +234,21 @@ TEST_F(SyntheticBenchmarkTest, ACargoTopLargerThanTheFloorStripsBetweenCargoIsNo
     }
 }
 
+// The simulated bay of device seed 7103: cargo hides the far fence's top rail over its last
+// 5.5 m, so the two rails' ends disagree and the end at the near rail's was withheld at any
+// sweep speed (support 0.4), though the box was right within 5 cm. The floor ends there too:
+// two independent faces show the end.
+TEST_F(SyntheticBenchmarkTest, AnEndWhereTheFloorAndTheLongerRailEndIsHandedOn) {
+    const LoadingBay bay = makeLoadingBay(7103);
+    ASSERT_TRUE(bay.hasTruck);
+    const Cloud cloud = scanVehicle(bay.scene, ScanVariant::Standard, bay.yard, bay.scanner, 7103);
+    const LocatorResult result = CompartmentLocator().locate(cloud);
+    const auto& truth = bay.scene.truth;
+    const AddScore score = scoreKeyPoints(result.keyPoints, truth.keyPoints, truth.forward, truth.length, truth.width, truth.height);
+    EXPECT_TRUE(result.located()) << result.reason;
+    EXPECT_TRUE(score.correctByLabelAt(0.05)) << score.labelledError << " % off";
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";
