@@ -67,9 +67,9 @@ public:
 
 std::pair<std::string, core::SweepDensity> densityOption(const QCommandLineParser& parser) {
     const std::string name = parser.isSet(QStringLiteral("density")) ? parser.value(QStringLiteral("density")).toStdString() : "fine";
-    if (name == "fine") return {name, core::SweepDensity::fine()};
-    if (name == "fast") return {name, core::SweepDensity::fast()};
-    throw core::InputError("--density expects fine or fast, not '" + name + "'");
+    const auto density = core::sweepDensityNamed(name);
+    if (!density) throw core::InputError("--density expects fine or fast, not '" + name + "'");
+    return {name, *density};
 }
 
 const char* statusName(hardware::ResultStatus status) {
@@ -290,9 +290,7 @@ int runScan(const QStringList& arguments) {
                 parser.isSet(QStringLiteral("speed"))
                     ? core::planLocateSweepAt(*site, settings.mounting, settings.plan.speedMdps / 1000.0, density)
                     : core::planLocateSweep(*site, settings.mounting, density);
-            settings.plan = hardware::narrowedTo(settings.plan, located.window);
-            settings.plan.speedMdps = static_cast<std::int32_t>(std::lround(located.speedDegreesPerSecond * 1000.0));
-            settings.plan.accelerationMdps2 = static_cast<std::int32_t>(std::lround(located.accelerationDegreesPerSecond2 * 1000.0));
+            settings.plan = hardware::followingLocatePlan(settings.plan, located);
             plan.update({{"density", parser.isSet(QStringLiteral("speed")) ? "speed given" : densityName},
                          {"line_spacing_m", located.lineSpacingMetres},
                          {"farthest_m", located.farthestMetres},

@@ -49,6 +49,12 @@ std::string LocateSweepPlan::summary() const {
     return text;
 }
 
+std::optional<SweepDensity> sweepDensityNamed(const std::string& name) {
+    if (name == "fine") return SweepDensity::fine();
+    if (name == "fast") return SweepDensity::fast();
+    return std::nullopt;
+}
+
 LocateSweepPlan planLocateSweep(const Site& site, const LidarMounting& mounting, const SweepDensity& density) {
     if (!(density.lineSpacingMetres > 0.0)) throw InputError("the line spacing of a sweep must be positive");
     const double farthest = std::max(farthestFromAxis(site), 1.0);

@@ -161,6 +161,13 @@ SweepPlan narrowedTo(const SweepPlan& plan, const core::PlatformWindow& window) 
     return narrowed.endMdeg > narrowed.startMdeg ? narrowed : plan;
 }
 
+SweepPlan followingLocatePlan(const SweepPlan& plan, const core::LocateSweepPlan& located) {
+    SweepPlan following = narrowedTo(plan, located.window);
+    following.speedMdps = static_cast<std::int32_t>(std::lround(located.speedDegreesPerSecond * 1000.0));
+    following.accelerationMdps2 = static_cast<std::int32_t>(std::lround(located.accelerationDegreesPerSecond2 * 1000.0));
+    return following;
+}
+
 std::chrono::milliseconds SweepPlan::timeout() const {
     return travelTime(std::int64_t{endMdeg} - startMdeg, speedMdps, accelerationMdps2) + timeoutMargin;
 }

@@ -1,3 +1,4 @@
+#include "wltcl/core/world_frame/locate_sweep_plan.h"
 #include "wltcl/ui/window/app_settings.h"
 
 #include <QCoreApplication>
@@ -100,7 +101,7 @@ QString AppSettings::problem() const {
         return QCoreApplication::translate("wltcl::ui::AppSettings", "The sweep must end above its start angle");
     if (!(sweepSpeedDegreesPerSecond > 0.0))
         return QCoreApplication::translate("wltcl::ui::AppSettings", "The sweep speed must be above 0");
-    if (sweepDensity != QLatin1String("fine") && sweepDensity != QLatin1String("fast") && sweepDensity != QLatin1String("fixed"))
+    if (sweepDensity != QLatin1String("fixed") && !core::sweepDensityNamed(sweepDensity.toStdString()))
         return QCoreApplication::translate("wltcl::ui::AppSettings", "The Locate truck sweep must be fine, fast or fixed, not '%1'")
             .arg(sweepDensity);
     return {};

@@ -181,13 +181,9 @@ bool DeviceSession::start(bool locate, QtProgress* progress) {
         const core::LocateSweepPlan located =
             locateDensity_ ? core::planLocateSweep(*site, settings.mounting, *locateDensity_)
                            : core::planLocateSweepAt(*site, settings.mounting, settings.plan.speedMdps / 1000.0, core::SweepDensity{});
-        const hardware::SweepPlan narrowed = hardware::narrowedTo(settings.plan, located.window);
-        planFromSite = narrowed.startMdeg != settings.plan.startMdeg || narrowed.endMdeg != settings.plan.endMdeg || locateDensity_;
-        settings.plan = narrowed;
-        if (locateDensity_) {
-            settings.plan.speedMdps = static_cast<std::int32_t>(std::lround(located.speedDegreesPerSecond * 1000.0));
-            settings.plan.accelerationMdps2 = static_cast<std::int32_t>(std::lround(located.accelerationDegreesPerSecond2 * 1000.0));
-        }
+        const hardware::SweepPlan following = hardware::followingLocatePlan(settings.plan, located);
+        planFromSite = following.startMdeg != settings.plan.startMdeg || following.endMdeg != settings.plan.endMdeg || locateDensity_;
+        settings.plan = following;
         planSummary = located.summary();
     }
     hardware::LakibeamReceiver* lidar = lidar_.get();

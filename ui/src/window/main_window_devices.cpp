@@ -122,11 +122,9 @@ bool MainWindow::applySettings(const AppSettings& settings) {
             deviceDock_->setLidarSource({});
             break;
     }
-    const std::optional<core::SweepDensity> density =
-        settings.sweepDensity == QLatin1String("fast")   ? std::optional(core::SweepDensity::fast())
-        : settings.sweepDensity == QLatin1String("fine") ? std::optional(core::SweepDensity::fine())
-                                                         : std::nullopt;
-    devices_->setSweep(settings.sweepStartDegrees, settings.sweepEndDegrees, settings.sweepSpeedDegreesPerSecond, density);
+    // "fixed" names no density: the speed above stays.
+    devices_->setSweep(settings.sweepStartDegrees, settings.sweepEndDegrees, settings.sweepSpeedDegreesPerSecond,
+                       core::sweepDensityNamed(settings.sweepDensity.toStdString()));
     if (!settings.calibrationFile.isEmpty() && settings.devices == AppSettings::Devices::Real) {
         QString problem;
         if (devices_->loadCalibration(settings.calibrationFile, &problem)) log(tr("Calibration %1 in use").arg(settings.calibrationFile));

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "wltcl/core/measurement/measurement_model.h"
@@ -30,6 +31,9 @@ struct SweepDensity {
         return density;
     }
 };
+
+// "fine" or "fast"; nullopt for any other name.
+std::optional<SweepDensity> sweepDensityNamed(const std::string& name);
 
 // The Locate truck sweep the site needs (issue 14): the window of parkingAreaWindow, swept at
 // the fastest speed that keeps the density.

@@ -9,6 +9,7 @@
 #include "wltcl/core/common/progress.h"
 #include "wltcl/core/measurement/raw_sweep.h"
 #include "wltcl/core/world_frame/board_detail_plan.h"
+#include "wltcl/core/world_frame/locate_sweep_plan.h"
 #include "wltcl/hardware/common/pc_clock.h"
 #include "wltcl/hardware/plc/plc_client.h"
 
@@ -27,6 +28,9 @@ struct SweepPlan {
     // Span over speed, both ramps and the margin (hardware-interface.md 3.5 step 6).
     std::chrono::milliseconds timeout() const;
 };
+
+// The plan narrowed to the Locate truck plan's window, at its speed and ramps.
+SweepPlan followingLocatePlan(const SweepPlan& plan, const core::LocateSweepPlan& located);
 
 // The plan set to sweep a window of platform angles, its ends rounded outwards.
 SweepPlan coveringWindow(const SweepPlan& plan, const core::PlatformWindow& window);
