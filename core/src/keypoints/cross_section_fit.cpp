@@ -477,28 +477,32 @@ void extendToEdges(const std::vector<Edge>& edges, double height, Box& box) {
     }
 }
 
-// The points along one top edge (a fence's top rail), as positions along the box; `above`
-// gets the positions of points standing over the rail at its side (a cab's side wall, a
-// headboard taller than the fences): the top rail is the top of its fence, so where something
-// rises over it the fence, and the compartment, have ended.
+// The points along one top edge (a fence's top rail), by position along the box and offset
+// from the box's side; `above` gets the points standing over the rail at its side (a cab's side
+// wall, a headboard taller than the fences): the top rail is the top of its fence, so where
+// something rises over it the fence, and the compartment, have ended.
+struct BandPoint {
+    double along = 0, offset = 0;
+    bool operator<(const BandPoint& other) const { return along < other.along; }
+};
 struct RailBand {
-    std::vector<double> alongs, above;
+    std::vector<BandPoint> rail, above;
 };
 
-RailBand topBand(const PointList& points, const Frame& frame, double side, double outward, double height) {
-    constexpr double kHalfBand = 0.06;
+constexpr double kRailHalfBand = 0.06;
+
+RailBand topBand(const PointList& points, const Frame& frame, double side, double height) {
     constexpr double kClearance = 0.15;
-    // Over the rail means in the fence's plane or outside it: cargo standing above the fences
-    // inside the compartment, against a fence, does not end the rail.
-    constexpr double kInsideTolerance = 0.02;
     RailBand band;
     for (const auto& point : points) {
         const Eigen::Vector3d p = point.cast<double>();
         const double offset = frame.side(p) - side;
-        if (std::abs(offset) >= kHalfBand) continue;
-        if (std::abs(p.z() - height) < kHalfBand) band.alongs.push_back(frame.along(p));
-        else if (p.z() > height + kClearance && offset * outward > -kInsideTolerance) band.above.push_back(frame.along(p));
+        if (std::abs(offset) >= kRailHalfBand) continue;
+        if (std::abs(p.z() - height) < kRailHalfBand) band.rail.push_back({frame.along(p), offset});
+        else if (p.z() > height + kClearance) band.above.push_back({frame.along(p), offset});
     }
+    std::sort(band.rail.begin(), band.rail.end());
+    std::sort(band.above.begin(), band.above.end());
     return band;
 }
 
@@ -508,56 +512,105 @@ constexpr double kRailGap = 0.5;
 // Points over the rail in a stretch this long (at least this many) end it.
 constexpr double kRiseBin = 0.2;
 constexpr std::size_t kMinimumRisePoints = 2;
+// What rises over the rail counts when it stands in the plane of the wall under it or outside
+// it: a cab's side wall runs on up from where the rail's points lie there (a cab may be a few
+// centimetres narrower than the fences), while cargo standing above the fences against a fence
+// stands inside the fence's thickness.
+constexpr double kInsideTolerance = 0.02;
+constexpr double kLocalSideReach = 0.25;
 
-// The first and last point of the rail's run through its middle, with no gap over kRailGap and
-// nothing rising over it.
-std::pair<double, double> contiguousReach(RailBand& band) {
-    auto& alongs = band.alongs;
-    std::sort(alongs.begin(), alongs.end());
-    std::sort(band.above.begin(), band.above.end());
+std::vector<BandPoint>::const_iterator firstFrom(const std::vector<BandPoint>& points, double along) {
+    return std::lower_bound(points.begin(), points.end(), BandPoint{along, 0.0});
+}
+
+// How far out the rail band's outermost points lie within kLocalSideReach of `along` (offsets
+// times `outward`): the fence's or the cab's outer face there, not cargo just inside it.
+double localOuterSide(const std::vector<BandPoint>& rail, double along, double outward) {
+    constexpr double kOutermost = 0.9;
+    std::vector<double> offsets;
+    for (auto it = firstFrom(rail, along - kLocalSideReach); it != rail.end() && it->along <= along + kLocalSideReach; ++it)
+        offsets.push_back(it->offset * outward);
+    return offsets.empty() ? 0.0 : quantile(offsets, kOutermost);
+}
+
+// The rail's run through its middle, with no gap over kRailGap and nothing rising over it: its
+// first and last point, and whether the run ended at either because something rose over the rail.
+struct RailRun {
+    double first = 0, last = 0;
+    bool risesAtFirst = false, risesAtLast = false;
+};
+
+RailRun contiguousReach(const RailBand& band, double outward) {
+    const auto& rail = band.rail;
     auto risesAt = [&](double a) {
-        const auto low = std::lower_bound(band.above.begin(), band.above.end(), a - 0.5 * kRiseBin);
-        const auto high = std::upper_bound(low, band.above.end(), a + 0.5 * kRiseBin);
-        return static_cast<std::size_t>(high - low) >= kMinimumRisePoints;
+        const double outer = localOuterSide(rail, a, outward);
+        std::size_t count = 0;
+        for (auto it = firstFrom(band.above, a - 0.5 * kRiseBin); it != band.above.end() && it->along <= a + 0.5 * kRiseBin; ++it)
+            count += it->offset * outward > outer - kInsideTolerance;
+        return count >= kMinimumRisePoints;
     };
-    const std::size_t middle = alongs.size() / 2;
+    const std::size_t middle = rail.size() / 2;
     std::size_t last = middle, first = middle;
-    while (last + 1 < alongs.size() && alongs[last + 1] - alongs[last] <= kRailGap && !risesAt(alongs[last + 1]))
+    RailRun run;
+    while (last + 1 < rail.size() && rail[last + 1].along - rail[last].along <= kRailGap) {
+        if (risesAt(rail[last + 1].along)) {
+            run.risesAtLast = true;
+            break;
+        }
         ++last;
-    while (first > 0 && alongs[first] - alongs[first - 1] <= kRailGap && !risesAt(alongs[first - 1])) --first;
-    return {alongs[first], alongs[last]};
+    }
+    while (first > 0 && rail[first].along - rail[first - 1].along <= kRailGap) {
+        if (risesAt(rail[first - 1].along)) {
+            run.risesAtFirst = true;
+            break;
+        }
+        --first;
+    }
+    run.first = rail[first].along;
+    run.last = rail[last].along;
+    return run;
 }
 
 // How far the points of each top rail reach at either end: the shorter of the two (both rails
-// still there) and the longer one (at least one rail still there).
+// still there) and the longer one (at least one rail still there); and whether a rail ended at
+// that end where something rose over it.
 struct RailReach {
     bool valid = false;
     double frontBoth = 0, rearBoth = 0, frontEither = 0, rearEither = 0;
+    bool frontRises = false, rearRises = false;
 };
 
 RailReach railReach(const PointList& points, const Frame& frame, const Box& box) {
-    auto left = topBand(points, frame, box.left, 1.0, box.topLeft);
-    auto right = topBand(points, frame, box.right, -1.0, box.topRight);
+    const RailBand left = topBand(points, frame, box.left, box.topLeft);
+    const RailBand right = topBand(points, frame, box.right, box.topRight);
     RailReach reach;
-    if (left.alongs.size() < kMinimumSurfacePoints || right.alongs.size() < kMinimumSurfacePoints) return reach;
-    const auto [leftRear, leftFront] = contiguousReach(left);
-    const auto [rightRear, rightFront] = contiguousReach(right);
+    if (left.rail.size() < kMinimumSurfacePoints || right.rail.size() < kMinimumSurfacePoints) return reach;
+    const RailRun leftRun = contiguousReach(left, 1.0);
+    const RailRun rightRun = contiguousReach(right, -1.0);
     reach.valid = true;
-    reach.frontBoth = std::min(leftFront, rightFront);
-    reach.frontEither = std::max(leftFront, rightFront);
-    reach.rearBoth = std::max(leftRear, rightRear);
-    reach.rearEither = std::min(leftRear, rightRear);
+    reach.frontBoth = std::min(leftRun.last, rightRun.last);
+    reach.frontEither = std::max(leftRun.last, rightRun.last);
+    reach.rearBoth = std::max(leftRun.first, rightRun.first);
+    reach.rearEither = std::min(leftRun.first, rightRun.first);
+    reach.frontRises = leftRun.risesAtLast || rightRun.risesAtLast;
+    reach.rearRises = leftRun.risesAtFirst || rightRun.risesAtFirst;
     return reach;
 }
 
 // The ends of the rails: far from the scanner the top edges break up before the rails' points
-// end, and the far rail thins out before the near one, so each end goes to where either rail's
-// points still run (continuously, with nothing rising over them); the edges' extents may run on
-// past that along a cab's side wall. The closed-end profile then decides.
+// end, and the far rail thins out before the near one, so each end goes out to where either
+// rail's points still run (continuously, with nothing rising over them). The edges' extents
+// may run on past that along a cab's side wall: where a rail ended because something rose over
+// it (a cab's side wall, a headboard taller than the fences), an end past both rails by more
+// than kPastRisenRails comes in to the rails. The closed-end profile then decides.
+constexpr double kPastRisenRails = 0.3;
+
 void endAtRails(const RailReach& reach, Box& box) {
     if (!reach.valid) return;
     box.front = std::max(box.front, reach.frontEither);
     box.rear = std::min(box.rear, reach.rearEither);
+    if (reach.frontRises && box.front > reach.frontEither + kPastRisenRails) box.front = reach.frontEither;
+    if (reach.rearRises && box.rear < reach.rearEither - kPastRisenRails) box.rear = reach.rearEither;
 }
 
 // The side walls' normals fix the vehicle's heading far better than any one line, whose
@@ -686,6 +739,25 @@ void confirmRailEndsByTheFloor(const RailReach& rails, const std::optional<Floor
     confirm(Face::Rear, box.rear, rails.rearEither, rails.rearBoth, floor->rear);
 }
 
+// Past a headboard a rail runs on only along a cab; no cab is this long (the longest are about
+// 2.3 m), so a rail running on farther has the compartment going on.
+constexpr double kLongestCab = 3.0;
+
+// An end face across the box with one rail running on well past it, with nothing rising over
+// that rail, has the fence going on beyond it when the rail runs on farther than any cab, or
+// under cargo taller than the fences that hides the far rail (a headboard with a cab as high
+// and as wide as the fences behind it has a rail running on too, but along the cab's roof, at
+// the rails' height). The plane places the end; whether it is the end, the points do not tell.
+void setEndPlane(Face face, const char* name, double railPast, FaceLog& faces) {
+    if (railPast <= kRailPastClosedEnd) {
+        faces.set(face, "plane", name, 1.0);
+        return;
+    }
+    char text[160];
+    std::snprintf(text, sizeof text, "%s, with a top rail running on %.1f m past it", name, railPast);
+    faces.set(face, "plane", text, kClosedEndRailBeyondSupport);
+}
+
 CompartmentSpan spanOf(const Box& box, const Frame& frame) {
     CompartmentSpan span;
     span.forward = frame.forward;
@@ -697,6 +769,32 @@ CompartmentSpan spanOf(const Box& box, const Frame& frame) {
     span.top = std::min(box.topLeft, box.topRight);
     return span;
 }
+
+// The stretch between `from` and `to` is closed across its width, and what closes it stands
+// mostly more than kAboveRails over the rails: cargo taller than the fences. A cab's roof as
+// high as the fences lies at the rails' height, and one higher than them would have risen over
+// the rail at its side.
+constexpr double kAboveRails = 0.15;
+constexpr double kCargoAboveShare = 0.5;
+// What closes the top reaches at least this high (end_profile.cpp's closing surface).
+constexpr double kClosingBelowRails = 0.1;
+
+bool closedAboveTheRails(const PointList& points, const Frame& frame, const Box& box, double from, double to) {
+    const CompartmentSpan span = spanOf(box, frame);
+    if (openShareBetween(points, span, from, to) >= kOpenBeyondCargo) return false;
+    const double low = std::min(from, to), high = std::max(from, to);
+    std::size_t closing = 0, above = 0;
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        const double along = frame.along(p), side = frame.side(p);
+        if (along < low || along > high || side < box.right + kFootSideTolerance || side > box.left - kFootSideTolerance) continue;
+        if (p.z() < span.top - kClosingBelowRails) continue;
+        ++closing;
+        above += p.z() > span.top + kAboveRails;
+    }
+    return closing > 0 && above > kCargoAboveShare * closing;
+}
+
 
 // Each end goes to where the compartment's open top closes (a headboard, a gate, a cab): in,
 // where the rails or the floor run on under or beside it, or out, where one rail still reaches
@@ -1034,12 +1132,23 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
             return openShareBetween(points, spanOf(box, frame), at, railsEnd) < kOpenBeyondCargo;
         };
     };
+    // How far one rail runs on past an end face with the top beyond closed by something standing
+    // above the rails (cargo taller than the fences, against the end), or farther than any cab
+    // is long; 0 when it does not.
+    const auto railRunsPastCargo = [&](double outward) {
+        if (isBox || !rails.valid) return 0.0;
+        const double end = outward > 0 ? box.front : box.rear;
+        const double railEnd = outward > 0 ? rails.frontEither : rails.rearEither;
+        const double past = outward * (railEnd - end);
+        if (past <= kRailPastClosedEnd) return 0.0;
+        return past > kLongestCab || closedAboveTheRails(points, frame, box, end, railEnd) ? past : 0.0;
+    };
     if (refineWithPlanes(planes, frame.forward, acrossBox, box.front, endCentre, inner, frontTolerance,
                          box.bottom, top, "front end", fit.evidence, nothingRunsPast(1.0)))
-        faces.set(Face::Front, "plane", "the front end's plane", 1.0);
+        setEndPlane(Face::Front, "the front end's plane", railRunsPastCargo(1.0), faces);
     if (refineWithPlanes(planes, frame.forward, acrossBox, box.rear, endCentre, inner, rearTolerance,
                          box.bottom, top, "rear end", fit.evidence, nothingRunsPast(-1.0)))
-        faces.set(Face::Rear, "plane", "the rear end's plane", 1.0);
+        setEndPlane(Face::Rear, "the rear end's plane", railRunsPastCargo(-1.0), faces);
     if (isBox) checkRoofAgainstWalls(points, frame, box, faces, fit.evidence);
     if (box.left - box.right < settings.minimumWidth || box.front - box.rear <= 0.0 ||
         box.topLeft <= box.bottom || box.topRight <= box.bottom) {

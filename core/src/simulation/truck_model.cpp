@@ -99,6 +99,17 @@ namespace {
 // No truck cab is lower than this.
 constexpr double kLowestCab = 2.0;
 
+// Cabs a few centimetres narrower than the body are common too: the cab's side wall then stands
+// just inside the fence's outer face, where cargo above the fences would stand. Drawn from a
+// stream of its own so that every other draw of a development seed stays as it was.
+void narrowTheCab(TruckSpec& s) {
+    std::mt19937_64 random(s.cargoSeed ^ 0x9e3779b97f4a7c15ULL);
+    if (uniform(random, 0, 1) >= 0.3) return;
+    const double outerWidth = s.width + 2 * s.wallThickness;
+    const double bodyCab = s.cabWidth > 0.0 ? s.cabWidth : std::min(2.5, outerWidth);
+    s.cabWidth = bodyCab - 2 * uniform(random, 0.02, 0.12);
+}
+
 // The wider population's draws on top of a classic truck (docs/simulation.md, issue 11).
 void widen(TruckSpec& s, SizeClass size, std::mt19937_64& random) {
     auto chance = [&](double p) { return uniform(random, 0, 1) < p; };
@@ -118,6 +129,7 @@ void widen(TruckSpec& s, SizeClass size, std::mt19937_64& random) {
         s.cabHeight = chance(0.3) ? std::max(kLowestCab, fenceTop + uniform(random, -0.05, 0.05))
                                   : uniform(random, 2.3, 3.1);
         s.cabWidth = chance(0.4) ? s.width + 2 * s.wallThickness : 0.0;
+        narrowTheCab(s);
     } else {
         // Box vans of 3.0-4.0 m: the roof is often at or above the scanner.
         const double top = uniform(random, 3.0, 4.0);

@@ -249,6 +249,44 @@ TEST_F(SyntheticBenchmarkTest, AnEndWhereTheFloorAndTheLongerRailEndIsHandedOn) 
     EXPECT_TRUE(score.correctByLabelAt(0.05)) << score.labelledError << " % off";
 }
 
+// truck_0015 of 200 of development seed 5101: the cab stands 7 cm inside the fences' outer faces
+// on either side and its roof 0.5 m above the fence tops. Its side wall rising over the near
+// rail was not counted (cargo standing above the fences inside the compartment is not), so the
+// rail ran on along the cab and the front was withheld. The cab's wall stands where the rail's
+// own points lie there; cargo stands inside the fence's thickness.
+TEST_F(SyntheticBenchmarkTest, ACabSlightlyNarrowerThanTheFencesEndsTheRails) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5101, 15)}, 0);
+}
+
+// truck_0060 of 200 of development seed 5101, without its end faces: both rails end where the
+// cab's side wall rises over them, but the box's lines ran on 1 m along the cab, and the end
+// stayed at the lines (ok at confidence 0.7, 10 % off). Where a rail ends at something rising
+// over it, an end past both rails comes in to them.
+TEST_F(SyntheticBenchmarkTest, AnEndPastRailsThatACabRisesOverComesInToTheRails) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::NoEnds, 5101, 60)}, 0);
+}
+
+// truck_0120 of 200 of development seed 5101: cargo taller than the fences stands against the
+// headboard and hides the far rail; its face, 1 m inside the end, was taken for the end's plane
+// at support 1.0 while the near rail ran on past it under the cargo (ok, 12 % off). The plane
+// places that end, but whether it is the end the points do not tell.
+TEST_F(SyntheticBenchmarkTest, AnEndFaceWithARailRunningOnUnderCargoTallerThanTheFencesIsWithheld) {
+    const TruckEvaluation truck = developmentTruck(ScanVariant::Standard, 5101, 120);
+    EXPECT_FALSE(truck.falseLocalisation()) << truck.reason;
+    EXPECT_FALSE(truck.located) << truck.reason;
+    EXPECT_NE(truck.reason.find("with a top rail running on"), std::string::npos) << truck.reason;
+}
+
+// truck_0061 of 200 of development seed 5102: a cargo row across an 11 m compartment with low
+// fences, 4.6 m inside the headboard, was taken for the front's plane and handed on at
+// confidence 0.9, 51 % off, while the near rail ran on 4.7 m past it. Past a headboard a rail
+// runs on only along a cab, and no cab is that long.
+TEST_F(SyntheticBenchmarkTest, AnEndFaceWithARailRunningOnFartherThanAnyCabIsWithheld) {
+    const TruckEvaluation truck = developmentTruck(ScanVariant::Standard, 5102, 61);
+    EXPECT_FALSE(truck.falseLocalisation()) << truck.reason;
+    EXPECT_FALSE(truck.located) << truck.reason;
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";
