@@ -796,6 +796,61 @@ bool closedAboveTheRails(const PointList& points, const Frame& frame, const Box&
 }
 
 
+// A top that closes and stays closed up to where the rails end is a cab's roof as high as the
+// fences, or cargo against the end: a truck's cab stands beyond its compartment, so where
+// nothing of the vehicle stands beyond the rails' end, the closed stretch holds the cab. Taken
+// as the cab when it is as long as a cab, its top lies level at the rails' height (cargo tops
+// are not), and nothing above the floor stands past it.
+constexpr double kShortestCab = 1.2;
+constexpr double kCabRoofBand = 0.06;
+constexpr double kCabRoofLevelShare = 0.8;
+constexpr std::size_t kMostPointsPastTheVehicle = 20;
+constexpr double kCabRoofEndSupport = 0.7;
+
+// The closed stretch's length when it is a cab's roof ending the vehicle.
+std::optional<double> cabRoofEndingTheVehicle(const PointList& points, const Frame& frame, const Box& box,
+                                              double closedFrom, double railsEnd) {
+    const double length = std::abs(railsEnd - closedFrom);
+    if (length < kShortestCab || length > kLongestCab) return std::nullopt;
+    const double outward = railsEnd > closedFrom ? 1.0 : -1.0;
+    const double top = std::min(box.topLeft, box.topRight);
+    std::size_t high = 0, level = 0, past = 0;
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        const double side = frame.side(p);
+        if (side < box.right - kFootSideTolerance || side > box.left + kFootSideTolerance) continue;
+        const double beyond = outward * (frame.along(p) - railsEnd);
+        if (beyond > kRailPastClosedEnd) {
+            past += p.z() > box.bottom + kClosingBelowRails;
+            continue;
+        }
+        const double into = outward * (frame.along(p) - closedFrom);
+        if (into < 0.0 || beyond > 0.0 || side < box.right + kFootSideTolerance || side > box.left - kFootSideTolerance)
+            continue;
+        if (p.z() < top - kClosingBelowRails) continue;
+        ++high;
+        level += std::abs(p.z() - top) < kCabRoofBand;
+    }
+    if (past > kMostPointsPastTheVehicle || high == 0 || level < kCabRoofLevelShare * high) return std::nullopt;
+    return length;
+}
+
+// Between a headboard and the cab behind it lies a gap of up to about 0.3 m; the headboard's top
+// closes a window of its own in front of it. Where that window starts (its inner edge), if seen.
+constexpr double kHeadboardSearch = 0.45;
+constexpr double kNearestHeadboard = 0.1;
+constexpr double kWindowLength = 0.15;
+constexpr double kWindowStep = 0.05;
+
+std::optional<double> headboardBefore(const PointList& points, const CompartmentSpan& span, double cabRoofStart,
+                                      double outward) {
+    for (double back = kHeadboardSearch; back >= kNearestHeadboard; back -= kWindowStep) {
+        const double inner = cabRoofStart - outward * back;
+        if (openShareBetween(points, span, inner, inner + outward * kWindowLength) == 0.0) return inner;
+    }
+    return std::nullopt;
+}
+
 // Each end goes to where the compartment's open top closes (a headboard, a gate, a cab): in,
 // where the rails or the floor run on under or beside it, or out, where one rail still reaches
 // it and the other thinned out before it (far from the scanner, or in an unevenly thinned cloud).
@@ -822,7 +877,23 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
     };
     if (ends.front) closeAt(Face::Front, "front end to where the top closes", box.front, *ends.front, frontRailBeyond);
     if (ends.rear) closeAt(Face::Rear, "rear end to where the top closes", box.rear, *ends.rear, rearRailBeyond);
-    auto unresolved = [&](Face face, double end, double from) {
+    auto unresolved = [&](Face face, double& end, double from) {
+        const auto cabRoof = cabRoofEndingTheVehicle(points, frame, box, from, end);
+        const auto headboard = cabRoof ? headboardBefore(points, spanOf(box, frame), from, end > from ? 1.0 : -1.0)
+                                       : std::nullopt;
+        if (headboard) {
+            char text[220];
+            std::snprintf(text, sizeof text,
+                          "where the top closes in front of a level roof at the rails' height that ends the vehicle "
+                          "%.1f m on (a headboard, and a cab as high and as wide as the fences)",
+                          *cabRoof);
+            evidence.push_back(describe(face == Face::Front ? "front end to the headboard before a cab's roof"
+                                                            : "rear end to the headboard before a cab's roof",
+                                        end, *headboard));
+            end = *headboard;
+            faces.setClosed(face, text, kCabRoofEndSupport);
+            return;
+        }
         char text[200];
         std::snprintf(text, sizeof text,
                       "where the rails end, %.1f m past where the top closes without opening again "

@@ -287,6 +287,15 @@ TEST_F(SyntheticBenchmarkTest, AnEndFaceWithARailRunningOnFartherThanAnyCabIsWit
     EXPECT_FALSE(truck.located) << truck.reason;
 }
 
+// truck_0111 of 200 of development seed 5101: the cab's roof lies at the fence tops and its sides
+// line up with the fences, so the rails run on along it, the top stays closed up to their end,
+// and the box ran 2 m into the cab with front and rear unknown. Nothing of the vehicle stands
+// beyond the rails' end, so the closed stretch holds the cab; the headboard closes its own
+// window in front of it, and the cab then tells the front.
+TEST_F(SyntheticBenchmarkTest, ACabAsHighAndAsWideAsTheFencesEndsTheCompartmentAtTheHeadboard) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5101, 111)}, 0);
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";
