@@ -739,15 +739,11 @@ void confirmRailEndsByTheFloor(const RailReach& rails, const std::optional<Floor
     confirm(Face::Rear, box.rear, rails.rearEither, rails.rearBoth, floor->rear);
 }
 
-// Past a headboard a rail runs on only along a cab; no cab is this long (the longest are about
-// 2.3 m), so a rail running on farther has the compartment going on.
-constexpr double kLongestCab = 3.0;
-
 // An end face across the box with one rail running on well past it, with nothing rising over
-// that rail, has the fence going on beyond it when the rail runs on farther than any cab, or
-// under cargo taller than the fences that hides the far rail (a headboard with a cab as high
-// and as wide as the fences behind it has a rail running on too, but along the cab's roof, at
-// the rails' height). The plane places the end; whether it is the end, the points do not tell.
+// that rail, under cargo taller than the fences that hides the far rail, has the fence going on
+// beyond it (a headboard with a cab as high and as wide as the fences behind it has a rail
+// running on too, but along the cab's roof, at the rails' height). The plane places the end;
+// whether it is the end, the points do not tell.
 void setEndPlane(Face face, const char* name, double railPast, FaceLog& faces) {
     if (railPast <= kRailPastClosedEnd) {
         faces.set(face, "plane", name, 1.0);
@@ -802,6 +798,7 @@ bool closedAboveTheRails(const PointList& points, const Frame& frame, const Box&
 // as the cab when it is as long as a cab, its top lies level at the rails' height (cargo tops
 // are not), and nothing above the floor stands past it.
 constexpr double kShortestCab = 1.2;
+constexpr double kLongestCab = 3.0;
 constexpr double kCabRoofBand = 0.06;
 constexpr double kCabRoofLevelShare = 0.8;
 constexpr std::size_t kMostPointsPastTheVehicle = 20;
@@ -862,6 +859,8 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
         span.rear = std::min(span.rear, reach.rearEither);
         span.bothRailsFront = reach.frontBoth;
         span.bothRailsRear = reach.rearBoth;
+        span.eitherRailFront = reach.frontEither;
+        span.eitherRailRear = reach.rearEither;
     }
     const ClosedEnds ends = findClosedEnds(points, span);
     // A rail running on well past a closing stretch leaves open whether it was the end or
@@ -1204,22 +1203,21 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         };
     };
     // How far one rail runs on past an end face with the top beyond closed by something standing
-    // above the rails (cargo taller than the fences, against the end), or farther than any cab
-    // is long; 0 when it does not.
-    const auto railRunsPastCargo = [&](double outward) {
+    // above the rails (cargo taller than the fences, against the end); 0 when it does not.
+    const auto railRunsPastUnderCargo = [&](double outward) {
         if (isBox || !rails.valid) return 0.0;
         const double end = outward > 0 ? box.front : box.rear;
         const double railEnd = outward > 0 ? rails.frontEither : rails.rearEither;
         const double past = outward * (railEnd - end);
         if (past <= kRailPastClosedEnd) return 0.0;
-        return past > kLongestCab || closedAboveTheRails(points, frame, box, end, railEnd) ? past : 0.0;
+        return closedAboveTheRails(points, frame, box, end, railEnd) ? past : 0.0;
     };
     if (refineWithPlanes(planes, frame.forward, acrossBox, box.front, endCentre, inner, frontTolerance,
                          box.bottom, top, "front end", fit.evidence, nothingRunsPast(1.0)))
-        setEndPlane(Face::Front, "the front end's plane", railRunsPastCargo(1.0), faces);
+        setEndPlane(Face::Front, "the front end's plane", railRunsPastUnderCargo(1.0), faces);
     if (refineWithPlanes(planes, frame.forward, acrossBox, box.rear, endCentre, inner, rearTolerance,
                          box.bottom, top, "rear end", fit.evidence, nothingRunsPast(-1.0)))
-        setEndPlane(Face::Rear, "the rear end's plane", railRunsPastCargo(-1.0), faces);
+        setEndPlane(Face::Rear, "the rear end's plane", railRunsPastUnderCargo(-1.0), faces);
     if (isBox) checkRoofAgainstWalls(points, frame, box, faces, fit.evidence);
     if (box.left - box.right < settings.minimumWidth || box.front - box.rear <= 0.0 ||
         box.topLeft <= box.bottom || box.topRight <= box.bottom) {

@@ -16,6 +16,8 @@ constexpr double kSideCell = 0.1;
 constexpr double kRailInset = 0.15;
 // A closing surface reaches the rails' height; cargo usually stays below it.
 constexpr double kBelowTop = 0.10;
+// Below the rails by this much is inside the compartment (floor, cargo, inner faces).
+constexpr double kBelowRails = 0.15;
 // This share of the width covered closes the compartment (cargo stands on part of the width).
 constexpr double kClosedShare = 0.7;
 // A roof covers the width nearly completely; cargo standing above the rails leaves gaps.
@@ -27,11 +29,23 @@ constexpr double kOpenShare = 0.35;
 // Both rails reach at most this far past a real end (a headboard's or gate's thickness, the
 // scatter of the rails' last points); cargo has the compartment, and both rails, beyond it.
 constexpr double kBothRailsPastEnd = 0.2;
+// Past a headboard the top opens again for at most a cab's gap (0.3 m); cargo stands at least
+// this far from the end face that closes the compartment behind it, and that face stands where
+// the longer rail ends, within this.
+constexpr double kOpenBeforeSecondFace = 0.5;
+constexpr double kSecondFaceAtRailEnd = 0.3;
+// The open stretch is the compartment going on when something of it shows below the rails
+// (floor, cargo, the far fence's inner face) along this share of it, or when it is longer than
+// a cab's roof can go unseen: a rail runs along a cab only at the cab roof's height, and that
+// roof closes windows every few scan lines.
+constexpr double kCompartmentBelowShare = 0.25;
+constexpr double kLongOpenStretch = 2.0;
 
 struct Grid {
     double alongStart = 0, sideStart = 0;
     int alongBins = 0, sideCells = 0;
     std::vector<unsigned char> high;  // alongBins x sideCells
+    std::vector<unsigned char> low;   // alongBins: any point inside below the rails
 };
 
 Grid highGrid(const PointList& points, const CompartmentSpan& span, double beyond) {
@@ -41,6 +55,7 @@ Grid highGrid(const PointList& points, const CompartmentSpan& span, double beyon
     grid.alongBins = std::max(1, static_cast<int>(std::ceil((span.front - span.rear + 2 * beyond) / kAlongBin)));
     grid.sideCells = std::max(1, static_cast<int>(std::floor((span.left_ - span.right - 2 * kRailInset) / kSideCell)));
     grid.high.assign(static_cast<std::size_t>(grid.alongBins * grid.sideCells), 0);
+    grid.low.assign(static_cast<std::size_t>(grid.alongBins), 0);
     const double sideCell = (span.left_ - span.right - 2 * kRailInset) / grid.sideCells;
     for (const auto& point : points) {
         const Eigen::Vector3d p = point.cast<double>();
@@ -48,6 +63,7 @@ Grid highGrid(const PointList& points, const CompartmentSpan& span, double beyon
         const int s = static_cast<int>(std::floor((p.dot(span.left) - grid.sideStart) / sideCell));
         if (a < 0 || a >= grid.alongBins || s < 0 || s >= grid.sideCells) continue;
         if (p.z() >= span.top - kBelowTop) grid.high[static_cast<std::size_t>(a * grid.sideCells + s)] = 1;
+        else if (p.z() < span.top - kBelowRails) grid.low[static_cast<std::size_t>(a)] = 1;
     }
     return grid;
 }
@@ -93,10 +109,30 @@ ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span) 
     };
     const int frontRails = std::min(grid.alongBins - 1, bin(span.front));
     const int rearRails = std::max(0, bin(span.rear));
+    // From the closed window at `a`, outward (+1 or -1): the top opens for kOpenBeforeSecondFace
+    // or more and closes again within kSecondFaceAtRailEnd of where the longer rail ends.
+    auto closesAgainAtTheRailsEnd = [&](int a, int outward, double railEnd) {
+        if (std::abs(railEnd) > 1e299) return false;
+        const int end = bin(railEnd);
+        int b = a;
+        while (b >= 0 && b + kWindowBins <= grid.alongBins && windowCover(grid, b) >= kOpenShare) b += outward;
+        const int openFrom = b;
+        while (b >= 0 && b + kWindowBins <= grid.alongBins && windowCover(grid, b) < kClosedShare) b += outward;
+        if (b < 0 || b + kWindowBins > grid.alongBins) return false;
+        const double open = std::abs(b - openFrom) * kAlongBin;
+        if (open < kOpenBeforeSecondFace || std::abs(b - end) * kAlongBin > kSecondFaceAtRailEnd) return false;
+        int lowBins = 0;
+        for (int k = std::min(openFrom, b); k < std::max(openFrom, b); ++k) lowBins += grid.low[static_cast<std::size_t>(k)] != 0;
+        return open >= kLongOpenStretch || lowBins >= kCompartmentBelowShare * std::abs(b - openFrom);
+    };
     for (int a = middle; a + kWindowBins <= grid.alongBins; ++a) {
         if (windowCover(grid, a) < kClosedShare) continue;
         int first = a;
         while (!anyHigh(first)) ++first;
+        if (along(first) >= frontLimit && closesAgainAtTheRailsEnd(a, 1, span.eitherRailFront)) {
+            while (a + kWindowBins < grid.alongBins && windowCover(grid, a + 1) >= kOpenShare) ++a;
+            continue;
+        }
         if (along(first) < frontLimit) {
             if (!ends.frontUnresolved && closedBetween(first, frontRails)) ends.frontUnresolved = along(first);
             continue;
@@ -108,6 +144,10 @@ ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span) 
         if (windowCover(grid, a - kWindowBins + 1) < kClosedShare) continue;
         int last = a;
         while (!anyHigh(last)) --last;
+        if (along(last + 1) <= rearLimit && closesAgainAtTheRailsEnd(a - kWindowBins + 1, -1, span.eitherRailRear)) {
+            while (a - kWindowBins >= 0 && windowCover(grid, a - kWindowBins) >= kOpenShare) --a;
+            continue;
+        }
         if (along(last + 1) > rearLimit) {
             if (!ends.rearUnresolved && closedBetween(rearRails, last)) ends.rearUnresolved = along(last + 1);
             continue;

@@ -279,12 +279,10 @@ TEST_F(SyntheticBenchmarkTest, AnEndFaceWithARailRunningOnUnderCargoTallerThanTh
 
 // truck_0061 of 200 of development seed 5102: a cargo row across an 11 m compartment with low
 // fences, 4.6 m inside the headboard, was taken for the front's plane and handed on at
-// confidence 0.9, 51 % off, while the near rail ran on 4.7 m past it. Past a headboard a rail
-// runs on only along a cab, and no cab is that long.
-TEST_F(SyntheticBenchmarkTest, AnEndFaceWithARailRunningOnFartherThanAnyCabIsWithheld) {
-    const TruckEvaluation truck = developmentTruck(ScanVariant::Standard, 5102, 61);
-    EXPECT_FALSE(truck.falseLocalisation()) << truck.reason;
-    EXPECT_FALSE(truck.located) << truck.reason;
+// confidence 0.9, 51 % off, while the near rail ran on 4.7 m past it. Past the cargo the top
+// opens again and closes where that rail ends: the headboard.
+TEST_F(SyntheticBenchmarkTest, ACargoRowWithTheTopOpenBeyondItIsNotTakenForTheEnd) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5102, 61)}, 0);
 }
 
 // truck_0111 of 200 of development seed 5101: the cab's roof lies at the fence tops and its sides
@@ -294,6 +292,24 @@ TEST_F(SyntheticBenchmarkTest, AnEndFaceWithARailRunningOnFartherThanAnyCabIsWit
 // window in front of it, and the cab then tells the front.
 TEST_F(SyntheticBenchmarkTest, ACabAsHighAndAsWideAsTheFencesEndsTheCompartmentAtTheHeadboard) {
     expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5101, 111)}, 0);
+}
+
+// truck_0029 of 200 of development seed 5101: cargo taller than the fences hides the far rail
+// over the front 4.3 m; the top closes at the cargo, opens again for 2.9 m, and closes where the
+// near rail ends, at the headboard. The first closing stretch was kept, withheld with the rail
+// running on past it. Where the top opens again for longer than a cab's gap and closes again at
+// the longer rail's end, the first stretch is cargo.
+TEST_F(SyntheticBenchmarkTest, ATopThatClosesAgainWhereTheLongerRailEndsMakesTheFirstClosingCargo) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5101, 29)}, 0);
+}
+
+// truck_0166 of 200 of development seed 5102: past a taller headboard the near rail runs on
+// 0.8 m along a cab as wide as the body, whose roof, 0.2 m over the fence tops, is seen too
+// sparsely to close the top at once. The top "opened again" for 0.75 m and closed on the cab,
+// and the front went 0.84 m into it (17 % off at 0.6). Nothing of a compartment shows under the
+// rails in that stretch, and it is shorter than a cab's roof can go unseen.
+TEST_F(SyntheticBenchmarkTest, TheGapBeforeACabIsNotTakenForTheCompartmentGoingOn) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5102, 166)}, 0);
 }
 
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {

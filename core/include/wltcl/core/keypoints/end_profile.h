@@ -18,6 +18,10 @@ struct CompartmentSpan {
     // Where the points of both rails still reach (along): a closing stretch with both rails
     // running on well beyond it is cargo standing in a compartment that goes on.
     double bothRailsFront = 1e300, bothRailsRear = -1e300;
+    // Where the points of at least one rail still reach: a closing stretch with the top opening
+    // again after it, for longer than a cab's gap, and closing again where that rail ends, is
+    // cargo, and the second closing face (a gate, a headboard) ends the compartment.
+    double eitherRailFront = -1e300, eitherRailRear = 1e300;
 };
 
 // Where the compartment's open top ends, walking out from its middle: the first stretch along
