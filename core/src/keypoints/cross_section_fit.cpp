@@ -1010,6 +1010,37 @@ bool withFarRailFromPoints(const PointList& points, const Frame& frame, const Cr
     return true;
 }
 
+// A vehicle parked between the scanner and a van hides the wall's lower part, as it hides a
+// fence's foot: the wall's lowest covered band is then where the wall comes into sight over the
+// neighbour. Something standing higher than that edge, kNeighbourGap to kShadowCasterReach out
+// from the wall on the scanner's side, along at least half the body (in 25 cm cells: a mirror, a
+// post or a car's corner hides a short piece only), makes it so.
+struct ShadowCaster {
+    double distance = 0, rise = 0;
+};
+constexpr double kShadowCasterReach = 3.0;
+constexpr double kShadowCasterCell = 0.25;
+constexpr double kShadowCasterCover = 0.5;
+
+std::optional<ShadowCaster> standingHigherBesideTheWall(const PointList& points, const Frame& frame,
+                                                        const SideWallBody& body) {
+    const double outward = body.nearSide > body.farSide ? 1.0 : -1.0;
+    const int cells = std::max(1, static_cast<int>((body.front - body.rear) / kShadowCasterCell));
+    std::vector<char> covered(static_cast<std::size_t>(cells), 0);
+    std::vector<double> outs, rises;
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        const double out = outward * (frame.side(p) - body.nearSide);
+        const int cell = static_cast<int>((frame.along(p) - body.rear) / kShadowCasterCell);
+        if (out < kNeighbourGap || out > kShadowCasterReach || cell < 0 || cell >= cells || p.z() <= body.bottom) continue;
+        covered[static_cast<std::size_t>(cell)] = 1;
+        outs.push_back(out);
+        rises.push_back(p.z() - body.bottom);
+    }
+    if (std::count(covered.begin(), covered.end(), 1) < kShadowCasterCover * cells) return std::nullopt;
+    return ShadowCaster{quantile(outs, 0.1), quantile(rises, 0.9)};
+}
+
 // A closed body whose roof is out of sight (algorithm.md): the near side wall and an end face.
 CrossSectionFit fitFromSideWall(const std::vector<DetectedPlane>& planes, const PointList& points,
                                 const Frame& frame) {
@@ -1034,6 +1065,14 @@ CrossSectionFit fitFromSideWall(const std::vector<DetectedPlane>& planes, const 
     faces.set(nearIsLeft ? Face::Right : Face::Left, "plane", body->widthEvidence, kEndFaceWidthSupport);
     faces.set(Face::Top, "edge", "the near side wall's top edge", kWallEdgeSupport);
     faces.set(Face::Bottom, "edge", "the near side wall's lower edge", kWallEdgeSupport);
+    if (const auto higher = standingHigherBesideTheWall(points, frame, *body)) {
+        char text[220];
+        std::snprintf(text, sizeof text,
+                      "the near side wall's lower edge, but something %.1f m out from the wall stands %.2f m "
+                      "higher and may hide the wall's lower part",
+                      higher->distance, higher->rise);
+        faces.set(Face::Bottom, "edge", text, kShadowedFootSupport);
+    }
     faces.set(Face::Front, "edge", "the near side wall's end", kWallEdgeSupport);
     faces.set(Face::Rear, "edge", "the near side wall's end", kWallEdgeSupport);
     fit.evidence.push_back("closed body, roof not seen: near side, top, bottom and ends from the side wall, "

@@ -312,6 +312,17 @@ TEST_F(SyntheticBenchmarkTest, TheGapBeforeACabIsNotTakenForTheCompartmentGoingO
     expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5102, 166)}, 0);
 }
 
+// truck_0125 of 200 of development seed 5101, vans: a 3.9 m van with a vehicle parked between it
+// and the scanner, 0.8 m out, standing over the van's wall. The wall's lowest covered band was
+// where it came into sight over the neighbour, 0.6 m above the body's bottom, and the result
+// was handed on at 0.7, 10 % off.
+TEST_F(SyntheticBenchmarkTest, AVanWallsLowerEdgeBehindAVehicleBesideIsNotTakenForTheBottom) {
+    const TruckEvaluation truck = developmentTruck(ScanVariant::Box, 5101, 125);
+    EXPECT_FALSE(truck.falseLocalisation()) << truck.reason;
+    EXPECT_FALSE(truck.located) << truck.reason;
+    EXPECT_NE(truck.reason.find("may hide the wall's lower part"), std::string::npos) << truck.reason;
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";
