@@ -1,17 +1,28 @@
 #!/usr/bin/env bash
 # Accuracy and timing of whole scans on the simulated devices (real Modbus TCP and UDP on
 # loopback, real time): `bench/device_scan_eval.sh BUILD_DIR SPEED FIRST_SEED COUNT`, SPEED in deg/s,
-# or fine / fast: the speed the site's plan picks for that line spacing (issue 14).
+# or fine / fast: the speed the site's plan picks for that line spacing (issue 14). When
+# ../shared/realdata holds the OpenMATERIAL drop-side truck, one more scan parks it in the bay of
+# the first seed (`--truck-mesh`) and is scored against bench/data/openmaterial_truck_truth.json.
 set -euo pipefail
 build=${1:-build}; speed=${2:-30}; first=${3:-7101}; count=${4:-10}
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+model="$here/../../shared/realdata/truck_mesh_openmaterial/truck_example.gltf"
 out=$(mktemp -d)
+case "$speed" in
+  fine|fast) how=(--density "$speed") ;;
+  *) how=(--speed "$speed") ;;
+esac
 for ((seed = first; seed < first + count; ++seed)); do
-  case "$speed" in
-    fine|fast) how=(--density "$speed") ;;
-    *) how=(--speed "$speed") ;;
-  esac
   "$build/bin/wltcl-cli" scan --simulated --seed "$seed" "${how[@]}" --output "$out/$seed.json" 2>/dev/null || true
 done
+if [[ -f "$model" ]]; then
+  "$build/bin/wltcl-cli" scan --simulated --seed "$first" "${how[@]}" --truck-mesh "$model" \
+    --truck-mesh-skip Truck_Bed_Cover_Canvas --truck-pose 4,2.25,0 \
+    --truck-truth "$here/data/openmaterial_truck_truth.json" --output "$out/openmaterial.json" 2>/dev/null || true
+else
+  echo "OpenMATERIAL truck absent ($model): seeds only" >&2
+fi
 python3 - "$out" "$speed" <<'PY'
 import json, pathlib, statistics, sys
 rows = [json.load(open(p)) for p in sorted(pathlib.Path(sys.argv[1]).glob("*.json"))]
@@ -31,6 +42,11 @@ print("points per scan: median", statistics.median(r["scan"]["points"] for r in 
 print("last line to cloud ms: median", round(statistics.median(r["scan"]["last_line_to_cloud_ms"] for r in rows), 1))
 print("locate ms: median", round(statistics.median(r["result"]["timing_ms"]["total"] for r in rows if "result" in r), 1))
 print("lost LiDAR packets:", sum(r["scan"]["lidar"]["lost_packets"] for r in rows))
+mesh = pathlib.Path(sys.argv[1]) / "openmaterial.json"
+if mesh.exists():
+    r = json.load(open(mesh))
+    print("OpenMATERIAL truck:", r.get("result", {}).get("status"), "error %:",
+          r.get("simulation", {}).get("relative_error_percent"), "press to corners s:", r.get("press_to_corners_s"))
 for path, r in zip(sorted(pathlib.Path(sys.argv[1]).glob("*.json")), rows):
     if r.get("result", {}).get("status") != "ok":
         print(f"seed {path.stem}: {r.get('result', {}).get('status', r['scan']['state'])}: {r.get('summary', r['scan'].get('reason', ''))}")

@@ -24,6 +24,7 @@ add_library(wltcl_hardware
   src/sweep/sweep_orchestrator.cpp
   src/sweep/truck_locating.cpp
   src/sweep/board_detail_sweep.cpp
+  src/simulation/mesh_truck_options.cpp
   src/simulation/simulated_devices.cpp
   include/wltcl/hardware/plc/plc_link.h
 )

@@ -17,7 +17,8 @@ function(wltcl_add_gtest name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest ${main} wltcl::warnings)
   target_compile_definitions(${name} PRIVATE
     WLTCL_SHARED_DATA_DIR="${WLTCL_SHARED_DATA_DIR}"
-    WLTCL_BINARY_DIR="${PROJECT_BINARY_DIR}/bin")
+    WLTCL_BINARY_DIR="${PROJECT_BINARY_DIR}/bin"
+    WLTCL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   list(GET ARG_LABELS 0 first_label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${first_label} DISCOVERY_TIMEOUT 60)
   list(LENGTH ARG_LABELS label_count)

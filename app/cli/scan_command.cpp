@@ -22,6 +22,7 @@
 #include "wltcl/core/measurement/raw_sweep_file.h"
 #include "wltcl/core/world_frame/locate_sweep_plan.h"
 #include "wltcl/hardware/publishing/plc_result_publisher.h"
+#include "wltcl/hardware/simulation/mesh_truck_options.h"
 #include "wltcl/hardware/simulation/simulated_devices.h"
 #include "wltcl/hardware/sweep/board_detail_sweep.h"
 #include "wltcl/hardware/sweep/truck_locating.h"
@@ -103,6 +104,7 @@ Json scanJson(const hardware::ScanOutcome& scan) {
 
 // What the simulation knows and a real site does not: the true corners, and how far off we were.
 Json simulationJson(const core::LoadingBay& bay, const hardware::LocateTruckOutcome& outcome) {
+    if (!bay.truthKnown) return Json{{"truth", "not known (a mesh truck without --truck-truth)"}};
     const core::TruckTruth& truth = bay.scene.truth;
     Json corners = Json::array();
     for (const auto& corner : truth.keyPoints) corners.push_back({corner.x(), corner.y(), corner.z()});
@@ -124,6 +126,7 @@ void addOptions(QCommandLineParser& parser) {
     parser.addOption({QStringLiteral("simulated"), QStringLiteral("Scan the simulated loading bay instead of devices.")});
     parser.addOption({QStringLiteral("seed"), QStringLiteral("Simulated bay: which truck (default 1)."), QStringLiteral("n")});
     parser.addOption({QStringLiteral("empty-bay"), QStringLiteral("Simulated bay: nothing parked, as for the site step.")});
+    hardware::addMeshTruckOptions(parser);
     parser.addOption({QStringLiteral("lidar-address"),
                       QStringLiteral("Accept LiDAR packets only from this address (the sensor's; default: any sender, "
                                      "or 127.0.0.1 with --simulated)."),
@@ -265,6 +268,9 @@ int runScan(const QStringList& arguments) {
             simulation.seed = parser.value(QStringLiteral("seed")).toULongLong();
             if (simulation.seed == 0) simulation.seed = 1;
             if (parser.isSet(QStringLiteral("empty-bay"))) simulation.truck.reset();
+            simulation.meshTruck = hardware::meshTruckFrom(parser);
+            if (simulation.meshTruck && parser.isSet(QStringLiteral("empty-bay")))
+                throw core::InputError("--truck-mesh parks a truck; --empty-bay asks for none: give one of them");
             simulation.lidarPort = receiver.boundPort();
             devices = std::make_unique<hardware::SimulatedDevices>();
             if (!devices->start(simulation)) {

@@ -13,6 +13,7 @@
 
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/world_frame/site_file.h"
+#include "wltcl/hardware/simulation/mesh_truck_options.h"
 #include "wltcl/hardware/simulation/simulated_devices.h"
 
 namespace {
@@ -59,6 +60,7 @@ Options parseOptions(const QCoreApplication& application) {
                       QStringLiteral("1")});
     parser.addOption({QStringLiteral("truck"), QStringLiteral("small, medium, large or none (default medium)."),
                       QStringLiteral("size"), QStringLiteral("medium")});
+    wltcl::hardware::addMeshTruckOptions(parser);
     parser.addOption({QStringLiteral("site-out"), QStringLiteral("Commission the bay and write its site file here."),
                       QStringLiteral("file")});
     parser.addOption({QStringLiteral("duration"), QStringLiteral("Stop after this many seconds (default: run until stopped)."),
@@ -84,6 +86,7 @@ Options parseOptions(const QCoreApplication& application) {
     else if (truck == QLatin1String("medium")) options.devices.truck = wltcl::core::SizeClass::Medium;
     else if (truck == QLatin1String("large")) options.devices.truck = wltcl::core::SizeClass::Large;
     else throw wltcl::core::InputError("--truck expects small, medium, large or none, not '" + truck.toStdString() + "'");
+    options.devices.meshTruck = wltcl::hardware::meshTruckFrom(parser);
     options.siteOut = parser.value(QStringLiteral("site-out"));
     if (parser.isSet(QStringLiteral("duration"))) {
         options.durationSeconds = parser.value(QStringLiteral("duration")).toDouble(&ok);

@@ -48,6 +48,43 @@ TEST(CliScanTest, ScansTheSimulatedBayInProcessAndLocatesTheTruck) {
     std::filesystem::remove(cloud);
 }
 
+// Issue 14: whole scans on geometry our generator did not make. The OpenMATERIAL drop-side truck
+// (../shared/realdata) parked in the simulated bay, swept by the devices, located and scored
+// against its bed's corners from the upstream README (bench/data).
+TEST(CliScanTest, ScansAThirdPartyMeshTruckOnTheSimulatedDevices) {
+    const std::filesystem::path model =
+        std::filesystem::path(WLTCL_SHARED_DATA_DIR) / "truck_mesh_openmaterial" / "truck_example.gltf";
+    if (!std::filesystem::exists(model)) GTEST_SKIP() << "third-party truck model absent: " << model;
+    const auto truth = std::filesystem::path(WLTCL_SOURCE_DIR) / "bench" / "data" / "openmaterial_truck_truth.json";
+    const CliRun run = runCli({"scan", "--simulated", "--seed", "2", "--speed", "20", "--truck-mesh", model.string(),
+                               "--truck-mesh-skip", "Truck_Bed_Cover_Canvas", "--truck-pose", "4,2.25,0",
+                               "--truck-truth", truth.string()});
+    ASSERT_EQ(run.exitCode, 0) << run.standardError;
+    const Json document = Json::parse(run.standardOutput);
+    EXPECT_EQ(document["result"]["status"], "ok") << document["result"].dump();
+    EXPECT_EQ(document["published"], "ok");
+    EXPECT_NEAR(document["simulation"]["length"].get<double>(), 6.58, 1e-6);
+    EXPECT_LT(document["simulation"]["relative_error_percent"].get<double>(), 5.0) << document["simulation"].dump();
+}
+
+TEST(CliScanTest, MeshTruckOptionsAreCheckedBeforeAnythingMoves) {
+    CliRun run = runCli({"scan", "--simulated", "--truck-pose", "4,2,0"});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.standardError.find("--truck-pose needs --truck-mesh"), std::string::npos) << run.standardError;
+    run = runCli({"scan", "--simulated", "--truck-mesh", "/nonexistent/truck.gltf", "--truck-pose", "4,2"});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.standardError.find("--truck-pose expects X,Y,YAW"), std::string::npos) << run.standardError;
+    run = runCli({"scan", "--simulated", "--truck-mesh", "/nonexistent/truck.gltf"});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.standardError.find("/nonexistent/truck.gltf"), std::string::npos) << run.standardError;
+    const auto truth = std::filesystem::temp_directory_path() / "wltcl_mesh_truth.json";
+    std::ofstream(truth) << R"({"keypoints": [[0, 0, 0], [1, 2]]})";
+    run = runCli({"scan", "--simulated", "--truck-mesh", "/nonexistent/truck.gltf", "--truck-truth", truth.string()});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.standardError.find("wltcl_mesh_truth.json: field 'keypoints'"), std::string::npos) << run.standardError;
+    std::filesystem::remove(truth);
+}
+
 TEST(CliScanTest, AnUnknownSweepDensityIsRefusedNamingTheChoices) {
     const CliRun run = runCli({"scan", "--simulated", "--density", "quick"});
     EXPECT_EQ(run.exitCode, 2);

@@ -8,7 +8,8 @@ SimulatedDevices::~SimulatedDevices() { stop(); }
 
 bool SimulatedDevices::start(const Settings& settings) {
     stop();
-    bay_ = core::makeLoadingBay(settings.seed, settings.truck);
+    bay_ = settings.meshTruck ? core::makeLoadingBay(settings.seed, *settings.meshTruck)
+                              : core::makeLoadingBay(settings.seed, settings.truck);
     plc_ = std::make_unique<PlcEmulator>();
     if (!plc_->start(settings.plcAddress, settings.plcPort)) {
         error_ = "simulated PLC: " + plc_->error();

@@ -1,7 +1,10 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "wltcl/core/measurement/measurement_model.h"
 #include "wltcl/core/simulation/truck_scene.h"
@@ -19,10 +22,28 @@ struct LoadingBay {
     Eigen::Isometry3d platformFromWorld = Eigen::Isometry3d::Identity();
     TruckScene scene;
     bool hasTruck = false;
+    bool truthKnown = true;  // false for a mesh truck given without its key points
 };
+
+// A truck from a mesh file (third-party geometry our generator did not make), parked in the bay.
+struct MeshTruck {
+    TriangleMesh mesh;                                    // in the mesh's own frame, z up
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // mesh frame -> world
+    std::optional<TruckTruth> truth;                      // in the world frame, when known
+};
+
+// Reads a mesh truck: the glTF file (nodes named in `hiddenNodes` left out, e.g. a tarpaulin), the
+// parking pose "X,Y,YAW" (metres and degrees in the world frame; empty: the parking area's centre,
+// yaw 0), and optionally a truth file, JSON {"keypoints": [[x, y, z] x 8 in the mesh frame, K1..K8,
+// front at the cab]}. Throws InputError naming the file, the option or the field.
+MeshTruck loadMeshTruck(const std::filesystem::path& mesh, const std::vector<std::string>& hiddenNodes,
+                        const std::string& pose, const std::filesystem::path& truth, const YardSettings& yard);
 
 // A bay with a random truck of the class (or an empty one) for the seed.
 LoadingBay makeLoadingBay(std::uint64_t seed, std::optional<SizeClass> truck = SizeClass::Medium);
+
+// The same bay with a mesh truck parked in it instead of a generated one.
+LoadingBay makeLoadingBay(std::uint64_t seed, const MeshTruck& truck);
 
 // The scene in the platform frame, for the LiDAR emulator.
 TriangleMesh platformFrameMesh(const LoadingBay& bay);

@@ -24,6 +24,7 @@ public:
     struct Settings {
         std::uint64_t seed = 1;
         std::optional<core::SizeClass> truck = core::SizeClass::Medium;  // none: an empty bay
+        std::optional<core::MeshTruck> meshTruck;  // parked instead of a generated truck
         std::string plcAddress = "127.0.0.1";
         int plcPort = 0;
         QHostAddress lidarDestination = QHostAddress::LocalHost;
