@@ -648,6 +648,9 @@ constexpr double kRailBase = 0.5;
 constexpr double kRailEndSupport = 0.7;
 constexpr double kRailEndDisagreeSupport = 0.55;
 constexpr double kRailEndAgreement = 0.3;
+// An end where the lines end, the rails' points too few to follow: a line's extent is the
+// weakest end there is (it runs on along whatever continues the fence's plane).
+constexpr double kLineEndSupport = 0.4;
 // Where the rails' ends disagree the end lies somewhere between them. Four of the eight corners
 // move with it, so a spread beyond this share of the box's mean size (length, width, height)
 // could put the result more than 5 % off: the end is not known well enough to hand on.
@@ -1142,8 +1145,16 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         const double frontSpread = rails.valid ? rails.frontEither - rails.frontBoth : 0.0;
         const double rearSpread = rails.valid ? rails.rearBoth - rails.rearEither : 0.0;
         const double scale = (length + (box.left - box.right) + std::min(box.topLeft, box.topRight)) / 3.0;
-        faces.set(Face::Front, "edge", railEndDetail(frontSpread), railEndSupport(frontSpread, scale));
-        faces.set(Face::Rear, "edge", railEndDetail(rearSpread), railEndSupport(rearSpread, scale));
+        if (rails.valid) {
+            faces.set(Face::Front, "edge", railEndDetail(frontSpread), railEndSupport(frontSpread, scale));
+            faces.set(Face::Rear, "edge", railEndDetail(rearSpread), railEndSupport(rearSpread, scale));
+        } else {
+            // Too few points at the rails' height to walk them: the ends are where the lines end,
+            // and lines run on along a cab's side wall.
+            for (Face face : {Face::Front, Face::Rear})
+                faces.set(face, "edge", "where the top edges' lines end (too few points at the rails' height to follow them)",
+                          kLineEndSupport);
+        }
     } else {
         return fitFromSideWall(planes, points, frame);
     }

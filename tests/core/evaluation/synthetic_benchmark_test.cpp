@@ -323,6 +323,18 @@ TEST_F(SyntheticBenchmarkTest, AVanWallsLowerEdgeBehindAVehicleBesideIsNotTakenF
     EXPECT_NE(truck.reason.find("may hide the wall's lower part"), std::string::npos) << truck.reason;
 }
 
+// truck_0170 of 200 of development seed 5101, without its end faces: the thinned cloud leaves too
+// few points at the rails' height to follow them, so the ends came from where the lines end,
+// which ran 0.8 m on along the cab, and the result said "where both top rails end" at 0.7
+// (17 % off). A line's extent is the weakest end there is, and the result now says that it
+// rests on one.
+TEST_F(SyntheticBenchmarkTest, EndsFromLinesAloneAreNamedSoAndWithheld) {
+    const TruckEvaluation truck = developmentTruck(ScanVariant::NoEnds, 5101, 170);
+    EXPECT_FALSE(truck.falseLocalisation()) << truck.reason;
+    EXPECT_FALSE(truck.located) << truck.reason;
+    EXPECT_NE(truck.reason.find("where the top edges' lines end"), std::string::npos) << truck.reason;
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";
