@@ -56,7 +56,9 @@ TEST(CliScanTest, ScansAThirdPartyMeshTruckOnTheSimulatedDevices) {
         std::filesystem::path(WLTCL_SHARED_DATA_DIR) / "truck_mesh_openmaterial" / "truck_example.gltf";
     if (!std::filesystem::exists(model)) GTEST_SKIP() << "third-party truck model absent: " << model;
     const auto truth = std::filesystem::path(WLTCL_SOURCE_DIR) / "bench" / "data" / "openmaterial_truck_truth.json";
-    const CliRun run = runCli({"scan", "--simulated", "--seed", "2", "--speed", "20", "--truck-mesh", model.string(),
+    // The bay of device seed 7101 at the fine density: there the side boards run on 0.5 m past the
+    // bed's inner front face, under the taller cab guard, which a rule for cargo took for cargo.
+    const CliRun run = runCli({"scan", "--simulated", "--seed", "7101", "--density", "fine", "--truck-mesh", model.string(),
                                "--truck-mesh-skip", "Truck_Bed_Cover_Canvas", "--truck-pose", "4,2.25,0",
                                "--truck-truth", truth.string()});
     ASSERT_EQ(run.exitCode, 0) << run.standardError;

@@ -742,13 +742,19 @@ void confirmRailEndsByTheFloor(const RailReach& rails, const std::optional<Floor
     confirm(Face::Rear, box.rear, rails.rearEither, rails.rearBoth, floor->rear);
 }
 
+// A side board's top runs on past the compartment's inner end face by the end's construction: a
+// headboard's thickness, its posts and the bed's front edge (0.37 m on the OpenMATERIAL drop-side
+// truck, whose bed's inner face stands that far behind its front edge), and the scatter of the
+// rail's last points.
+constexpr double kRailPastEndConstruction = 0.7;
+
 // An end face across the box with one rail running on well past it, with nothing rising over
 // that rail, under cargo taller than the fences that hides the far rail, has the fence going on
 // beyond it (a headboard with a cab as high and as wide as the fences behind it has a rail
 // running on too, but along the cab's roof, at the rails' height). The plane places the end;
 // whether it is the end, the points do not tell.
 void setEndPlane(Face face, const char* name, double railPast, FaceLog& faces) {
-    if (railPast <= kRailPastClosedEnd) {
+    if (railPast <= kRailPastEndConstruction) {
         faces.set(face, "plane", name, 1.0);
         return;
     }
@@ -1259,7 +1265,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         const double end = outward > 0 ? box.front : box.rear;
         const double railEnd = outward > 0 ? rails.frontEither : rails.rearEither;
         const double past = outward * (railEnd - end);
-        if (past <= kRailPastClosedEnd) return 0.0;
+        if (past <= kRailPastEndConstruction) return 0.0;
         return closedAboveTheRails(points, frame, box, end, railEnd) ? past : 0.0;
     };
     if (refineWithPlanes(planes, frame.forward, acrossBox, box.front, endCentre, inner, frontTolerance,
