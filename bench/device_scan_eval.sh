@@ -41,6 +41,9 @@ if errors:
 print("points per scan: median", statistics.median(r["scan"]["points"] for r in rows))
 print("last line to cloud ms: median", round(statistics.median(r["scan"]["last_line_to_cloud_ms"] for r in rows), 1))
 print("locate ms: median", round(statistics.median(r["result"]["timing_ms"]["total"] for r in rows if "result" in r), 1))
+to_corners = [r["last_line_to_corners_ms"] for r in rows if "last_line_to_corners_ms" in r]
+if to_corners:
+    print(f"last line to corners at the PLC ms: median {statistics.median(to_corners):.1f}, max {max(to_corners):.1f}")
 print("lost LiDAR packets:", sum(r["scan"]["lidar"]["lost_packets"] for r in rows))
 mesh = pathlib.Path(sys.argv[1]) / "openmaterial.json"
 if mesh.exists():

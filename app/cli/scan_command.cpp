@@ -335,8 +335,13 @@ int runScan(const QStringList& arguments) {
             const auto pressed = std::chrono::steady_clock::now();
             const hardware::LocateTruckOutcome outcome =
                 hardware::locateTruck(plc, orchestrator, *site, locator, publish ? &publisher : nullptr, progress);
-            // Press to corners at the PLC: what the operator and the robot wait for.
-            document["press_to_corners_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - pressed).count();
+            // Press to corners at the PLC: what the operator and the robot wait for; and from the
+            // last line to the corners there, what locating while the platform turns could save.
+            const auto cornersAtPlc = std::chrono::steady_clock::now();
+            document["press_to_corners_s"] = std::chrono::duration<double>(cornersAtPlc - pressed).count();
+            if (outcome.scan.state == hardware::SweepState::Done)
+                document["last_line_to_corners_ms"] =
+                    std::chrono::duration<double, std::milli>(cornersAtPlc - outcome.scan.sweepDone).count();
             scan = outcome.scan;
             document["summary"] = outcome.summary;
             document["published"] = publish && !outcome.publishFailed ? statusName(outcome.published) : "not_published";

@@ -43,6 +43,10 @@ TEST(CliScanTest, ScansTheSimulatedBayInProcessAndLocatesTheTruck) {
     EXPECT_NE(plan["summary"].get<std::string>().find("at 30.0 deg/s"), std::string::npos) << plan.dump();
     EXPECT_NE(run.standardError.find("plan: sweep"), std::string::npos) << "the plan is logged";
     EXPECT_GT(document["press_to_corners_s"].get<double>(), plan["expected_s"].get<double>() * 0.8);
+    // From the last line to the corners at the PLC: the cloud closed, the truck located and the
+    // block written, all inside the press-to-corners time.
+    EXPECT_GT(document["last_line_to_corners_ms"].get<double>(), document["scan"]["last_line_to_cloud_ms"].get<double>());
+    EXPECT_LT(document["last_line_to_corners_ms"].get<double>(), 1000.0 * document["press_to_corners_s"].get<double>());
     EXPECT_NE(run.standardError.find("sweeping"), std::string::npos) << "state changes are logged";
     EXPECT_TRUE(std::filesystem::exists(cloud));
     std::filesystem::remove(cloud);

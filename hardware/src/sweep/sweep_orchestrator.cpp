@@ -235,6 +235,7 @@ ScanOutcome SweepOrchestrator::run(PlcClient& plc, core::Progress& progress, con
         return finishWith(SweepState::Fault, plcFailure(sweep.error));
     }
 
+    outcome.sweepDone = std::chrono::steady_clock::now();
     enter(SweepState::Assembling);
     progress.report(kHomingShare + kSweepShare, "Assembling the cloud");
     const core::Stopwatch stopwatch;

@@ -48,6 +48,7 @@ struct ScanOutcome {
     // steadily, and the cloud is thinner than it should be (check the drive's speed control).
     bool platformUnsteady = false;
     double lastLineToCloudMs = 0.0;       // from SWEEP_DONE to the finished cloud
+    std::chrono::steady_clock::time_point sweepDone{};  // when SWEEP_DONE came (the last line)
     std::vector<core::SweepLine> lines;   // the kept lines, for finding holes in the sweep
 };
 
