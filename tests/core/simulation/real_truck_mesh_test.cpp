@@ -10,6 +10,7 @@
 #include "wltcl/core/evaluation/add_metric.h"
 #include "wltcl/core/keypoints/compartment_locator.h"
 #include "wltcl/core/simulation/gltf_mesh.h"
+#include "wltcl/core/simulation/loading_bay.h"
 #include "wltcl/core/simulation/rotating_scanner.h"
 #include "wltcl/core/simulation/truck_scene.h"
 
@@ -50,6 +51,48 @@ TEST(RealTruckMeshTest, DropSideBedIsLocatedWithinFivePercent) {
     const AddScore score = scoreKeyPoints(result.keyPoints, truth, -Eigen::Vector3d::UnitX(), 6.58, 2.352, 0.5);
     std::cout << "real truck mesh: ADD " << score.add << " m, " << score.relativeError << " % of d\n";
     EXPECT_TRUE(score.correctAt(0.05)) << "ADD " << score.add << " m, " << score.relativeError << " %";
+}
+
+// The simulated bay with the mesh truck parked (wltcl-sim --truck-mesh): the mesh and its truth
+// are placed by the pose, the bay keeps its ground and boards, and the truth is scored.
+TEST(MeshTruckTest, TheMeshAndItsTruthAreParkedWhereThePoseSays) {
+    if (!std::filesystem::exists(kModel)) GTEST_SKIP() << "third-party truck model absent: " << kModel;
+    const auto truthFile = std::filesystem::path(WLTCL_SOURCE_DIR) / "bench" / "data" / "openmaterial_truck_truth.json";
+    const YardSettings yard;
+    const MeshTruck truck = loadMeshTruck(kModel, {"Truck_Bed_Cover_Canvas"}, "5,2,90", truthFile, yard);
+    ASSERT_TRUE(truck.truth.has_value());
+    // K1 (0.37, -1.176, 0.82) in the mesh frame, turned by 90 deg and moved to (5, 2).
+    EXPECT_NEAR(truck.truth->keyPoints[0].x(), 5.0 + 1.176, 1e-9);
+    EXPECT_NEAR(truck.truth->keyPoints[0].y(), 2.0 + 0.37, 1e-9);
+    EXPECT_NEAR(truck.truth->length, 6.58, 1e-9);
+    EXPECT_NEAR(truck.truth->width, 2.352, 1e-9);
+    EXPECT_NEAR(truck.truth->height, 0.5, 1e-9);
+    EXPECT_NEAR(truck.truth->forward.y(), -1.0, 1e-9) << "the cab end, turned with the mesh";
+    const LoadingBay bay = makeLoadingBay(3, truck);
+    EXPECT_TRUE(bay.hasTruck);
+    EXPECT_TRUE(bay.truthKnown);
+    EXPECT_GT(bay.scene.mesh.triangles.size(), truck.mesh.triangles.size()) << "ground and boards stay";
+    const LoadingBay unscored = makeLoadingBay(3, loadMeshTruck(kModel, {}, "", {}, yard));
+    EXPECT_FALSE(unscored.truthKnown);
+}
+
+TEST(MeshTruckTest, ABadPoseOrTruthIsNamedBeforeTheMeshIsRead) {
+    const YardSettings yard;
+    try {
+        loadMeshTruck("/nonexistent/truck.gltf", {}, "5,2", {}, yard);
+        FAIL();
+    } catch (const InputError& error) {
+        EXPECT_NE(std::string(error.what()).find("--truck-pose expects X,Y,YAW"), std::string::npos) << error.what();
+    }
+    const auto truth = std::filesystem::temp_directory_path() / "wltcl_flat_truth.json";
+    std::ofstream(truth) << R"({"keypoints": [[0,0,0],[0,0,0],[0,0,0],[0,0,0],[0,0,1],[0,0,1],[0,0,1],[0,0,1]]})";
+    try {
+        loadMeshTruck("/nonexistent/truck.gltf", {}, "", truth, yard);
+        FAIL();
+    } catch (const InputError& error) {
+        EXPECT_NE(std::string(error.what()).find("does not describe a box"), std::string::npos) << error.what();
+    }
+    std::filesystem::remove(truth);
 }
 
 TEST(GltfMeshTest, MissingAndCorruptFilesAreNamed) {
