@@ -58,6 +58,13 @@ protected:
         return summarise(evaluate(variant, count, seed, population));
     }
 
+    // Withheld, not handed on, and the reason names the evidence that was too thin.
+    static void expectWithheldFor(const TruckEvaluation& truck, const std::string& why) {
+        EXPECT_FALSE(truck.falseLocalisation()) << truck.reason;
+        EXPECT_FALSE(truck.located) << truck.reason;
+        EXPECT_NE(truck.reason.find(why), std::string::npos) << truck.reason;
+    }
+
     static void expectLocatedWithinFivePercent(const std::vector<TruckEvaluation>& results, std::size_t index) {
         ASSERT_LT(index, results.size());
         const auto& truck = results[index];
@@ -271,10 +278,7 @@ TEST_F(SyntheticBenchmarkTest, AnEndPastRailsThatACabRisesOverComesInToTheRails)
 // at support 1.0 while the near rail ran on past it under the cargo (ok, 12 % off). The plane
 // places that end, but whether it is the end the points do not tell.
 TEST_F(SyntheticBenchmarkTest, AnEndFaceWithARailRunningOnUnderCargoTallerThanTheFencesIsWithheld) {
-    const TruckEvaluation truck = developmentTruck(ScanVariant::Standard, 5101, 120);
-    EXPECT_FALSE(truck.falseLocalisation()) << truck.reason;
-    EXPECT_FALSE(truck.located) << truck.reason;
-    EXPECT_NE(truck.reason.find("with a top rail running on"), std::string::npos) << truck.reason;
+    expectWithheldFor(developmentTruck(ScanVariant::Standard, 5101, 120), "with a top rail running on");
 }
 
 // truck_0061 of 200 of development seed 5102: a cargo row across an 11 m compartment with low
@@ -317,10 +321,7 @@ TEST_F(SyntheticBenchmarkTest, TheGapBeforeACabIsNotTakenForTheCompartmentGoingO
 // where it came into sight over the neighbour, 0.6 m above the body's bottom, and the result
 // was handed on at 0.7, 10 % off.
 TEST_F(SyntheticBenchmarkTest, AVanWallsLowerEdgeBehindAVehicleBesideIsNotTakenForTheBottom) {
-    const TruckEvaluation truck = developmentTruck(ScanVariant::Box, 5101, 125);
-    EXPECT_FALSE(truck.falseLocalisation()) << truck.reason;
-    EXPECT_FALSE(truck.located) << truck.reason;
-    EXPECT_NE(truck.reason.find("may hide the wall's lower part"), std::string::npos) << truck.reason;
+    expectWithheldFor(developmentTruck(ScanVariant::Box, 5101, 125), "may hide the wall's lower part");
 }
 
 // truck_0170 of 200 of development seed 5101, without its end faces: the thinned cloud leaves too
@@ -329,10 +330,7 @@ TEST_F(SyntheticBenchmarkTest, AVanWallsLowerEdgeBehindAVehicleBesideIsNotTakenF
 // (17 % off). A line's extent is the weakest end there is, and the result now says that it
 // rests on one.
 TEST_F(SyntheticBenchmarkTest, EndsFromLinesAloneAreNamedSoAndWithheld) {
-    const TruckEvaluation truck = developmentTruck(ScanVariant::NoEnds, 5101, 170);
-    EXPECT_FALSE(truck.falseLocalisation()) << truck.reason;
-    EXPECT_FALSE(truck.located) << truck.reason;
-    EXPECT_NE(truck.reason.find("where the top edges' lines end"), std::string::npos) << truck.reason;
+    expectWithheldFor(developmentTruck(ScanVariant::NoEnds, 5101, 170), "where the top edges' lines end");
 }
 
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
