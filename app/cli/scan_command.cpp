@@ -268,9 +268,9 @@ int runScan(const QStringList& arguments) {
             simulation.seed = parser.value(QStringLiteral("seed")).toULongLong();
             if (simulation.seed == 0) simulation.seed = 1;
             if (parser.isSet(QStringLiteral("empty-bay"))) simulation.truck.reset();
-            simulation.meshTruck = hardware::meshTruckFrom(parser);
-            if (simulation.meshTruck && parser.isSet(QStringLiteral("empty-bay")))
+            if (parser.isSet(QStringLiteral("truck-mesh")) && parser.isSet(QStringLiteral("empty-bay")))
                 throw core::InputError("--truck-mesh parks a truck; --empty-bay asks for none: give one of them");
+            simulation.meshTruck = hardware::meshTruckFrom(parser);
             simulation.lidarPort = receiver.boundPort();
             devices = std::make_unique<hardware::SimulatedDevices>();
             if (!devices->start(simulation)) {

@@ -542,12 +542,15 @@ struct RailRun {
 
 RailRun contiguousReach(const RailBand& band, double outward) {
     const auto& rail = band.rail;
+    // The rail band's outer side is looked up only where enough points stand over the rail at all:
+    // along most of a rail nothing does, and the walk visits every rail point.
     auto risesAt = [&](double a) {
+        const auto from = firstFrom(band.above, a - 0.5 * kRiseBin);
+        const auto to = std::upper_bound(from, band.above.end(), BandPoint{a + 0.5 * kRiseBin, 0.0});
+        if (static_cast<std::size_t>(to - from) < kMinimumRisePoints) return false;
         const double outer = localOuterSide(rail, a, outward);
-        std::size_t count = 0;
-        for (auto it = firstFrom(band.above, a - 0.5 * kRiseBin); it != band.above.end() && it->along <= a + 0.5 * kRiseBin; ++it)
-            count += it->offset * outward > outer - kInsideTolerance;
-        return count >= kMinimumRisePoints;
+        const auto standing = std::count_if(from, to, [&](const BandPoint& p) { return p.offset * outward > outer - kInsideTolerance; });
+        return static_cast<std::size_t>(standing) >= kMinimumRisePoints;
     };
     const std::size_t middle = rail.size() / 2;
     std::size_t last = middle, first = middle;
@@ -781,8 +784,8 @@ CompartmentSpan spanOf(const Box& box, const Frame& frame) {
 // the rail at its side.
 constexpr double kAboveRails = 0.15;
 constexpr double kCargoAboveShare = 0.5;
-// What closes the top reaches at least this high (end_profile.cpp's closing surface).
-constexpr double kClosingBelowRails = 0.1;
+// What closes the top reaches this close to the rails' height, as in the closed-end profile.
+constexpr double kClosingBelowRails = kClosingSurfaceBelowRails;
 
 bool closedAboveTheRails(const PointList& points, const Frame& frame, const Box& box, double from, double to) {
     const CompartmentSpan span = spanOf(box, frame);

@@ -14,8 +14,7 @@ constexpr int kWindowBins = 3;
 constexpr double kSideCell = 0.1;
 // The rails and the fences' inner faces are left out: only the width between them counts.
 constexpr double kRailInset = 0.15;
-// A closing surface reaches the rails' height; cargo usually stays below it.
-constexpr double kBelowTop = 0.10;
+constexpr double kBelowTop = kClosingSurfaceBelowRails;
 // Below the rails by this much is inside the compartment (floor, cargo, inner faces).
 constexpr double kBelowRails = 0.15;
 // This share of the width covered closes the compartment (cargo stands on part of the width).

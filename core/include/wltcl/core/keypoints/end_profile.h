@@ -10,6 +10,10 @@ namespace wltcl::core {
 
 // The open compartment between its two top rails, in the vehicle frame (along = forward,
 // side = left, heights above the ground).
+// A surface that closes the compartment's top (a headboard, a gate, a roof) reaches the rails'
+// height within this; cargo usually stays below it.
+inline constexpr double kClosingSurfaceBelowRails = 0.10;
+
 struct CompartmentSpan {
     Eigen::Vector3d forward, left;
     double rear = 0, front = 0;  // along
