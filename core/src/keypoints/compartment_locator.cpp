@@ -111,7 +111,6 @@ int cabSideFromPoints(const PointList& points, const EdgeQuad& edges, const Eige
     auto cabLike = [](const BeyondEnd& b) {
         return b.cells >= kMinimumCabCells && (b.widthShare >= kCabWidthShare || b.length >= kCabSeenLength);
     };
-    if (std::getenv("WLTCL_DEBUG")) std::fprintf(stderr, "CAB len %.2f ahead cells %zu width %.2f len %.2f | behind cells %zu width %.2f len %.2f\n", high - low, ahead.cells, ahead.widthShare, ahead.length, behind.cells, behind.widthShare, behind.length);
     if (cabLike(ahead) && !cabLike(behind)) return 1;
     if (cabLike(behind) && !cabLike(ahead)) return -1;
     if (!cabLike(ahead)) return 0;

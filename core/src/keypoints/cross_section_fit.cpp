@@ -506,9 +506,29 @@ RailBand topBand(const PointList& points, const Frame& frame, double side, doubl
     return band;
 }
 
+CompartmentSpan spanOf(const Box& box, const Frame& frame) {
+    CompartmentSpan span;
+    span.forward = frame.forward;
+    span.left = frame.left;
+    span.rear = box.rear;
+    span.front = box.front;
+    span.right = box.right;
+    span.left_ = box.left;
+    span.top = std::min(box.topLeft, box.topRight);
+    return span;
+}
+
+// A compartment's top is open along at least this share of a stretch of it (cargo closes some).
+constexpr double kOpenBeyondCargo = 0.5;
+// An open top seen sparsely (a cab roof at the far end of the bay) is told from the compartment
+// by what shows below the rails along this share of it.
+constexpr double kCompartmentShowsBelow = 0.25;
+
 // A rail is continuous; a gap this long in its points is the end of it, and what lies beyond at
 // the rail's height and side (a cab's rear wall, a pole) is something else.
 constexpr double kRailGap = 0.5;
+constexpr double kHiddenRailGap = 1.5;
+constexpr double kResumedRail = 1.0;
 // Points over the rail in a stretch this long (at least this many) end it.
 constexpr double kRiseBin = 0.2;
 constexpr std::size_t kMinimumRisePoints = 2;
@@ -540,7 +560,7 @@ struct RailRun {
     bool risesAtFirst = false, risesAtLast = false;
 };
 
-RailRun contiguousReach(const RailBand& band, double outward) {
+RailRun contiguousReach(const RailBand& band, double outward, const std::function<bool(double, double)>& openTopBetween) {
     const auto& rail = band.rail;
     // The rail band's outer side is looked up only where enough points stand over the rail at all:
     // along most of a rail nothing does, and the walk visits every rail point.
@@ -552,17 +572,34 @@ RailRun contiguousReach(const RailBand& band, double outward) {
         const auto standing = std::count_if(from, to, [&](const BandPoint& p) { return p.offset * outward > outer - kInsideTolerance; });
         return static_cast<std::size_t>(standing) >= kMinimumRisePoints;
     };
+    // A longer gap is bridged where the rail resumes after it and runs on beside an open top:
+    // cargo standing between the scanner and the rail hides a stretch of it. (A cab as high as
+    // the fences lines up with them too, but its roof closes the top.)
+    auto resumesAfter = [&](std::size_t from, int step) {
+        const double start = rail[from].along;
+        for (std::size_t i = from; ; i += step) {
+            const std::size_t next = i + step;
+            if (next >= rail.size() || std::abs(rail[next].along - rail[i].along) > kRailGap) return false;
+            if (std::abs(rail[next].along - start) >= kResumedRail) return openTopBetween(start, rail[next].along);
+        }
+    };
+    auto continues = [&](std::size_t i, int step) {
+        const std::size_t next = i + step;
+        if (next >= rail.size()) return false;
+        const double gap = std::abs(rail[next].along - rail[i].along);
+        return gap <= kRailGap || (gap <= kHiddenRailGap && resumesAfter(next, step));
+    };
     const std::size_t middle = rail.size() / 2;
     std::size_t last = middle, first = middle;
     RailRun run;
-    while (last + 1 < rail.size() && rail[last + 1].along - rail[last].along <= kRailGap) {
+    while (continues(last, 1)) {
         if (risesAt(rail[last + 1].along)) {
             run.risesAtLast = true;
             break;
         }
         ++last;
     }
-    while (first > 0 && rail[first].along - rail[first - 1].along <= kRailGap) {
+    while (continues(first, -1)) {
         if (risesAt(rail[first - 1].along)) {
             run.risesAtFirst = true;
             break;
@@ -588,8 +625,13 @@ RailReach railReach(const PointList& points, const Frame& frame, const Box& box)
     const RailBand right = topBand(points, frame, box.right, box.topRight);
     RailReach reach;
     if (left.rail.size() < kMinimumSurfacePoints || right.rail.size() < kMinimumSurfacePoints) return reach;
-    const RailRun leftRun = contiguousReach(left, 1.0);
-    const RailRun rightRun = contiguousReach(right, -1.0);
+    const CompartmentSpan span = spanOf(box, frame);
+    const auto openTopBetween = [&](double from, double to) {
+        return openShareBetween(points, span, from, to) >= kOpenBeyondCargo &&
+               belowRailsShareBetween(points, span, from, to) >= kCompartmentShowsBelow;
+    };
+    const RailRun leftRun = contiguousReach(left, 1.0, openTopBetween);
+    const RailRun rightRun = contiguousReach(right, -1.0, openTopBetween);
     reach.valid = true;
     reach.frontBoth = std::min(leftRun.last, rightRun.last);
     reach.frontEither = std::max(leftRun.last, rightRun.last);
@@ -665,6 +707,10 @@ constexpr double kClosedEndRailBeyondSupport = 0.4;
 // An end at the rails' end, with the top closed from well inside up to it: either the closed
 // stretch's start or the rails' end is the end, which the points do not tell.
 constexpr double kUnresolvedEndSupport = 0.4;
+// Unless the points tell cargo against the end: the near wall runs on unbroken under a top that
+// is no level roof, or what closes it stands well above the rails (a cab that high would have
+// risen over the rails at its side and ended them), or the cab stands beyond the other end.
+constexpr double kCargoAgainstEndSupport = 0.6;
 // Closed bodies (box vans, reefers) stand at least this tall above their lowest edge; a level
 // plane lower than that over the chassis is a flatbed's deck.
 constexpr double kLowestClosedBody = 1.0;
@@ -674,9 +720,11 @@ constexpr double kEndFaceWidthSupport = 0.7;
 // An end found where the top closes is refined onto a plane no farther than this.
 constexpr double kClosedEndTolerance = 0.3;
 // A face across the box with both rails running on this far past it, over a top open along at
-// least this share of that stretch, is cargo standing in the compartment.
+// least kOpenBeyondCargo of that stretch, is cargo standing in the compartment.
 constexpr double kRailsPastEndFace = 0.5;
-constexpr double kOpenBeyondCargo = 0.5;
+// How far past each end the near wall is followed (the rear is checked against it once the cab
+// end is known).
+constexpr double kWallPastReach = 2.0;
 // A fence box with a stretch this long covered across its width above the rails holds a roof
 // or a cab (the shortest cabs are about 1.4 m; cargo leaves gaps).
 constexpr double kMaximumClosedStretch = 0.8;
@@ -688,6 +736,7 @@ public:
         entry.source = std::move(source);
         entry.detail = std::move(detail);
         entry.support = std::clamp(support, 0.0, 1.0);
+        entry.supportAwayFromTheCab = 0.0;
         closed_[static_cast<std::size_t>(face)] = false;
     }
     void setClosed(Face face, std::string detail, double support) {
@@ -695,6 +744,13 @@ public:
         closed_[static_cast<std::size_t>(face)] = true;
     }
     bool closed(Face face) const { return closed_[static_cast<std::size_t>(face)]; }
+    void awayFromTheCab(Face face, double support) {
+        faces_[static_cast<std::size_t>(face)].supportAwayFromTheCab = support;
+    }
+    // The end was found where the top closes with a rail's points running on well past it; a
+    // plane found there later leaves that as open as it was.
+    void markRailRunsOnPast(Face face) { railBeyond_[static_cast<std::size_t>(face)] = true; }
+    bool railRunsOnPast(Face face) const { return railBeyond_[static_cast<std::size_t>(face)]; }
     // Front and rear are named along the fit's forward, only a guess of the cab end;
     // assessConfidence renames them once the cab end is known.
     std::vector<FaceEvidence> list() const {
@@ -711,6 +767,7 @@ public:
 private:
     std::array<FaceEvidence, 6> faces_{};
     std::array<bool, 6> closed_{};
+    std::array<bool, 6> railBeyond_{};
 };
 
 std::string railEndDetail(double spread) {
@@ -766,18 +823,6 @@ void setEndPlane(Face face, const char* name, double railPast, FaceLog& faces) {
     faces.set(face, "plane", text, kClosedEndRailBeyondSupport);
 }
 
-CompartmentSpan spanOf(const Box& box, const Frame& frame) {
-    CompartmentSpan span;
-    span.forward = frame.forward;
-    span.left = frame.left;
-    span.rear = box.rear;
-    span.front = box.front;
-    span.right = box.right;
-    span.left_ = box.left;
-    span.top = std::min(box.topLeft, box.topRight);
-    return span;
-}
-
 // The stretch between `from` and `to` is closed across its width, and what closes it stands
 // mostly more than kAboveRails over the rails: cargo taller than the fences. A cab's roof as
 // high as the fences lies at the rails' height, and one higher than them would have risen over
@@ -807,10 +852,14 @@ bool closedAboveTheRails(const PointList& points, const Frame& frame, const Box&
 // A top that closes and stays closed up to where the rails end is a cab's roof as high as the
 // fences, or cargo against the end: a truck's cab stands beyond its compartment, so where
 // nothing of the vehicle stands beyond the rails' end, the closed stretch holds the cab. Taken
-// as the cab when it is as long as a cab, its top lies level at the rails' height (cargo tops
-// are not), and nothing above the floor stands past it.
+// as the cab when it is as long as a cab, its top past the headboard lies level at the rails'
+// height (cargo tops of several items are not), nothing above the floor stands past it, and
+// the near wall breaks where the headboard ends (cutAtClosedEnds: a level cargo top has the
+// fence running on beside it).
 constexpr double kShortestCab = 1.2;
 constexpr double kLongestCab = 3.0;
+// A headboard and the gap behind it take up to this much of a closed stretch's start.
+constexpr double kHeadboardSearch = 0.45;
 constexpr double kCabRoofBand = 0.06;
 constexpr double kCabRoofLevelShare = 0.8;
 constexpr std::size_t kMostPointsPastTheVehicle = 20;
@@ -823,7 +872,8 @@ std::optional<double> cabRoofEndingTheVehicle(const PointList& points, const Fra
     if (length < kShortestCab || length > kLongestCab) return std::nullopt;
     const double outward = railsEnd > closedFrom ? 1.0 : -1.0;
     const double top = std::min(box.topLeft, box.topRight);
-    std::size_t high = 0, level = 0, past = 0;
+    std::vector<double> heights;
+    std::size_t past = 0;
     for (const auto& point : points) {
         const Eigen::Vector3d p = point.cast<double>();
         const double side = frame.side(p);
@@ -836,17 +886,21 @@ std::optional<double> cabRoofEndingTheVehicle(const PointList& points, const Fra
         const double into = outward * (frame.along(p) - closedFrom);
         if (into < 0.0 || beyond > 0.0 || side < box.right + kFootSideTolerance || side > box.left - kFootSideTolerance)
             continue;
-        if (p.z() < top - kClosingBelowRails) continue;
-        ++high;
-        level += std::abs(p.z() - top) < kCabRoofBand;
+        // The roof proper: past the headboard and the gap behind it.
+        if (into >= kHeadboardSearch && p.z() >= top - kClosingBelowRails) heights.push_back(p.z());
     }
-    if (past > kMostPointsPastTheVehicle || high == 0 || level < kCabRoofLevelShare * high) return std::nullopt;
+    if (past > kMostPointsPastTheVehicle || heights.empty()) return std::nullopt;
+    // One level surface, at the rails' height as the rail walk sees it: a roof standing higher
+    // than kAboveRails would have risen over the rails and ended them at the cab.
+    const double roof = quantile(heights, 0.5);
+    if (roof >= top + kAboveRails) return std::nullopt;
+    const auto level = std::count_if(heights.begin(), heights.end(), [&](double z) { return std::abs(z - roof) < kCabRoofBand; });
+    if (static_cast<double>(level) < kCabRoofLevelShare * static_cast<double>(heights.size())) return std::nullopt;
     return length;
 }
 
 // Between a headboard and the cab behind it lies a gap of up to about 0.3 m; the headboard's top
 // closes a window of its own in front of it. Where that window starts (its inner edge), if seen.
-constexpr double kHeadboardSearch = 0.45;
 constexpr double kNearestHeadboard = 0.1;
 constexpr double kWindowLength = 0.15;
 constexpr double kWindowStep = 0.05;
@@ -882,6 +936,7 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
     auto closeAt = [&](Face face, const char* name, double& end, double at, bool railBeyond) {
         evidence.push_back(describe(name, end, at));
         end = at;
+        if (railBeyond) faces.markRailRunsOnPast(face);
         faces.setClosed(face, railBeyond ? "where the open top closes, with a rail running on past it"
                                          : "where the open top closes (headboard, gate or cab)",
                         railBeyond ? kClosedEndRailBeyondSupport : 1.0);
@@ -889,9 +944,20 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
     if (ends.front) closeAt(Face::Front, "front end to where the top closes", box.front, *ends.front, frontRailBeyond);
     if (ends.rear) closeAt(Face::Rear, "rear end to where the top closes", box.rear, *ends.rear, rearRailBeyond);
     auto unresolved = [&](Face face, double& end, double from) {
+        const double outward = end > from ? 1.0 : -1.0;
+        const CompartmentSpan here = spanOf(box, frame);
         const auto cabRoof = cabRoofEndingTheVehicle(points, frame, box, from, end);
-        const auto headboard = cabRoof ? headboardBefore(points, spanOf(box, frame), from, end > from ? 1.0 : -1.0)
-                                       : std::nullopt;
+        // The near wall breaks between the headboard and the cab; a fence runs on past cargo.
+        const NearWall wall = nearWallAlong(points, here, box.bottom, from - outward * kHeadboardSearch, end);
+        const bool breakAtTheStart = wall.breakAt && std::abs(*wall.breakAt - from) <= kHeadboardSearch;
+        std::optional<double> headboard;
+        if (cabRoof && breakAtTheStart) {
+            // A break past where the top closes: that closing is the headboard's top, the gap
+            // behind it too narrow to open the top. A break before it: the top closes at the
+            // cab's roof, and the headboard stands in front of the gap.
+            headboard = outward * (*wall.breakAt - from) >= 0.0 ? std::optional<double>(from)
+                                                                : headboardBefore(points, here, from, outward);
+        }
         if (headboard) {
             char text[220];
             std::snprintf(text, sizeof text,
@@ -906,11 +972,27 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
             return;
         }
         char text[200];
+        if (!cabRoof && wall.seen && !wall.breakAt) {
+            std::snprintf(text, sizeof text,
+                          "where the rails end, with the near wall running on unbroken under a top closed for the "
+                          "last %.1f m (cargo loaded against the end)",
+                          std::abs(end - from));
+            faces.set(face, "edge", text, kCargoAgainstEndSupport);
+            return;
+        }
+        if (!cabRoof && closedAboveTheRails(points, frame, box, from, end)) {
+            std::snprintf(text, sizeof text,
+                          "where the rails end under cargo taller than the fences loaded %.1f m deep against the end",
+                          std::abs(end - from));
+            faces.set(face, "edge", text, kCargoAgainstEndSupport);
+            return;
+        }
         std::snprintf(text, sizeof text,
                       "where the rails end, %.1f m past where the top closes without opening again "
                       "(a cab roof as high as the fences, or cargo against the end)",
                       std::abs(end - from));
         faces.set(face, "edge", text, kUnresolvedEndSupport);
+        faces.awayFromTheCab(face, kCargoAgainstEndSupport);
     };
     if (ends.frontUnresolved) unresolved(Face::Front, box.front, *ends.frontUnresolved);
     if (ends.rearUnresolved) unresolved(Face::Rear, box.rear, *ends.rearUnresolved);
@@ -1269,6 +1351,9 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         const double railEnd = outward > 0 ? rails.frontEither : rails.rearEither;
         const double past = outward * (railEnd - end);
         if (past <= kRailPastEndConstruction) return 0.0;
+        // Along a cab as high as the fences a rail runs on past the headboard by the cab's length
+        // at most; farther than that, the compartment goes on past the face.
+        if (faces.railRunsOnPast(outward > 0 ? Face::Front : Face::Rear) && past > kLongestCab) return past;
         return closedAboveTheRails(points, frame, box, end, railEnd) ? past : 0.0;
     };
     if (refineWithPlanes(planes, frame.forward, acrossBox, box.front, endCentre, inner, frontTolerance,
@@ -1296,6 +1381,13 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     }
     fit.edges = edgesOf(box, frame);
     fit.faces = faces.list();
+    if (!isBox) {
+        const CompartmentSpan span = spanOf(box, frame);
+        for (auto& face : fit.faces) {
+            if (face.face == "front") face.nearWallPast = nearWallPast(points, span, box.bottom, box.front, 1.0, kWallPastReach);
+            if (face.face == "rear") face.nearWallPast = nearWallPast(points, span, box.bottom, box.rear, -1.0, kWallPastReach);
+        }
+    }
     return fit;
 }
 

@@ -1,5 +1,7 @@
 #include "wltcl/core/keypoints/end_profile.h"
 
+#include "wltcl/core/common/quantile.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -39,6 +41,8 @@ constexpr double kSecondFaceAtRailEnd = 0.3;
 // roof closes windows every few scan lines.
 constexpr double kCompartmentBelowShare = 0.25;
 constexpr double kLongOpenStretch = 2.0;
+// The shortest cab roof.
+constexpr double kCabRoofLength = 1.2;
 
 struct Grid {
     double alongStart = 0, sideStart = 0;
@@ -124,16 +128,30 @@ ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span) 
         for (int k = std::min(openFrom, b); k < std::max(openFrom, b); ++k) lowBins += grid.low[static_cast<std::size_t>(k)] != 0;
         return open >= kLongOpenStretch || lowBins >= kCompartmentBelowShare * std::abs(b - openFrom);
     };
+    // Past a closing stretch taken for cargo, the next closing face lies where the top has opened
+    // again. Within a stretch that stays closed for a cab's length up to the rails' end, a window
+    // near the rails' end is not a face of its own (else a cab roof as high as the fences ends
+    // the compartment where its last scan lines are); in a shorter one it is the end face, with
+    // the rails' last points scattered past it. `a` is the window's first bin walking out to the
+    // front, its last walking out to the rear.
+    auto skipClosed = [&](int& a, int outward) {
+        auto nextStart = [&] { return outward > 0 ? a + 1 : a - kWindowBins; };
+        while (nextStart() >= 0 && nextStart() + kWindowBins <= grid.alongBins &&
+               windowCover(grid, nextStart()) >= kOpenShare)
+            a += outward;
+    };
     for (int a = middle; a + kWindowBins <= grid.alongBins; ++a) {
         if (windowCover(grid, a) < kClosedShare) continue;
         int first = a;
         while (!anyHigh(first)) ++first;
         if (along(first) >= frontLimit && closesAgainAtTheRailsEnd(a, 1, span.eitherRailFront)) {
-            while (a + kWindowBins < grid.alongBins && windowCover(grid, a + 1) >= kOpenShare) ++a;
+            skipClosed(a, 1);
             continue;
         }
         if (along(first) < frontLimit) {
-            if (!ends.frontUnresolved && closedBetween(first, frontRails)) ends.frontUnresolved = along(first);
+            const bool toTheRailsEnd = closedBetween(first, frontRails);
+            if (!ends.frontUnresolved && toTheRailsEnd) ends.frontUnresolved = along(first);
+            if (toTheRailsEnd && span.front - along(first) >= kCabRoofLength) skipClosed(a, 1);
             continue;
         }
         ends.front = along(first);
@@ -144,11 +162,13 @@ ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span) 
         int last = a;
         while (!anyHigh(last)) --last;
         if (along(last + 1) <= rearLimit && closesAgainAtTheRailsEnd(a - kWindowBins + 1, -1, span.eitherRailRear)) {
-            while (a - kWindowBins >= 0 && windowCover(grid, a - kWindowBins) >= kOpenShare) --a;
+            skipClosed(a, -1);
             continue;
         }
         if (along(last + 1) > rearLimit) {
-            if (!ends.rearUnresolved && closedBetween(rearRails, last)) ends.rearUnresolved = along(last + 1);
+            const bool toTheRailsEnd = closedBetween(rearRails, last);
+            if (!ends.rearUnresolved && toTheRailsEnd) ends.rearUnresolved = along(last + 1);
+            if (toTheRailsEnd && along(last + 1) - span.rear >= kCabRoofLength) skipClosed(a, -1);
             continue;
         }
         ends.rear = along(last + 1);
@@ -171,6 +191,65 @@ double openShareBetween(const PointList& points, const CompartmentSpan& span, do
     int open = 0;
     for (int a = 0; a < windows; ++a) open += windowCover(grid, a) < kClosedShare;
     return static_cast<double>(open) / windows;
+}
+
+// A side wall's outer face: points within this of the span's side, clear of the rails and
+// the floor by kWallMargin.
+constexpr double kWallFaceBand = 0.08;
+constexpr double kWallMargin = 0.1;
+// A break is at least this long (the narrowest cab gaps, 0.1 m, seen obliquely), and several
+// times the wall's ordinary gaps between scan lines there, which the wall must show enough of.
+constexpr double kShortestWallBreak = 0.05;
+constexpr double kBreakOverLineGaps = 3.0;
+constexpr double kLineGapQuantile = 0.9;
+constexpr std::size_t kMinimumWallPoints = 10;
+
+NearWall nearWallAlong(const PointList& points, const CompartmentSpan& span, double bottom, double from, double to) {
+    const double outward = to > from ? 1.0 : -1.0;
+    std::vector<double> leftWall, rightWall;
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        const double along = outward * p.dot(span.forward);
+        if (along < outward * from || along > outward * to || p.z() < bottom + kWallMargin || p.z() > span.top - kWallMargin)
+            continue;
+        const double side = p.dot(span.left);
+        if (std::abs(side - span.left_) < kWallFaceBand) leftWall.push_back(along);
+        else if (std::abs(side - span.right) < kWallFaceBand) rightWall.push_back(along);
+    }
+    std::vector<double>& wall = leftWall.size() >= rightWall.size() ? leftWall : rightWall;
+    NearWall result;
+    if (wall.size() < kMinimumWallPoints) return result;
+    result.seen = true;
+    // Walking outward (`wall` holds along times outward): a wall that stops short of the
+    // rails' end has broken off where its points stop.
+    std::sort(wall.begin(), wall.end());
+    wall.push_back(outward * to);
+    std::vector<double> gaps(wall.size() - 1);
+    for (std::size_t i = 0; i + 1 < wall.size(); ++i) gaps[i] = wall[i + 1] - wall[i];
+    const auto widest = std::max_element(gaps.begin(), gaps.end());
+    const double breakLength = *widest;
+    const double innerEdge = outward * wall[static_cast<std::size_t>(widest - gaps.begin())];
+    *widest = 0.0;
+    const double lineGap = quantile(gaps, kLineGapQuantile);
+    if (breakLength >= kShortestWallBreak && breakLength >= kBreakOverLineGaps * lineGap) result.breakAt = innerEdge;
+    return result;
+}
+
+double nearWallPast(const PointList& points, const CompartmentSpan& span, double bottom, double end, double outward,
+                    double reach) {
+    const NearWall wall = nearWallAlong(points, span, bottom, end, end + outward * reach);
+    if (!wall.seen) return 0.0;
+    return wall.breakAt ? std::max(0.0, outward * (*wall.breakAt - end)) : reach;
+}
+
+double belowRailsShareBetween(const PointList& points, const CompartmentSpan& span, double from, double to) {
+    if (span.left_ - span.right < 2 * kRailInset + kSideCell) return 0.0;
+    CompartmentSpan stretch = span;
+    stretch.rear = std::min(from, to);
+    stretch.front = std::max(from, to);
+    const Grid grid = highGrid(points, stretch, 0.0);
+    const auto below = std::count(grid.low.begin(), grid.low.end(), 1);
+    return static_cast<double>(below) / grid.alongBins;
 }
 
 double longestClosedStretch(const PointList& points, const CompartmentSpan& span) {

@@ -21,9 +21,11 @@ Json keyPointsJson(const KeyPoints& points) {
 
 Json facesJson(const std::vector<FaceEvidence>& faces) {
     Json list = Json::array();
-    for (const auto& face : faces)
-        list.push_back({{"face", face.face}, {"source", face.source}, {"support", face.support},
-                        {"detail", face.detail}});
+    for (const auto& face : faces) {
+        Json entry = {{"face", face.face}, {"source", face.source}, {"support", face.support}, {"detail", face.detail}};
+        if (face.nearWallPast > 0.0) entry["near_wall_past_m"] = face.nearWallPast;
+        list.push_back(std::move(entry));
+    }
     return list;
 }
 

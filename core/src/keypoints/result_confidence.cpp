@@ -24,10 +24,39 @@ std::string uncertainReason(double confidence, const ConfidenceSettings& setting
     return text + why;
 }
 
+// Past the rear the body ends: a near wall running on past it by more than a gate's thickness
+// and the scatter of the rails' last points (0.1 m each) and a far scan line's spacing means
+// the compartment goes on (cargo against the end, the far end thinned out). Along a cab as wide
+// as the fences a wall may run on, so this holds only once the cab is known to stand at the
+// front. On the development trucks the wall ran on past right rears by at most 0.16 m, and by
+// about as much as the rear was off everywhere else.
+constexpr double kWallPastTheRear = 0.3;
+constexpr double kWallPastTheRearSupport = 0.4;
+
+// Once the cab is known to stand at the front, the rear is weighed by what only a rear can be:
+// an end that is either the cab or cargo against the end is cargo.
+void weighTheRearAwayFromTheCab(LocatorResult& result) {
+    if (!result.frontFromEvidence) return;
+    for (auto& face : result.faces) {
+        if (face.face != "rear") continue;
+        if (face.supportAwayFromTheCab > face.support) {
+            face.support = face.supportAwayFromTheCab;
+            face.detail += "; the cab stands at the front (" + result.frontEvidence + "), so this is cargo";
+        }
+        if (face.nearWallPast > kWallPastTheRear && face.support > kWallPastTheRearSupport) {
+            char text[120];
+            std::snprintf(text, sizeof text, ", with the near wall running on %.1f m past it", face.nearWallPast);
+            face.detail += text;
+            face.support = kWallPastTheRearSupport;
+        }
+    }
+}
+
 }  // namespace
 
 void assessConfidence(LocatorResult& result, bool frontAlongFit, const ConfidenceSettings& settings) {
     if (!frontAlongFit) nameInVehicleFrame(result.faces);
+    weighTheRearAwayFromTheCab(result);
     double confidence = result.quality;
     std::string weakest = "the box's corners are far from a box";
     char text[200];

@@ -174,17 +174,25 @@ TEST_F(SyntheticBenchmarkTest, ACargoFaceWithBothRailsRunningOnOverAnOpenTopIsNo
     expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5102, 133)}, 0);
 }
 
-// truck_0039 of 200 of development seed 5102: a 12.7 m truck on a sloped bay. Fitted in the
-// world frame, the rails' band at one height lost the rails 3 m from the rear and a cargo item
-// was taken for the end (15 % off, confidence 0.9); fitted along the slope, the rails reach the
-// rear. The world-frame fit won on its evidence. Two fits of one vehicle that disagree cannot
-// both be handed on.
+// truck_0029 of 200 of development seed 5101, without its end faces: on a sloped bay the fit in
+// the world frame won on its evidence and its box was 38 % off; the fit along the slope puts
+// the corners elsewhere. Two fits of one vehicle that disagree cannot both be handed on.
 TEST_F(SyntheticBenchmarkTest, ALevelFitThatDisagreesWithTheFitAlongTheSlopeIsWithheld) {
-    const TruckEvaluation truck = developmentTruck(ScanVariant::Standard, 5102, 39);
+    const TruckEvaluation truck = developmentTruck(ScanVariant::NoEnds, 5101, 29);
     EXPECT_FALSE(truck.falseLocalisation());
     EXPECT_TRUE(truck.uncertain) << truck.reason;
     EXPECT_NE(truck.reason.find("the fit along the vehicle's slope and the level fit disagree"), std::string::npos)
         << truck.reason;
+}
+
+// truck_0039 of 200 of development seed 5102: a 12.7 m truck on a sloped bay. Fitted in the
+// world frame, the rails' band at one height lost the rails 3 m from the rear and a cargo item
+// was taken for the end (15 % off, confidence 0.9), and the disagreement with the fit along the
+// slope withheld it. The near wall runs on 1.5 m past that rear, and past a rear the body ends:
+// the level fit's rear is withheld on its own evidence, and the fit along the slope, which
+// reaches the rear, is handed on.
+TEST_F(SyntheticBenchmarkTest, ARearWithTheNearWallRunningOnPastItIsNotTheEnd) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5102, 39)}, 0);
 }
 
 // truck_0058 of 200 of development seed 5101: a vehicle parked close beside, its body showing
@@ -314,6 +322,32 @@ TEST_F(SyntheticBenchmarkTest, ATopThatClosesAgainWhereTheLongerRailEndsMakesThe
 // rails in that stretch, and it is shorter than a cab's roof can go unseen.
 TEST_F(SyntheticBenchmarkTest, TheGapBeforeACabIsNotTakenForTheCompartmentGoingOn) {
     expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5102, 166)}, 0);
+}
+
+// truck_0024 of 200 of development seed 5101: a cab as high and as wide as the fences stands
+// 0.14 m behind the headboard, a gap too narrow to open the top, so the top closes at the
+// headboard and stays closed along the cab roof to where the rails end. The walk out looked on
+// inside that stretch and took the cab roof's last scan lines for the end, 2.5 m into the cab.
+// Inside a stretch that stays closed for a cab's length up to the rails' end no window is a
+// face of its own; the near wall breaks just past where the top closes, so that is the headboard.
+TEST_F(SyntheticBenchmarkTest, ACabBehindAGapTooNarrowToOpenTheTopEndsTheCompartmentAtTheHeadboard) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5101, 24)}, 0);
+}
+
+// truck_0102 of 200 of development seed 5101: cargo against the rear gate has a level top
+// 8 cm over the fences, 1.4 m deep, with another item in front of it whose top closes a window
+// like a headboard's: taken for a cab as high as the fences, it moved the rear 1.85 m in (false
+// at 0.6). The near fence runs on unbroken beside it; between a headboard and a cab it breaks.
+TEST_F(SyntheticBenchmarkTest, ALevelCargoTopAgainstTheGateIsNotTakenForACabRoof) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5101, 102)}, 0);
+}
+
+// truck_0023 of 200 of development seed 5102: the top closes at cargo 5.4 m before the far end
+// of a 12 m truck, where the rails are seen sparsely; one rail runs on 5.4 m past it, and a plane
+// on the cargo's face made it the front end at 1.0 (27 % off). Along a cab as high as the fences
+// a rail runs on past the headboard by a cab's length at most.
+TEST_F(SyntheticBenchmarkTest, AnEndFaceWithARailRunningOnFartherThanACabIsLongIsWithheld) {
+    expectWithheldFor(developmentTruck(ScanVariant::Standard, 5102, 23), "with a top rail running on 5.4 m past it");
 }
 
 // truck_0125 of 200 of development seed 5101, vans: a 3.9 m van with a vehicle parked between it

@@ -51,9 +51,30 @@ ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span);
 // cargo standing across the compartment the top opens again; over a cab it stays closed.
 double openShareBetween(const PointList& points, const CompartmentSpan& span, double from, double to);
 
+// The share of the stretch between `from` and `to` (along, either order) in which something
+// inside the compartment shows below the rails (its floor, cargo, the far fence's inner face):
+// under a cab's or a van's roof nothing does.
+double belowRailsShareBetween(const PointList& points, const CompartmentSpan& span, double from, double to);
+
 // The longest stretch inside the span (metres along) whose width is covered above the rails:
 // about 0 for an open compartment, even with cargo standing above the rails here and there; a
 // cab's or a van's length where a roof lies inside the box.
 double longestClosedStretch(const PointList& points, const CompartmentSpan& span);
+
+// The near side wall (of the two, the one with more points) along a closed stretch, from `from`
+// out to `to`, where the rails end: between a headboard and the cab behind it the wall has a
+// gap of 0.1-0.3 m (or it ends at the headboard, under a cab narrower than the fences), while a
+// fence runs on unbroken past cargo. `bottom` is the compartment's bottom: the wall is looked
+// at between it and the rails.
+struct NearWall {
+    bool seen = false;               // densely enough to tell a break from its scan lines' gaps
+    std::optional<double> breakAt;   // along, the break's inner edge (towards `from`)
+};
+NearWall nearWallAlong(const PointList& points, const CompartmentSpan& span, double bottom, double from, double to);
+
+// How far the near side wall runs on unbroken past `end` (along, walking `outward`), up to
+// `reach`; 0 where it is not seen past it.
+double nearWallPast(const PointList& points, const CompartmentSpan& span, double bottom, double end, double outward,
+                    double reach);
 
 }  // namespace wltcl::core
