@@ -209,25 +209,28 @@ double cornerDisagreement(const KeyPoints& a, const KeyPoints& b) {
 
 double meanSize(const KeyPoints& k) { return ((k[0] - k[3]).norm() + (k[0] - k[1]).norm() + (k[0] - k[4]).norm()) / 3.0; }
 
-// The lines show the vehicle pitched, yet the fit in the world frame beat the fit along that
+// The lines show the vehicle pitched, and the box was fitted in the world frame and along that
 // slope. On a sloped bay the level fit's bands at one height (the rails', the floor's) lose the
 // rails towards the ends and take cargo for an end; on a level body the slope can be a shadow's
-// outline instead. Where the two boxes disagree by more than kFramesDisagreement, the level
-// result rests on the slope being unreal, which the cloud does not tell. (Where the fit along
-// the slope wins, the slope was seen on the box itself: on the development sets those results
-// were right 16 times in 18.) On wide development seeds 5101 and 5102 this withheld 6 results
-// 5-56 % off and 3 right ones.
-void withholdWhenFramesDisagree(LocatorResult& level, const LocatorResult& alongSlope, const ConfidenceSettings& settings) {
-    // A box along the slope that failed a consistency check (a roof inside it) is no rival.
-    if (!level.located() || !(alongSlope.located() || alongSlope.uncertain()) || !alongSlope.doubts.empty()) return;
-    const double apart = cornerDisagreement(level.keyPoints, alongSlope.keyPoints);
-    if (apart <= kFramesDisagreement * meanSize(level.keyPoints)) return;
+// outline instead. Where the level fit is kept and the two boxes disagree by more than
+// kFramesDisagreement, the result rests on the slope being unreal, which the cloud does not
+// tell. (Where the fit along the slope is kept over a level fit that was withheld, the slope was
+// seen on the box itself: on the development sets those results were right 16 times in 18.)
+// Where both fits would be handed on, two boxes of one vehicle that disagree cannot both be
+// right either. On wide development seeds 5101 and 5102 this withheld 6 results 5-56 % off and
+// 3 right ones (the level fit kept); a fit along the slope handed on 0.76 m into a cab beside a
+// level fit 1 % off (wide 5102/0175).
+void withholdWhenFramesDisagree(LocatorResult& kept, const LocatorResult& rival, const ConfidenceSettings& settings) {
+    // A rival box that failed a consistency check (a roof inside it) is no rival.
+    if (!kept.located() || !(rival.located() || rival.uncertain()) || !rival.doubts.empty()) return;
+    const double apart = cornerDisagreement(kept.keyPoints, rival.keyPoints);
+    if (apart <= kFramesDisagreement * meanSize(kept.keyPoints)) return;
     char text[220];
     std::snprintf(text, sizeof text,
                   "the fit along the vehicle's slope and the level fit disagree: their corners are %.2f m apart "
                   "(the rails' and the floor's ends move with the frame)",
                   apart);
-    withholdForDoubt(level, text, settings);
+    withholdForDoubt(kept, text, settings);
 }
 
 // A result handed on beats one withheld, which beats a failure; among equals, the higher
@@ -328,6 +331,9 @@ LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud, Progress& pr
     locateInLevelFrame(levelled, {points, segments, planes}, detection.globalScale);
     returnToWorld(levelled, levelling);
     if (betterSupported(levelled, result)) {
+        // Handed on by both fits, the two boxes must agree: which one is right, the cloud
+        // does not tell.
+        if (result.located()) withholdWhenFramesDisagree(levelled, result, parameters_.confidence);
         result = std::move(levelled);
         return finish(result);
     }

@@ -704,6 +704,11 @@ constexpr double kRailEndSpreadSupport = 0.4;
 // A closed end with a rail's points running on this much past it; what that end is worth.
 constexpr double kRailPastClosedEnd = 0.5;
 constexpr double kClosedEndRailBeyondSupport = 0.4;
+// Unless the near side wall runs unbroken for this long up to it and ends or breaks just past
+// it (at most kWallBreakBeforeTheEnd before it: the headboard's thickness, a scan line).
+constexpr double kClosedEndWallEndsSupport = 0.7;
+constexpr double kFenceBeforeTheEnd = 1.0;
+constexpr double kWallBreakBeforeTheEnd = 0.1;
 // An end at the rails' end, with the top closed from well inside up to it: either the closed
 // stretch's start or the rails' end is the end, which the points do not tell.
 constexpr double kUnresolvedEndSupport = 0.4;
@@ -936,10 +941,27 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
     auto closeAt = [&](Face face, const char* name, double& end, double at, bool railBeyond) {
         evidence.push_back(describe(name, end, at));
         end = at;
-        if (railBeyond) faces.markRailRunsOnPast(face);
-        faces.setClosed(face, railBeyond ? "where the open top closes, with a rail running on past it"
-                                         : "where the open top closes (headboard, gate or cab)",
-                        railBeyond ? kClosedEndRailBeyondSupport : 1.0);
+        if (!railBeyond) {
+            faces.setClosed(face, "where the open top closes (headboard, gate or cab)", 1.0);
+            return;
+        }
+        // The fence ends at a headboard or a gate (the cab behind stands beyond a gap, or
+        // inside the fences' line), and runs on past cargo: a near wall that runs unbroken up to
+        // where the top closes and ends or breaks just past it makes that the end, the rail
+        // running on along the cab, if no farther than a cab is long. (A wall already broken
+        // before it had the cab's gap there: the top closed on the cab's roof.)
+        const double outward = face == Face::Front ? 1.0 : -1.0;
+        const double railPast = outward * ((face == Face::Front ? reach.frontEither : reach.rearEither) - at);
+        const NearWall wall = nearWallAlong(points, spanOf(box, frame), box.bottom, at - outward * kFenceBeforeTheEnd,
+                                            at + outward * kHeadboardSearch);
+        if (railPast <= kLongestCab && wall.seen && wall.breakAt &&
+            outward * (*wall.breakAt - at) >= -kWallBreakBeforeTheEnd) {
+            faces.setClosed(face, "where the open top closes and the near wall ends, with a rail running on past it",
+                            kClosedEndWallEndsSupport);
+            return;
+        }
+        faces.markRailRunsOnPast(face);
+        faces.setClosed(face, "where the open top closes, with a rail running on past it", kClosedEndRailBeyondSupport);
     };
     if (ends.front) closeAt(Face::Front, "front end to where the top closes", box.front, *ends.front, frontRailBeyond);
     if (ends.rear) closeAt(Face::Rear, "rear end to where the top closes", box.rear, *ends.rear, rearRailBeyond);

@@ -350,6 +350,24 @@ TEST_F(SyntheticBenchmarkTest, AnEndFaceWithARailRunningOnFartherThanACabIsLongI
     expectWithheldFor(developmentTruck(ScanVariant::Standard, 5102, 23), "with a top rail running on 5.4 m past it");
 }
 
+// truck_0028 of 200 of development seed 5101: the near rail runs on 1-2 m past the headboard
+// along a cab as high as the fences, so the front where the top closes was withheld at 0.4 ("with
+// a rail running on past it"), 0.5 % off. The near wall runs unbroken up to the headboard and
+// breaks at the cab's gap just past it: the fence ends there, and the rail runs on along the cab.
+TEST_F(SyntheticBenchmarkTest, AClosingWhereTheNearWallEndsIsTheEndThoughARailRunsOnAlongTheCab) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5101, 28)}, 0);
+}
+
+// truck_0175 of 200 of development seed 5102: a small truck on a 1.6 deg slope with a cab as high
+// and as wide as the fences. Fitted along the slope, the top closed on the cab's roof 0.76 m past
+// the headboard, where the cab's wall ends; fitted level, the box was 1 % off. Both fits would
+// be handed on at 0.6, and the one along the slope was (16 % off). Two boxes of one vehicle that
+// disagree cannot both be right.
+TEST_F(SyntheticBenchmarkTest, TwoFitsThatWouldBothBeHandedOnButDisagreeAreWithheld) {
+    expectWithheldFor(developmentTruck(ScanVariant::Standard, 5102, 175),
+                      "the fit along the vehicle's slope and the level fit disagree");
+}
+
 // truck_0125 of 200 of development seed 5101, vans: a 3.9 m van with a vehicle parked between it
 // and the scanner, 0.8 m out, standing over the van's wall. The wall's lowest covered band was
 // where it came into sight over the neighbour, 0.6 m above the body's bottom, and the result
