@@ -704,6 +704,10 @@ constexpr double kRailEndSpreadSupport = 0.4;
 // A closed end with a rail's points running on this much past it; what that end is worth.
 constexpr double kRailPastClosedEnd = 0.5;
 constexpr double kClosedEndRailBeyondSupport = 0.4;
+// A closing that builds up over more than this (a headboard closes the top within a window or
+// two) has its edge as uncertain as that.
+constexpr double kGradualClosing = 0.3;
+constexpr double kGradualClosingSupport = 0.4;
 // Unless the near side wall runs unbroken for this long up to it and ends or breaks just past
 // it (at most kWallBreakBeforeTheEnd before it: the headboard's thickness, a scan line).
 constexpr double kClosedEndWallEndsSupport = 0.7;
@@ -742,6 +746,7 @@ public:
         entry.detail = std::move(detail);
         entry.support = std::clamp(support, 0.0, 1.0);
         entry.supportAwayFromTheCab = 0.0;
+        entry.detailAwayFromTheCab.clear();
         closed_[static_cast<std::size_t>(face)] = false;
     }
     void setClosed(Face face, std::string detail, double support) {
@@ -749,8 +754,11 @@ public:
         closed_[static_cast<std::size_t>(face)] = true;
     }
     bool closed(Face face) const { return closed_[static_cast<std::size_t>(face)]; }
-    void awayFromTheCab(Face face, double support) {
-        faces_[static_cast<std::size_t>(face)].supportAwayFromTheCab = support;
+    double support(Face face) const { return faces_[static_cast<std::size_t>(face)].support; }
+    void awayFromTheCab(Face face, std::string detail, double support) {
+        auto& entry = faces_[static_cast<std::size_t>(face)];
+        entry.detailAwayFromTheCab = std::move(detail);
+        entry.supportAwayFromTheCab = support;
     }
     // The end was found where the top closes with a rail's points running on well past it; a
     // plane found there later leaves that as open as it was.
@@ -805,6 +813,38 @@ void confirmRailEndsByTheFloor(const RailReach& rails, const std::optional<Floor
     };
     confirm(Face::Front, box.front, rails.frontEither, rails.frontBoth, floor->front);
     confirm(Face::Rear, box.rear, rails.rearEither, rails.rearBoth, floor->rear);
+}
+
+// Where the rails' ends disagree and the end went to the longer rail, the near side wall seen
+// running on unbroken past the shorter rail's end and ending where the longer rail ends (within
+// kWallConfirmsEnd) confirms it at the rear: the far rail was hidden or thinned out, the fence
+// went on. Not at the front: a cab as wide as the fences lines up with them, its gap does not
+// always show, and its side wall can end (a window) where the rail along it does; on the wide
+// development seeds without end faces all 5 results this made wrong were fronts.
+constexpr double kWallConfirmsEnd = 0.2;
+constexpr double kWallFollowedFromInside = 0.5;
+constexpr double kWallFollowedPast = 0.5;
+
+void confirmRailEndsByTheNearWall(const RailReach& rails, const PointList& points, const Frame& frame, const Box& box,
+                                  FaceLog& faces) {
+    if (!rails.valid) return;
+    const CompartmentSpan span = spanOf(box, frame);
+    auto confirm = [&](Face face, double outward, double end, double either, double both) {
+        const double spread = std::abs(either - both);
+        if (spread < kRailEndAgreement || std::abs(end - either) > kWallConfirmsEnd || faces.support(face) >= kRailEndSupport)
+            return;
+        const NearWall wall = nearWallAlong(points, span, box.bottom, both - outward * kWallFollowedFromInside,
+                                            either + outward * kWallFollowedPast);
+        if (!wall.seen || !wall.breakAt || std::abs(*wall.breakAt - either) > kWallConfirmsEnd) return;
+        char text[200];
+        std::snprintf(text, sizeof text,
+                      "where the near side wall and the longer top rail end (the other rail's points stop %.1f m "
+                      "short), the cab standing beyond the front",
+                      spread);
+        faces.awayFromTheCab(face, text, kRailEndSupport);
+    };
+    confirm(Face::Front, 1.0, box.front, rails.frontEither, rails.frontBoth);
+    confirm(Face::Rear, -1.0, box.rear, rails.rearEither, rails.rearBoth);
 }
 
 // A side board's top runs on past the compartment's inner end face by the end's construction: a
@@ -938,9 +978,18 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
     // cargo standing across the compartment.
     const bool frontRailBeyond = reach.valid && ends.front && reach.frontEither > *ends.front + kRailPastClosedEnd;
     const bool rearRailBeyond = reach.valid && ends.rear && reach.rearEither < *ends.rear - kRailPastClosedEnd;
-    auto closeAt = [&](Face face, const char* name, double& end, double at, bool railBeyond) {
+    auto closeAt = [&](Face face, const char* name, double& end, double at, bool railBeyond, double gradual) {
         evidence.push_back(describe(name, end, at));
         end = at;
+        if (!railBeyond && gradual > kGradualClosing) {
+            char text[200];
+            std::snprintf(text, sizeof text,
+                          "where the open top closes, gradually over %.1f m (a roof seen sparsely, or cargo before "
+                          "the end)",
+                          gradual);
+            faces.setClosed(face, text, kGradualClosingSupport);
+            return;
+        }
         if (!railBeyond) {
             faces.setClosed(face, "where the open top closes (headboard, gate or cab)", 1.0);
             return;
@@ -963,8 +1012,10 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
         faces.markRailRunsOnPast(face);
         faces.setClosed(face, "where the open top closes, with a rail running on past it", kClosedEndRailBeyondSupport);
     };
-    if (ends.front) closeAt(Face::Front, "front end to where the top closes", box.front, *ends.front, frontRailBeyond);
-    if (ends.rear) closeAt(Face::Rear, "rear end to where the top closes", box.rear, *ends.rear, rearRailBeyond);
+    if (ends.front)
+        closeAt(Face::Front, "front end to where the top closes", box.front, *ends.front, frontRailBeyond, ends.frontGradual);
+    if (ends.rear)
+        closeAt(Face::Rear, "rear end to where the top closes", box.rear, *ends.rear, rearRailBeyond, ends.rearGradual);
     auto unresolved = [&](Face face, double& end, double from) {
         const double outward = end > from ? 1.0 : -1.0;
         const CompartmentSpan here = spanOf(box, frame);
@@ -1014,7 +1065,11 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
                       "(a cab roof as high as the fences, or cargo against the end)",
                       std::abs(end - from));
         faces.set(face, "edge", text, kUnresolvedEndSupport);
-        faces.awayFromTheCab(face, kCargoAgainstEndSupport);
+        std::snprintf(text, sizeof text,
+                      "where the rails end, under a top closed for the last %.1f m: cargo against the end, the cab "
+                      "standing beyond the front",
+                      std::abs(end - from));
+        faces.awayFromTheCab(face, text, kCargoAgainstEndSupport);
     };
     if (ends.frontUnresolved) unresolved(Face::Front, box.front, *ends.frontUnresolved);
     if (ends.rearUnresolved) unresolved(Face::Rear, box.rear, *ends.rearUnresolved);
@@ -1338,7 +1393,10 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         fit.failure = "fewer than 4 longitudinal edges found (no floor and no bottom edge)";
         return fit;
     }
-    if (!isBox) cutAtClosedEnds(points, frame, rails, box, faces, fit.evidence);
+    if (!isBox) {
+        confirmRailEndsByTheNearWall(rails, points, frame, box, faces);
+        cutAtClosedEnds(points, frame, rails, box, faces, fit.evidence);
+    }
     const double endCentre = 0.5 * (box.front + box.rear);
     const bool inner = !isBox;
     const Span alongBox{frame.forward, box.rear, box.front};

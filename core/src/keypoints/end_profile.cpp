@@ -155,6 +155,9 @@ ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span) 
             continue;
         }
         ends.front = along(first);
+        int inner = a;
+        while (inner - 1 > middle && windowCover(grid, inner - 1) >= kOpenShare) --inner;
+        ends.frontGradual = (a - inner) * kAlongBin;
         break;
     }
     for (int a = middle; a - kWindowBins + 1 >= 0; --a) {
@@ -172,6 +175,9 @@ ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span) 
             continue;
         }
         ends.rear = along(last + 1);
+        int inner = a;
+        while (inner + 1 < middle && windowCover(grid, inner + 1 - kWindowBins + 1) >= kOpenShare) ++inner;
+        ends.rearGradual = (inner - a) * kAlongBin;
         break;
     }
     // A closing stretch found nearer the rails' common end decides after all.

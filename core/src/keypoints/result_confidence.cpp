@@ -34,14 +34,15 @@ constexpr double kWallPastTheRear = 0.3;
 constexpr double kWallPastTheRearSupport = 0.4;
 
 // Once the cab is known to stand at the front, the rear is weighed by what only a rear can be:
-// an end that is either the cab or cargo against the end is cargo.
+// an end that is either the cab or cargo against the end is cargo, a side wall ending there
+// does not run on along a cab.
 void weighTheRearAwayFromTheCab(LocatorResult& result) {
     if (!result.frontFromEvidence) return;
     for (auto& face : result.faces) {
         if (face.face != "rear") continue;
         if (face.supportAwayFromTheCab > face.support) {
             face.support = face.supportAwayFromTheCab;
-            face.detail += "; the cab stands at the front (" + result.frontEvidence + "), so this is cargo";
+            face.detail = face.detailAwayFromTheCab + " (" + result.frontEvidence + ")";
         }
         if (face.nearWallPast > kWallPastTheRear && face.support > kWallPastTheRearSupport) {
             char text[120];

@@ -174,11 +174,11 @@ TEST_F(SyntheticBenchmarkTest, ACargoFaceWithBothRailsRunningOnOverAnOpenTopIsNo
     expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5102, 133)}, 0);
 }
 
-// truck_0029 of 200 of development seed 5101, without its end faces: on a sloped bay the fit in
-// the world frame won on its evidence and its box was 38 % off; the fit along the slope puts
-// the corners elsewhere. Two fits of one vehicle that disagree cannot both be handed on.
+// truck_0037 of 200 of development seed 5102: on a sloped bay the fit in the world frame won on
+// its evidence, with front and rear the wrong way round; the fit along the slope puts the
+// corners 0.85 m elsewhere. Two fits of one vehicle that disagree cannot both be handed on.
 TEST_F(SyntheticBenchmarkTest, ALevelFitThatDisagreesWithTheFitAlongTheSlopeIsWithheld) {
-    const TruckEvaluation truck = developmentTruck(ScanVariant::NoEnds, 5101, 29);
+    const TruckEvaluation truck = developmentTruck(ScanVariant::Standard, 5102, 37);
     EXPECT_FALSE(truck.falseLocalisation());
     EXPECT_TRUE(truck.uncertain) << truck.reason;
     EXPECT_NE(truck.reason.find("the fit along the vehicle's slope and the level fit disagree"), std::string::npos)
@@ -366,6 +366,23 @@ TEST_F(SyntheticBenchmarkTest, AClosingWhereTheNearWallEndsIsTheEndThoughARailRu
 TEST_F(SyntheticBenchmarkTest, TwoFitsThatWouldBothBeHandedOnButDisagreeAreWithheld) {
     expectWithheldFor(developmentTruck(ScanVariant::Standard, 5102, 175),
                       "the fit along the vehicle's slope and the level fit disagree");
+}
+
+// truck_0012 of 200 of development seed 5101, without its end faces: the far rail's points stop
+// 4.9 m short of the rear, so the rails disagree and the rear was withheld at 0.4 though it was
+// right. The near side wall runs on unbroken past the shorter rail's end and ends where the
+// longer rail ends; with the cab seen beyond the front, that end is the rear's (at the front a
+// cab as wide as the fences can carry the wall on).
+TEST_F(SyntheticBenchmarkTest, ARearWhereTheNearWallEndsWithTheLongerRailIsHandedOnOnceTheCabIsSeen) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::NoEnds, 5101, 12)}, 0);
+}
+
+// truck_0077 of 200 of development seed 5101, without its end faces: a cab 1.3 m taller than the
+// fences, its roof seen sparsely from the far end of the bay, closes the top only gradually,
+// and the first window covered enough lay 0.93 m into the cab (handed on at 0.63, 15 % off once
+// the rear was confirmed by the wall). A headboard closes the top within a window or two.
+TEST_F(SyntheticBenchmarkTest, AClosingThatBuildsUpGraduallyIsWithheld) {
+    expectWithheldFor(developmentTruck(ScanVariant::NoEnds, 5101, 77), "gradually over");
 }
 
 // truck_0125 of 200 of development seed 5101, vans: a 3.9 m van with a vehicle parked between it

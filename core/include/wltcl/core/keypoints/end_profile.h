@@ -36,6 +36,10 @@ struct CompartmentSpan {
 // stretches an end by a cab's length; this profile is the independent evidence that cuts it.
 struct ClosedEnds {
     std::optional<double> front, rear;  // along, the inner edge of the closing stretch
+    // How far inside that edge the top is already partly closed (windows covered over at least
+    // the open share): a headboard closes it at once, a roof seen sparsely (a tall cab's at the
+    // far end of the bay) gradually, its edge uncertain by as much.
+    double frontGradual = 0.0, rearGradual = 0.0;
     bool middleOpen = false;            // the middle itself is open (else: not a fence body)
     // A closing stretch taken for cargo (both rails run on past it) that stays closed up to
     // where the rails end, with no open top after it: a cab roof as high as the fences, whose

@@ -22,9 +22,11 @@ struct FaceEvidence {
     std::string source;        // plane, edge, points, prior
     std::string detail;        // in words, for the log
     double support = 0.0;      // 0..1: share of the face's expected evidence found in the cloud
-    // An end that is either a cab or cargo against the end is worth this (when more than
-    // support) once the cab is known to stand beyond the other end: a truck has one cab.
+    // An end that would be told better by what only a rear can be (cargo against the end rather
+    // than a cab, a side wall ending there rather than running on along a cab) is worth this,
+    // described so, once the cab is known to stand beyond the other end: a truck has one cab.
     double supportAwayFromTheCab = 0.0;
+    std::string detailAwayFromTheCab;
     // Ends of an open body: how far the near side wall runs on unbroken past this end. Along a
     // cab as wide as the fences it may; past the rear, where the body ends, it does not.
     double nearWallPast = 0.0;
