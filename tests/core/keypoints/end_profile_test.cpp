@@ -8,6 +8,7 @@ namespace wltcl::core {
 namespace {
 
 using test::addLevel;
+using test::addWall;
 
 constexpr double kLength = 6.0, kWidth = 2.2, kTop = 2.2;
 
@@ -68,6 +69,40 @@ TEST(EndProfileTest, AClosedStretchRunningToTheRailsEndIsUnresolvedNotCargo) {
     addLevel(cargo, 4.0, 5.0, 0.1, kWidth - 0.1, kTop + 0.2);
     const ClosedEnds open = findClosedEnds(cargo, spanOf(kLength, kLength));
     EXPECT_FALSE(open.frontUnresolved.has_value());
+}
+
+// The near side wall (y = 0, seen with more points than the far one) between the floor (1.2 m)
+// and the rails, sampled every 4 cm along.
+TEST(EndProfileTest, TheNearWallBreaksAtACabsGapAndRunsOnPastCargo) {
+    const CompartmentSpan span = spanOf(kLength + 2.0, kLength + 2.0);
+    PointList fenceThenCab;
+    addWall(fenceThenCab, 0.0, kLength, 0.0, 1.3, kTop - 0.12);                // the fence
+    addWall(fenceThenCab, kLength + 0.2, kLength + 2.0, 0.0, 1.3, kTop - 0.12);  // the cab, 0.2 m on
+    const NearWall cab = nearWallAlong(fenceThenCab, span, 1.2, kLength - 1.0, kLength + 2.0);
+    ASSERT_TRUE(cab.seen);
+    ASSERT_TRUE(cab.breakAt.has_value());
+    EXPECT_NEAR(*cab.breakAt, kLength, 0.05);
+
+    PointList fence;
+    addWall(fence, 0.0, kLength + 2.0, 0.0, 1.3, kTop - 0.12);
+    const NearWall cargo = nearWallAlong(fence, span, 1.2, kLength - 1.0, kLength + 2.0);
+    EXPECT_TRUE(cargo.seen);
+    EXPECT_FALSE(cargo.breakAt.has_value()) << "break at " << cargo.breakAt.value_or(0.0);
+    // Walking out to the rear works the same way, the break's inner edge towards `from`.
+    const NearWall rear = nearWallAlong(fenceThenCab, span, 1.2, kLength + 2.0, kLength - 1.0);
+    ASSERT_TRUE(rear.breakAt.has_value());
+    EXPECT_NEAR(*rear.breakAt, kLength + 0.2, 0.05);
+}
+
+TEST(EndProfileTest, HowFarTheNearWallRunsOnPastAnEnd) {
+    PointList points;
+    addWall(points, 0.0, kLength + 0.9, 0.0, 1.3, kTop - 0.12);
+    const CompartmentSpan span = spanOf(kLength, kLength);
+    EXPECT_NEAR(nearWallPast(points, span, 1.2, kLength, 1.0, 2.0), 0.9, 0.05);
+    EXPECT_NEAR(nearWallPast(points, span, 1.2, 0.0, -1.0, 2.0), 0.0, 1e-9);  // nothing behind x = 0
+    PointList few;
+    addWall(few, kLength, kLength + 0.1, 0.0, 1.3, 1.4);  // a post, not a wall
+    EXPECT_EQ(nearWallPast(few, span, 1.2, kLength, 1.0, 2.0), 0.0);
 }
 
 TEST(EndProfileTest, AnOpenTopWithNothingAcrossItHasNoClosedEnd) {

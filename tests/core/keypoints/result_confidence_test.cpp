@@ -79,6 +79,53 @@ TEST(ResultConfidenceTest, AFailedConsistencyCheckIsUncertain) {
     EXPECT_NE(result.reason.find("1.5 m stretch"), std::string::npos);
 }
 
+// Past the rear the body ends; along a cab as wide as the fences the near wall runs on past
+// the front. Which end is the rear is known only once the cab is.
+TEST(ResultConfidenceTest, ARearWithTheNearWallRunningOnPastItIsWithheldOnceTheCabIsSeen) {
+    auto faces = wellSupported();
+    faces[5].nearWallPast = 0.9;
+    LocatorResult result = locatedWith(faces, true);
+    result.frontEvidence = "cab points beyond the compartment end";
+    assessConfidence(result, true, ConfidenceSettings{});
+    ASSERT_TRUE(result.uncertain());
+    EXPECT_NE(result.reason.find("the near wall running on 0.9 m past it"), std::string::npos) << result.reason;
+    EXPECT_NE(nlohmann::json::parse(locatorResultToJson(result))["faces"][5].value("near_wall_past_m", 0.0), 0.0);
+
+    // The same wall past the front (a cab as wide as the fences) leaves it handed on.
+    faces = wellSupported();
+    faces[4].nearWallPast = 0.9;
+    LocatorResult front = locatedWith(faces, true);
+    assessConfidence(front, true, ConfidenceSettings{});
+    EXPECT_TRUE(front.located()) << front.reason;
+
+    // As does a wall ending within a gate's thickness and the rails' scatter past the rear.
+    faces = wellSupported();
+    faces[5].nearWallPast = 0.16;
+    LocatorResult close = locatedWith(faces, true);
+    assessConfidence(close, true, ConfidenceSettings{});
+    EXPECT_TRUE(close.located()) << close.reason;
+}
+
+// A truck has one cab: an end that is either a cab roof or cargo against the end is cargo at the
+// rear once the cab is seen beyond the front, and stays withheld while the cab end is unknown.
+TEST(ResultConfidenceTest, AnEndBetweenACabAndCargoIsCargoAtTheRearOnceTheCabIsSeen) {
+    auto faces = wellSupported();
+    faces[5] = {"rear", "edge", "where the rails end (a cab roof as high as the fences, or cargo against the end)", 0.4};
+    faces[5].supportAwayFromTheCab = 0.6;
+    faces[5].detailAwayFromTheCab = "where the rails end: cargo against the end, the cab standing beyond the front";
+    LocatorResult result = locatedWith(faces, true);
+    result.frontEvidence = "cab points beyond the compartment end";
+    assessConfidence(result, true, ConfidenceSettings{});
+    EXPECT_TRUE(result.located()) << result.reason;
+    EXPECT_NEAR(result.faces[5].support, 0.6, 1e-9);
+    EXPECT_NE(result.faces[5].detail.find("cargo against the end"), std::string::npos) << result.faces[5].detail;
+
+    LocatorResult atTheCabEnd = locatedWith(faces, true);
+    assessConfidence(atTheCabEnd, false, ConfidenceSettings{});  // that end is the front after all
+    EXPECT_TRUE(atTheCabEnd.uncertain());
+    EXPECT_NE(atTheCabEnd.reason.find("the front rests on where the rails end"), std::string::npos) << atTheCabEnd.reason;
+}
+
 TEST(ResultConfidenceTest, AnUncertainResultShowsItsCornersOnlyAsACandidate) {
     LocatorResult result = locatedWith(wellSupported(), false);
     assessConfidence(result, true, ConfidenceSettings{});
