@@ -705,7 +705,8 @@ constexpr double kRailEndSpreadSupport = 0.4;
 constexpr double kRailPastClosedEnd = 0.5;
 constexpr double kClosedEndRailBeyondSupport = 0.4;
 // A closing that builds up over more than this (a headboard closes the top within a window or
-// two) has its edge as uncertain as that.
+// two) under a roof standing well above the rails (a tall cab's, seen sparsely) has its edge as
+// uncertain as that.
 constexpr double kGradualClosing = 0.3;
 constexpr double kGradualClosingSupport = 0.4;
 // Unless the near side wall runs unbroken for this long up to it and ends or breaks just past
@@ -910,6 +911,23 @@ constexpr double kCabRoofLevelShare = 0.8;
 constexpr std::size_t kMostPointsPastTheVehicle = 20;
 constexpr double kCabRoofEndSupport = 0.7;
 
+// Most of what reaches the rails' height between `from` and `to`, within the width, stands
+// well above them: a tall cab's roof, not cargo or a headboard at the fences' height.
+bool standsHighAboveTheRails(const PointList& points, const Frame& frame, const Box& box, double from, double to) {
+    const double low = std::min(from, to), high = std::max(from, to);
+    const double top = std::min(box.topLeft, box.topRight);
+    std::size_t reaching = 0, above = 0;
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        const double along = frame.along(p), side = frame.side(p);
+        if (along < low || along > high || side < box.right + kFootSideTolerance || side > box.left - kFootSideTolerance) continue;
+        if (p.z() < top - kClosingBelowRails) continue;
+        ++reaching;
+        above += p.z() > top + kAboveRails;
+    }
+    return reaching > 0 && above > kCargoAboveShare * reaching;
+}
+
 // The closed stretch's length when it is a cab's roof ending the vehicle.
 std::optional<double> cabRoofEndingTheVehicle(const PointList& points, const Frame& frame, const Box& box,
                                               double closedFrom, double railsEnd) {
@@ -978,10 +996,11 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
     // cargo standing across the compartment.
     const bool frontRailBeyond = reach.valid && ends.front && reach.frontEither > *ends.front + kRailPastClosedEnd;
     const bool rearRailBeyond = reach.valid && ends.rear && reach.rearEither < *ends.rear - kRailPastClosedEnd;
+    const auto outward = [](Face face) { return face == Face::Front ? 1.0 : -1.0; };
     auto closeAt = [&](Face face, const char* name, double& end, double at, bool railBeyond, double gradual) {
         evidence.push_back(describe(name, end, at));
         end = at;
-        if (!railBeyond && gradual > kGradualClosing) {
+        if (!railBeyond && gradual > kGradualClosing && standsHighAboveTheRails(points, frame, box, at, at - outward(face) * gradual)) {
             char text[200];
             std::snprintf(text, sizeof text,
                           "where the open top closes, gradually over %.1f m (a roof seen sparsely, or cargo before "
@@ -999,12 +1018,11 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
         // where the top closes and ends or breaks just past it makes that the end, the rail
         // running on along the cab, if no farther than a cab is long. (A wall already broken
         // before it had the cab's gap there: the top closed on the cab's roof.)
-        const double outward = face == Face::Front ? 1.0 : -1.0;
-        const double railPast = outward * ((face == Face::Front ? reach.frontEither : reach.rearEither) - at);
-        const NearWall wall = nearWallAlong(points, spanOf(box, frame), box.bottom, at - outward * kFenceBeforeTheEnd,
-                                            at + outward * kHeadboardSearch);
-        if (railPast <= kLongestCab && wall.seen && wall.breakAt &&
-            outward * (*wall.breakAt - at) >= -kWallBreakBeforeTheEnd) {
+        const double out = outward(face);
+        const double railPast = out * ((face == Face::Front ? reach.frontEither : reach.rearEither) - at);
+        const NearWall wall = nearWallAlong(points, spanOf(box, frame), box.bottom, at - out * kFenceBeforeTheEnd,
+                                            at + out * kHeadboardSearch);
+        if (railPast <= kLongestCab && wall.seen && wall.breakAt && out * (*wall.breakAt - at) >= -kWallBreakBeforeTheEnd) {
             faces.setClosed(face, "where the open top closes and the near wall ends, with a rail running on past it",
                             kClosedEndWallEndsSupport);
             return;
