@@ -76,5 +76,46 @@ TEST(CliTest, CorruptCloudIsBadInputNamingTheFile) {
     EXPECT_NE(run.standardError.find("wltcl_cli_corrupt.pcd"), std::string::npos);
 }
 
+// A folder where a raw sweep was asked for (a path completed one level short) is named.
+TEST(CliTest, AFolderGivenAsARawSweepIsNamed) {
+    const auto folder = std::filesystem::temp_directory_path();
+    const auto run = runCli({"calibrate", "--raw", folder.string(), "--auto-boards"});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.standardError.find(folder.string() + ": is a folder, not a raw sweep"), std::string::npos)
+        << run.standardError;
+}
+
+// NaN, infinity and numbers out of range never reach a sweep or a fit: the option is named with
+// what it expects.
+TEST(CliTest, NumbersThatAreNotFiniteOrOutOfRangeAreRefusedNamingTheOption) {
+    core::Cloud cloud;
+    for (int i = 0; i < 10; ++i) {
+        core::Point point;
+        point.x = static_cast<float>(i);
+        cloud.push_back(point);
+    }
+    const auto path = std::filesystem::temp_directory_path() / "wltcl_cli_numbers.pcd";
+    core::saveCloud(cloud, path);
+    const std::string box = "0,0,0,1,1,1";
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"site", "--cloud", path.string(), "--radius", "nan", "--reflector-box", box, "--reflector-box", box,
+          "--reflector-box", box, "--reflector-box", box, "--output", "unused.json"},
+         "--radius expects a finite number, not 'nan'"},
+        {{"site", "--cloud", path.string(), "--radius", "0.2", "--reflector-box", "0,0,0,inf,1,1", "--reflector-box",
+          box, "--reflector-box", box, "--reflector-box", box, "--output", "unused.json"},
+         "--reflector-box 1 ('0,0,0,inf,1,1'): expected six numbers"},
+        {{"dataset", "--out", "unused", "--count", "1", "--line-step", "nan"},
+         "--line-step expects a number from 0.05 to 5, not 'nan'"},
+        {{"scan", "--simulated", "--speed", "200"}, "--speed expects a number from 0.5 to 90, not '200'"},
+    };
+    for (const auto& [arguments, message] : cases) {
+        const auto run = runCli(arguments);
+        EXPECT_EQ(run.exitCode, 2) << arguments.front() << ": " << run.standardError;
+        EXPECT_NE(run.standardError.find(message), std::string::npos) << run.standardError;
+    }
+    std::filesystem::remove(path);
+    EXPECT_FALSE(std::filesystem::exists("unused.json"));
+}
+
 }  // namespace
 }  // namespace wltcl::testing
