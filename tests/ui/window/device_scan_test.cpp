@@ -6,6 +6,7 @@
 #include <QTableWidget>
 #include <QtTest>
 
+#include "wltcl/hardware/publishing/result_block.h"
 #include "wltcl/hardware/simulation/simulated_devices.h"
 #include "wltcl/ui/history/history_dock.h"
 #include "wltcl/ui/jobs/qt_progress.h"
@@ -61,6 +62,38 @@ private slots:
         QVERIFY2(dock->heartbeatText().section(QLatin1Char(' '), 0, 0).toInt() < 2000, qPrintable(dock->heartbeatText()));
         QCOMPARE(dock->sweepText(), QStringLiteral("done"));
         QCOMPARE(dock->faultText(), QStringLiteral("none"));
+    }
+
+    // The robot reads block R of the PLC: once the platform moves for anything else than a
+    // Locate truck, the corners there belong to a truck that may have left.
+    void aPlainScanAndACalibrationSweepLeaveNoEarlierCornersInThePlcBlock() {
+        using wltcl::hardware::ResultStatus;
+        MainWindow window;
+        QVERIFY(window.connectSimulatedDevices(3));
+        auto& plc = window.devices()->simulatedDevices()->plc();
+        const auto status = [&plc] { return static_cast<ResultStatus>(plc.resultBlock()[1]); };
+        const auto locate = [&] {
+            QTRY_VERIFY_WITH_TIMEOUT(window.locateAction()->isEnabled(), 15000);
+            QSignalSpy located(&window, &MainWindow::locateFinished);
+            window.locateAction()->trigger();
+            QVERIFY(located.wait(60000));
+            QCOMPARE(status(), ResultStatus::Ok);
+        };
+        locate();
+        QSignalSpy scanned(&window, &MainWindow::scanFinished);
+        window.scanAction()->trigger();
+        QTRY_COMPARE_WITH_TIMEOUT(window.deviceDock()->sweepText(), QStringLiteral("sweeping"), 15000);
+        QCOMPARE(status(), ResultStatus::None);
+        QVERIFY(scanned.wait(60000));
+        QCOMPARE(status(), ResultStatus::None);
+
+        locate();
+        wltcl::ui::CalibrationWizard wizard(window.devices());
+        QSignalSpy recorded(window.devices(), &wltcl::ui::DeviceSession::sweepRecorded);
+        QVERIFY(wizard.recordSweep());
+        QTRY_COMPARE_WITH_TIMEOUT(status(), ResultStatus::None, 15000);
+        QVERIFY(recorded.wait(60000));
+        QCOMPARE(status(), ResultStatus::None);
     }
 
     void scanShowsTheWholeBayInTheWorldFrame() {
