@@ -1003,8 +1003,8 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
         if (!railBeyond && gradual > kGradualClosing && standsHighAboveTheRails(points, frame, box, at, at - outward(face) * gradual)) {
             char text[200];
             std::snprintf(text, sizeof text,
-                          "where the open top closes, gradually over %.1f m (a roof seen sparsely, or cargo before "
-                          "the end)",
+                          "where the open top closes, gradually over %.1f m (a tall roof seen sparsely, or cargo "
+                          "taller than the fences before the end)",
                           gradual);
             faces.setClosed(face, text, kGradualClosingSupport);
             return;

@@ -83,6 +83,16 @@ double windowCover(const Grid& grid, int a) {
     return static_cast<double>(covered) / grid.sideCells;
 }
 
+// The grid over the stretch between `from` and `to` (along, either order), when the span is
+// wide enough to have cells between its rails.
+std::optional<Grid> stretchGrid(const PointList& points, const CompartmentSpan& span, double from, double to) {
+    if (span.left_ - span.right < 2 * kRailInset + kSideCell) return std::nullopt;
+    CompartmentSpan stretch = span;
+    stretch.rear = std::min(from, to);
+    stretch.front = std::max(from, to);
+    return highGrid(points, stretch, 0.0);
+}
+
 }  // namespace
 
 ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span) {
@@ -187,15 +197,12 @@ ClosedEnds findClosedEnds(const PointList& points, const CompartmentSpan& span) 
 }
 
 double openShareBetween(const PointList& points, const CompartmentSpan& span, double from, double to) {
-    if (span.left_ - span.right < 2 * kRailInset + kSideCell) return 0.0;
-    CompartmentSpan stretch = span;
-    stretch.rear = std::min(from, to);
-    stretch.front = std::max(from, to);
-    const Grid grid = highGrid(points, stretch, 0.0);
-    const int windows = grid.alongBins - kWindowBins + 1;
+    const auto grid = stretchGrid(points, span, from, to);
+    if (!grid) return 0.0;
+    const int windows = grid->alongBins - kWindowBins + 1;
     if (windows <= 0) return 0.0;
     int open = 0;
-    for (int a = 0; a < windows; ++a) open += windowCover(grid, a) < kClosedShare;
+    for (int a = 0; a < windows; ++a) open += windowCover(*grid, a) < kClosedShare;
     return static_cast<double>(open) / windows;
 }
 
@@ -249,13 +256,10 @@ double nearWallPast(const PointList& points, const CompartmentSpan& span, double
 }
 
 double belowRailsShareBetween(const PointList& points, const CompartmentSpan& span, double from, double to) {
-    if (span.left_ - span.right < 2 * kRailInset + kSideCell) return 0.0;
-    CompartmentSpan stretch = span;
-    stretch.rear = std::min(from, to);
-    stretch.front = std::max(from, to);
-    const Grid grid = highGrid(points, stretch, 0.0);
-    const auto below = std::count(grid.low.begin(), grid.low.end(), 1);
-    return static_cast<double>(below) / grid.alongBins;
+    const auto grid = stretchGrid(points, span, from, to);
+    if (!grid) return 0.0;
+    const auto below = std::count(grid->low.begin(), grid->low.end(), 1);
+    return static_cast<double>(below) / grid->alongBins;
 }
 
 double longestClosedStretch(const PointList& points, const CompartmentSpan& span) {
