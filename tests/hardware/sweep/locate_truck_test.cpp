@@ -7,6 +7,7 @@
 
 #include <QCoreApplication>
 
+#include <stdexcept>
 #include <thread>
 
 #include "../support/external_clients.h"
@@ -152,6 +153,26 @@ TEST_F(LocateTruckTest, ALocateSlowerThanThePlcWatchdogKeepsTheHeartbeatGoing) {
     const auto status = plc_->poll();
     ASSERT_TRUE(status.has_value()) << plc_->lastError().message;
     EXPECT_FALSE(status->has(plc::kPcCommLost)) << "the PLC latched PC_COMM_LOST during the locate";
+}
+
+// Whatever the locator throws once the sweep is done (here from its progress reports, the seam
+// a test has into it: an InputError from a cloud that passes the vehicle check, a bad_alloc on a
+// huge one), the robot reads "no result" and the operator why; the program goes on.
+class FailingLocating final : public core::Progress {
+public:
+    void report(double fraction, std::string_view) override {
+        if (fraction > 0.85) throw std::runtime_error("the locator failed on purpose");  // inside the locating share
+    }
+    bool cancelRequested() const override { return false; }
+};
+
+TEST_F(LocateTruckTest, AnExceptionFromTheLocatorPublishesNoResultAndSaysWhy) {
+    FailingLocating progress;
+    const LocateTruckOutcome outcome = locate(progress);
+    EXPECT_FALSE(outcome.located());
+    EXPECT_FALSE(outcome.result.has_value());
+    EXPECT_EQ(outcome.summary, "No compartment found: the locator failed on purpose");
+    EXPECT_EQ(publishedStatus(), static_cast<std::uint16_t>(ResultStatus::KeyPointsFailed));
 }
 
 // A LiDAR cable pulled for a quarter of a second as the scan plane crosses the truck: a band of
