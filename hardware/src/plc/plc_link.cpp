@@ -104,11 +104,30 @@ std::optional<PlcLink::Job> PlcLink::takeJob() {
     return job;
 }
 
+// An exception must not end the worker thread (std::terminate, with the platform perhaps
+// still moving): the job is over, and the platform is stopped before anything else runs.
+void PlcLink::runGuarded(const Job& job) {
+    QString thrown;
+    try {
+        job(client_);
+        return;
+    } catch (const std::exception& error) {
+        thrown = QString::fromUtf8(error.what());
+    } catch (...) {
+        thrown = QStringLiteral("an unknown exception");
+    }
+    stopOwed_ = true;
+    stopOwedBecause_ = QStringLiteral("a job on the PLC failed (%1)").arg(thrown);
+    emit jobFailed(thrown);
+}
+
 void PlcLink::runJobs() {
     while (const auto job = takeJob()) {
-        (*job)(client_);
+        runGuarded(*job);
+        if (stopOwed_) stopOwedMotion();
         if (!client_.connected()) {  // the job hit a link error: reconnect, and stop first
             stopOwed_ = true;
+            stopOwedBecause_ = QStringLiteral("the link came back after it was lost during a platform move");
             return;
         }
     }
@@ -117,7 +136,7 @@ void PlcLink::runJobs() {
 void PlcLink::failWaitingJobs() {
     while (const auto job = takeJob()) {
         inJob_ = true;
-        (*job)(client_);  // every call fails with "not connected to the PLC"; the job reports it
+        runGuarded(*job);  // every call fails with "not connected to the PLC"; the job reports it
         inJob_ = false;
     }
 }
@@ -127,12 +146,12 @@ void PlcLink::stopOwedMotion() {
     const bool acknowledged = client_.send(plc::Command::Stop);
     if (acknowledged) {
         stopOwed_ = false;
-        emit platformStopped(true, QStringLiteral("the link came back after it was lost during a platform move: STOP sent and acknowledged"));
+        emit platformStopped(true, stopOwedBecause_ + QStringLiteral(": STOP sent and acknowledged"));
         return;
     }
     if (!client_.connected()) return;  // lost again: the next reconnect tries again
     stopOwed_ = false;
-    emit platformStopped(false, QStringLiteral("the link came back after it was lost during a platform move, and STOP was not acknowledged (%1): check the platform before the next sweep")
+    emit platformStopped(false, stopOwedBecause_ + QStringLiteral(", and STOP was not acknowledged (%1): check the platform before the next sweep")
                                     .arg(QString::fromStdString(client_.lastError().message)));
 }
 

@@ -1,9 +1,11 @@
 // The Modbus worker thread against the simulated PLC: status flow, loss, recovery, posted jobs.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <condition_variable>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <thread>
 
 #include "wltcl/hardware/plc/plc_emulator.h"
@@ -24,6 +26,8 @@ public:
         QObject::connect(&link, &PlcLink::linkLost, &link, [this](const QString& r) { update([&] { reasons_.push_back(r.toStdString()); }); },
                          Qt::DirectConnection);
         QObject::connect(&link, &PlcLink::linkRestored, &link, [this] { update([&] { ++restored_; }); }, Qt::DirectConnection);
+        QObject::connect(&link, &PlcLink::jobFailed, &link, [this](const QString& what) { update([&] { failures_.push_back(what.toStdString()); }); },
+                         Qt::DirectConnection);
         QObject::connect(&link, &PlcLink::platformStopped, &link,
                          [this](bool acknowledged, const QString& detail) {
                              update([&] { stops_.push_back({acknowledged, detail.toStdString()}); });
@@ -39,6 +43,7 @@ public:
     int statuses_ = 0, restored_ = 0;
     std::vector<std::string> reasons_;
     std::vector<std::pair<bool, std::string>> stops_;
+    std::vector<std::string> failures_;
 
 private:
     template <typename Change>
@@ -174,6 +179,44 @@ TEST(PlcLinkTest, ALinkLostDuringAMoveIsFollowedByStopOnReconnect) {
     EXPECT_TRUE(observer.stops_.front().first) << observer.stops_.front().second;
     EXPECT_TRUE(observer.waitFor([](const Observer& o) { return !o.last_.has(kMoving) && o.last_.speedMdps == 0; }, 3s))
         << "the platform is still moving at " << observer.last_.speedMdps << " mdeg/s";
+}
+
+// A job that throws mid-move (a bug, memory exhausted) used to end the worker thread, and the
+// program with it, the platform still turning. The worker goes on: the platform is stopped,
+// the failure reported, and the next job runs.
+TEST(PlcLinkTest, AJobThatThrowsMidMoveStopsThePlatformAndTheLinkGoesOn) {
+    PlcEmulator plc;
+    ASSERT_TRUE(plc.start());
+    PlcLink link(settingsFor(plc.port()), 50ms);
+    Observer observer(link);
+    link.start();
+    ASSERT_TRUE(observer.waitFor([](const Observer& o) { return o.restored_ == 1; }));
+    link.post([](PlcClient& client) {
+        client.send(Command::Enable);
+        client.send(Command::Home);
+        for (int i = 0; i < 200; ++i) {
+            const auto status = client.poll();
+            if (status && status->has(kHomed) && status->has(kInPosition)) break;
+            std::this_thread::sleep_for(20ms);
+        }
+        PlcCommandArguments move;
+        move.targetMdeg = 90'000;
+        move.speedMdps = 2'000;  // 45 s to get there
+        move.accelerationMdps2 = 20'000;
+        if (!client.send(Command::MoveAbs, move)) return;
+        throw std::runtime_error("out of memory, say");
+    });
+    ASSERT_TRUE(observer.waitFor([](const Observer& o) { return !o.stops_.empty(); }));
+    EXPECT_TRUE(observer.stops_.front().first) << observer.stops_.front().second;
+    EXPECT_NE(observer.stops_.front().second.find("a job on the PLC failed (out of memory, say)"), std::string::npos)
+        << observer.stops_.front().second;
+    ASSERT_EQ(observer.failures_.size(), 1u);
+    EXPECT_EQ(observer.failures_.front(), "out of memory, say");
+    EXPECT_TRUE(observer.waitFor([](const Observer& o) { return !o.last_.has(kMoving) && o.last_.speedMdps == 0; }, 3s))
+        << "the platform is still moving at " << observer.last_.speedMdps << " mdeg/s";
+    std::atomic<bool> ranAfter{false};
+    link.post([&](PlcClient&) { ranAfter = true; });
+    EXPECT_TRUE(observer.waitFor([&](const Observer&) { return ranAfter.load(); }, 3s));
 }
 
 }  // namespace

@@ -199,25 +199,38 @@ bool DeviceSession::start(bool locate, QtProgress* progress) {
             const QString name = QString::fromUtf8(hardware::toString(state)), text = QString::fromStdString(detail);
             QMetaObject::invokeMethod(this, [this, name, text] { emit sweepStateChanged(name, text); }, Qt::QueuedConnection);
         });
-        if (locate) {
-            hardware::PlcResultPublisher plcPublisher(plc);
-            const bool publish = server || plcPublisher.begin();
-            hardware::ResultPublisher* publisher = server ? static_cast<hardware::ResultPublisher*>(server) : &plcPublisher;
-            result->outcome = hardware::locateTruck(plc, orchestrator, *site, core::CompartmentLocator(parameters), publish ? publisher : nullptr,
-                                                    *progress);
-            if (!publish) result->outcome.publishFailed = true;
-        } else {
-            // A plain scan makes the corners in block R stale too.
-            if (server) server->publishNoResult(hardware::ResultStatus::None, 0);
-            else hardware::PlcResultPublisher(plc).begin();
-            result->outcome.scan = orchestrator.run(plc, *progress);
+        const auto finish = [this, result, pressed] {
+            result->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - pressed).count();
+            QMetaObject::invokeMethod(this, [this, result] {
+                busy_ = false;
+                emit jobFinished(result);
+                emit readinessChanged();
+            }, Qt::QueuedConnection);
+        };
+        try {
+            if (locate) {
+                hardware::PlcResultPublisher plcPublisher(plc);
+                const bool publish = server || plcPublisher.begin();
+                hardware::ResultPublisher* publisher = server ? static_cast<hardware::ResultPublisher*>(server) : &plcPublisher;
+                result->outcome = hardware::locateTruck(plc, orchestrator, *site, core::CompartmentLocator(parameters),
+                                                        publish ? publisher : nullptr, *progress);
+                if (!publish) result->outcome.publishFailed = true;
+            } else {
+                // A plain scan makes the corners in block R stale too.
+                if (server) server->publishNoResult(hardware::ResultStatus::None, 0);
+                else hardware::PlcResultPublisher(plc).begin();
+                result->outcome.scan = orchestrator.run(plc, *progress);
+            }
+        } catch (const std::exception& error) {
+            // The operator is told and the job ends; the link, to which it is passed on, stops
+            // the platform and invalidates nothing more (block R was set to "no result" as the
+            // sweep began).
+            result->outcome.scan.state = hardware::SweepState::Fault;
+            result->outcome.scan.reason = std::string("internal error: ") + error.what();
+            finish();
+            throw;
         }
-        result->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - pressed).count();
-        QMetaObject::invokeMethod(this, [this, result] {
-            busy_ = false;
-            emit jobFinished(result);
-            emit readinessChanged();
-        }, Qt::QueuedConnection);
+        finish();
     });
     return true;
 }
@@ -239,7 +252,19 @@ bool DeviceSession::recordCalibrationSweep(QtProgress* progress) {
         if (server) server->publishNoResult(hardware::ResultStatus::None, 0);
         else hardware::PlcResultPublisher(plc).begin();
         hardware::SweepOrchestrator orchestrator(*lidar, settings);
-        hardware::ScanOutcome outcome = orchestrator.run(plc, *progress);
+        hardware::ScanOutcome outcome;
+        try {
+            outcome = orchestrator.run(plc, *progress);
+        } catch (const std::exception& error) {
+            // Told like any failed sweep; the link, to which it is passed on, stops the platform.
+            const QString reason = QStringLiteral("internal error: ") + QString::fromUtf8(error.what());
+            QMetaObject::invokeMethod(this, [this, reason] {
+                busy_ = false;
+                emit recordingFailed(reason);
+                emit readinessChanged();
+            }, Qt::QueuedConnection);
+            throw;
+        }
         auto sweep = std::make_shared<core::RawSweep>(std::move(outcome.raw));
         const bool done = outcome.state == hardware::SweepState::Done;
         const QString reason = QString::fromStdString(outcome.reason);

@@ -46,11 +46,16 @@ void feedLidarCounters(DeviceStatusDock* dock, DeviceSession* devices) {
     });
 }
 
-// What the PLC link tells the operator: a loss, and the STOP owed after a loss mid-move.
+// What the PLC link tells the operator: a loss, a job that threw, and the STOP owed after either.
 template <typename Log>
 void logLinkEvents(QObject* context, hardware::PlcLink* link, Log log) {
     QObject::connect(link, &hardware::PlcLink::linkLost, context,
                      [log](const QString& reason) { log(QObject::tr("PLC lost: %1").arg(reason), LogDock::Level::Warning); },
+                     Qt::QueuedConnection);
+    QObject::connect(link, &hardware::PlcLink::jobFailed, context,
+                     [log](const QString& what) {
+                         log(QObject::tr("A job on the PLC failed (%1): the platform is being stopped").arg(what), LogDock::Level::Error);
+                     },
                      Qt::QueuedConnection);
     QObject::connect(link, &hardware::PlcLink::platformStopped, context,
                      [log](bool acknowledged, const QString& detail) {

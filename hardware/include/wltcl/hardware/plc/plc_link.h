@@ -48,6 +48,10 @@ signals:
     // else: the PLC's watchdog would not trip once heartbeats resume, and the platform would
     // finish its move unattended. `acknowledged` false: STOP was not acknowledged either.
     void platformStopped(bool acknowledged, const QString& detail);
+    // A job threw (a bug, memory exhausted): the worker goes on, STOP is sent as after a lost
+    // link (the job may have left the platform moving), and what was thrown is reported. The
+    // job's own completion never comes: whoever posted it must take this as its end.
+    void jobFailed(const QString& what);
 
 private:
     void run();
@@ -56,6 +60,7 @@ private:
     std::optional<Job> takeJob();
     void runJobs();
     void failWaitingJobs();
+    void runGuarded(const Job& job);
     void stopOwedMotion();
     void lose(const std::string& reason);
     void waitFor(std::chrono::milliseconds duration);
@@ -70,7 +75,8 @@ private:
     bool running_ = false;
     bool lossReported_ = false, confirmed_ = false, haveAlive_ = false;
     bool inJob_ = false;  // worker thread only
-    bool stopOwed_ = false;  // a job ended on a link error; worker thread only
+    bool stopOwed_ = false;  // a job ended on a link error or threw; worker thread only
+    QString stopOwedBecause_;
     int frozenPolls_ = 0;
     std::uint16_t lastAlive_ = 0;
 };
