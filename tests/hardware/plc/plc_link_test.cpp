@@ -65,6 +65,22 @@ PlcClient::Settings settingsFor(int port) {
     return settings;
 }
 
+// Enabled, homed, and on its way to 90 deg at 2 deg/s: 45 s of platform motion.
+bool startALongMove(PlcClient& client) {
+    client.send(Command::Enable);
+    client.send(Command::Home);
+    for (int i = 0; i < 200; ++i) {
+        const auto status = client.poll();
+        if (status && status->has(kHomed) && status->has(kInPosition)) break;
+        std::this_thread::sleep_for(20ms);
+    }
+    PlcCommandArguments move;
+    move.targetMdeg = 90'000;
+    move.speedMdps = 2'000;
+    move.accelerationMdps2 = 20'000;
+    return client.send(Command::MoveAbs, move);
+}
+
 TEST(PlcLinkTest, StatusFlowsAndPostedCommandsRunOnTheWorker) {
     PlcEmulator plc;
     ASSERT_TRUE(plc.start());
@@ -157,18 +173,7 @@ TEST(PlcLinkTest, ALinkLostDuringAMoveIsFollowedByStopOnReconnect) {
     link.start();
     ASSERT_TRUE(observer.waitFor([](const Observer& o) { return o.restored_ == 1; }));
     link.post([&](PlcClient& client) {
-        client.send(Command::Enable);
-        client.send(Command::Home);
-        for (int i = 0; i < 200; ++i) {
-            const auto status = client.poll();
-            if (status && status->has(kHomed) && status->has(kInPosition)) break;
-            std::this_thread::sleep_for(20ms);
-        }
-        PlcCommandArguments move;
-        move.targetMdeg = 90'000;
-        move.speedMdps = 2'000;  // 45 s to get there
-        move.accelerationMdps2 = 20'000;
-        ASSERT_TRUE(client.send(Command::MoveAbs, move)) << client.lastError().message;
+        ASSERT_TRUE(startALongMove(client)) << client.lastError().message;
         plc.dropConnection();
         for (int i = 0; i < 100 && client.connected(); ++i) {
             client.poll();
@@ -192,18 +197,7 @@ TEST(PlcLinkTest, AJobThatThrowsMidMoveStopsThePlatformAndTheLinkGoesOn) {
     link.start();
     ASSERT_TRUE(observer.waitFor([](const Observer& o) { return o.restored_ == 1; }));
     link.post([](PlcClient& client) {
-        client.send(Command::Enable);
-        client.send(Command::Home);
-        for (int i = 0; i < 200; ++i) {
-            const auto status = client.poll();
-            if (status && status->has(kHomed) && status->has(kInPosition)) break;
-            std::this_thread::sleep_for(20ms);
-        }
-        PlcCommandArguments move;
-        move.targetMdeg = 90'000;
-        move.speedMdps = 2'000;  // 45 s to get there
-        move.accelerationMdps2 = 20'000;
-        if (!client.send(Command::MoveAbs, move)) return;
+        if (!startALongMove(client)) return;
         throw std::runtime_error("out of memory, say");
     });
     ASSERT_TRUE(observer.waitFor([](const Observer& o) { return !o.stops_.empty(); }));
