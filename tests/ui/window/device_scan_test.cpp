@@ -96,6 +96,23 @@ private slots:
         QCOMPARE(status(), ResultStatus::None);
     }
 
+    // After a reconnect (a pulled cable, a restarted PLC) block R may hold a truck that left
+    // while the PC was away: the link's first job invalidates it.
+    void aReconnectToThePlcLeavesNoEarlierCornersInItsBlock() {
+        using wltcl::hardware::ResultStatus;
+        MainWindow window;
+        QVERIFY(window.connectSimulatedDevices(3));
+        auto& plc = window.devices()->simulatedDevices()->plc();
+        QTRY_VERIFY_WITH_TIMEOUT(window.locateAction()->isEnabled(), 15000);
+        QSignalSpy located(&window, &MainWindow::locateFinished);
+        window.locateAction()->trigger();
+        QVERIFY(located.wait(60000));
+        QCOMPARE(static_cast<ResultStatus>(plc.resultBlock()[1]), ResultStatus::Ok);
+        plc.dropConnection();
+        QTRY_COMPARE_WITH_TIMEOUT(static_cast<ResultStatus>(plc.resultBlock()[1]), ResultStatus::None, 15000);
+        QTRY_VERIFY_WITH_TIMEOUT(window.locateAction()->isEnabled(), 15000);  // and the link is back
+    }
+
     void scanShowsTheWholeBayInTheWorldFrame() {
         MainWindow window;
         QVERIFY(window.connectSimulatedDevices(4));
