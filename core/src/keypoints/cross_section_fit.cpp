@@ -878,20 +878,27 @@ constexpr double kCargoAboveShare = 0.5;
 // What closes the top reaches this close to the rails' height, as in the closed-end profile.
 constexpr double kClosingBelowRails = kClosingSurfaceBelowRails;
 
-bool closedAboveTheRails(const PointList& points, const Frame& frame, const Box& box, double from, double to) {
-    const CompartmentSpan span = spanOf(box, frame);
-    if (openShareBetween(points, span, from, to) >= kOpenBeyondCargo) return false;
+// Most of what reaches the rails' height between `from` and `to`, within the width, stands
+// well above them: a tall cab's roof, not cargo or a headboard at the fences' height.
+bool standsHighAboveTheRails(const PointList& points, const Frame& frame, const Box& box, double from, double to) {
     const double low = std::min(from, to), high = std::max(from, to);
-    std::size_t closing = 0, above = 0;
+    const double top = std::min(box.topLeft, box.topRight);
+    std::size_t reaching = 0, above = 0;
     for (const auto& point : points) {
         const Eigen::Vector3d p = point.cast<double>();
         const double along = frame.along(p), side = frame.side(p);
         if (along < low || along > high || side < box.right + kFootSideTolerance || side > box.left - kFootSideTolerance) continue;
-        if (p.z() < span.top - kClosingBelowRails) continue;
-        ++closing;
-        above += p.z() > span.top + kAboveRails;
+        if (p.z() < top - kClosingBelowRails) continue;
+        ++reaching;
+        above += p.z() > top + kAboveRails;
     }
-    return closing > 0 && above > kCargoAboveShare * closing;
+    return reaching > 0 && above > kCargoAboveShare * reaching;
+}
+
+// ... and the stretch is closed across its width: cargo taller than the fences stands there.
+bool closedAboveTheRails(const PointList& points, const Frame& frame, const Box& box, double from, double to) {
+    if (openShareBetween(points, spanOf(box, frame), from, to) >= kOpenBeyondCargo) return false;
+    return standsHighAboveTheRails(points, frame, box, from, to);
 }
 
 
@@ -911,22 +918,6 @@ constexpr double kCabRoofLevelShare = 0.8;
 constexpr std::size_t kMostPointsPastTheVehicle = 20;
 constexpr double kCabRoofEndSupport = 0.7;
 
-// Most of what reaches the rails' height between `from` and `to`, within the width, stands
-// well above them: a tall cab's roof, not cargo or a headboard at the fences' height.
-bool standsHighAboveTheRails(const PointList& points, const Frame& frame, const Box& box, double from, double to) {
-    const double low = std::min(from, to), high = std::max(from, to);
-    const double top = std::min(box.topLeft, box.topRight);
-    std::size_t reaching = 0, above = 0;
-    for (const auto& point : points) {
-        const Eigen::Vector3d p = point.cast<double>();
-        const double along = frame.along(p), side = frame.side(p);
-        if (along < low || along > high || side < box.right + kFootSideTolerance || side > box.left - kFootSideTolerance) continue;
-        if (p.z() < top - kClosingBelowRails) continue;
-        ++reaching;
-        above += p.z() > top + kAboveRails;
-    }
-    return reaching > 0 && above > kCargoAboveShare * reaching;
-}
 
 // The closed stretch's length when it is a cab's roof ending the vehicle.
 std::optional<double> cabRoofEndingTheVehicle(const PointList& points, const Frame& frame, const Box& box,
