@@ -7,6 +7,7 @@
 #include "cli_command.h"
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/hardware/plc/plc_client.h"
+#include "wltcl/hardware/publishing/register_codec.h"
 
 namespace wltcl::cli {
 namespace {
@@ -34,11 +35,32 @@ nlohmann::json statusJson(const hardware::PlcStatus& status) {
             {"command_acknowledged", status.acknowledgedSequence}};
 }
 
+// Block R as the robot reads it (hardware-interface.md 3.2): the integrator checks with this what
+// the robot would load by. Corners only under "ok", as every other status zeroes them.
+nlohmann::json resultBlockJson(const hardware::ResultBlock& block) {
+    using hardware::WordOrder;
+    const auto pair = [&](std::size_t at) { return hardware::RegisterPair{block[at], block[at + 1]}; };
+    nlohmann::json result = {{"sequence", block[0]},
+                             {"status", hardware::resultStatusName(block[1])},
+                             {"time_unix_s", hardware::unpackUint32(pair(2), WordOrder::HighWordFirst)},
+                             {"scan_id", block[5]}};
+    if (static_cast<hardware::ResultStatus>(block[1]) != hardware::ResultStatus::Ok) return result;
+    nlohmann::json corners = nlohmann::json::array();
+    for (std::size_t corner = 0; corner < 8; ++corner) {
+        nlohmann::json point = nlohmann::json::array();
+        for (std::size_t axis = 0; axis < 3; ++axis)
+            point.push_back(hardware::unpackFloat(pair(6 + 6 * corner + 2 * axis), WordOrder::HighWordFirst));
+        corners.push_back(point);
+    }
+    result["corners_mm"] = corners;
+    return result;
+}
+
 }  // namespace
 
 int runPlc(const QStringList& arguments) {
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("Read the platform PLC's status; optionally send one command."));
+    parser.setApplicationDescription(QStringLiteral("Read the platform PLC's status and the result block the robot reads; optionally send one command."));
     parser.addOption({QStringLiteral("plc"), QStringLiteral("PLC address, IPv4[:port] (default port 502)."),
                       QStringLiteral("address")});
     parser.addOption({QStringLiteral("send"), QStringLiteral("Command: enable, disable, home, stop or reset-fault."),
@@ -77,8 +99,15 @@ int runPlc(const QStringList& arguments) {
         printError(client.lastError().message);
         return kFailure;
     }
+    const auto resultBlock = client.readResultBlock();
+    if (!resultBlock) {
+        printError(client.lastError().message);
+        return kFailure;
+    }
+    nlohmann::json document = statusJson(*status);
+    document["result_block"] = resultBlockJson(*resultBlock);
     try {
-        writeOutput(parser.value(QStringLiteral("output")), statusJson(*status).dump(2));
+        writeOutput(parser.value(QStringLiteral("output")), document.dump(2));
     } catch (const core::InputError& error) {
         printError(error.what());
         return kBadInput;

@@ -73,19 +73,6 @@ std::pair<std::string, core::SweepDensity> densityOption(const QCommandLineParse
     return {name, *density};
 }
 
-const char* statusName(hardware::ResultStatus status) {
-    switch (status) {
-        case hardware::ResultStatus::None: return "no_result";
-        case hardware::ResultStatus::Ok: return "ok";
-        case hardware::ResultStatus::NoVehicle: return "no_vehicle";
-        case hardware::ResultStatus::ParkingAreaNotFound: return "parking_area_not_found";
-        case hardware::ResultStatus::KeyPointsFailed: return "key_points_failed";
-        case hardware::ResultStatus::Degraded: return "degraded";
-        case hardware::ResultStatus::Uncertain: return "uncertain";
-    }
-    return "unknown";
-}
-
 Json scanJson(const hardware::ScanOutcome& scan) {
     return {{"state", hardware::toString(scan.state)},
             {"reason", scan.reason},
@@ -344,7 +331,7 @@ int runScan(const QStringList& arguments) {
                     std::chrono::duration<double, std::milli>(cornersAtPlc - outcome.scan.sweepDone).count();
             scan = outcome.scan;
             document["summary"] = outcome.summary;
-            document["published"] = publish && !outcome.publishFailed ? statusName(outcome.published) : "not_published";
+            document["published"] = publish && !outcome.publishFailed ? hardware::resultStatusName(static_cast<std::uint16_t>(outcome.published)) : "not_published";
             if (outcome.result) document["result"] = Json::parse(core::locatorResultToJson(*outcome.result, false));
             if (devices && devices->bay().hasTruck) document["simulation"] = simulationJson(devices->bay(), outcome);
             exitCode = scan.state != hardware::SweepState::Done ? kFailure : outcome.located() ? kSuccess : kNotFound;

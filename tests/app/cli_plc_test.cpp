@@ -6,7 +6,9 @@
 #include <algorithm>
 
 #include "cli_runner.h"
+#include "wltcl/hardware/plc/plc_client.h"
 #include "wltcl/hardware/plc/plc_emulator.h"
+#include "wltcl/hardware/publishing/register_codec.h"
 
 namespace wltcl {
 namespace {
@@ -40,6 +42,42 @@ TEST(CliPlcTest, ReadsTheStatusAndSendsACommand) {
     const auto disabled = runCli({"plc", "--plc", address, "--send", "disable"});
     ASSERT_EQ(disabled.exitCode, 0) << disabled.standardError;
     EXPECT_FALSE(hasState(nlohmann::json::parse(disabled.standardOutput), "enabled"));
+}
+
+// The integrator checks what the robot would load by: block R decoded as the robot reads it.
+TEST(CliPlcTest, ShowsTheResultBlockTheRobotReads) {
+    hardware::PlcEmulator plc;
+    ASSERT_TRUE(plc.start());
+    const std::string address = "127.0.0.1:" + std::to_string(plc.port());
+    const auto fresh = runCli({"plc", "--plc", address});
+    ASSERT_EQ(fresh.exitCode, 0) << fresh.standardError;
+    const auto empty = nlohmann::json::parse(fresh.standardOutput).at("result_block");
+    EXPECT_EQ(empty.at("status"), "no_result");
+    EXPECT_FALSE(empty.contains("corners_mm"));
+
+    hardware::PlcClient::Settings settings;
+    settings.port = plc.port();
+    hardware::PlcClient writer(settings);
+    ASSERT_TRUE(writer.connect());
+    hardware::ResultBlock block{};
+    block[0] = 7;
+    block[1] = static_cast<std::uint16_t>(hardware::ResultStatus::Ok);
+    block[5] = 1234;
+    for (std::size_t value = 0; value < 24; ++value) {
+        const auto words = hardware::packFloat(1000.0f + static_cast<float>(value), hardware::WordOrder::HighWordFirst);
+        block[6 + 2 * value] = words.first;
+        block[7 + 2 * value] = words.second;
+    }
+    ASSERT_TRUE(writer.writeResultBlock(block));
+    const auto written = runCli({"plc", "--plc", address});
+    ASSERT_EQ(written.exitCode, 0) << written.standardError;
+    const auto result = nlohmann::json::parse(written.standardOutput).at("result_block");
+    EXPECT_EQ(result.at("sequence"), 7);
+    EXPECT_EQ(result.at("status"), "ok");
+    EXPECT_EQ(result.at("scan_id"), 1234);
+    ASSERT_EQ(result.at("corners_mm").size(), 8u);
+    EXPECT_DOUBLE_EQ(result["corners_mm"][0][0].get<double>(), 1000.0);  // K1 x
+    EXPECT_DOUBLE_EQ(result["corners_mm"][7][2].get<double>(), 1023.0);  // K8 z
 }
 
 TEST(CliPlcTest, ARefusedCommandFailsWithTheReason) {

@@ -118,6 +118,35 @@ TEST(CliScanTest, ScansTheDevicesOfASeparateSimulatorProcess) {
     std::filesystem::remove(site);
 }
 
+// A plain scan makes the corners of the truck located before it stale: the robot reading block R
+// through the PLC finds "no result" with a new sequence afterwards (hardware-interface.md 3.4).
+TEST(CliScanTest, APlainScanLeavesNoEarlierCornersInThePlcBlock) {
+    const auto site = std::filesystem::temp_directory_path() / ("wltcl_plain_scan_site_" + std::to_string(::getpid()) + ".json");
+    BackgroundProgram simulator("wltcl-sim", {"--plc-port", "0", "--lidar-destination", "127.0.0.1:23875", "--seed", "5",
+                                              "--lidar-http-port", "0", "--site-out", site.string()});
+    const std::string ready = simulator.firstLine(30'000);
+    ASSERT_FALSE(ready.empty()) << "wltcl-sim did not report its ports";
+    const std::string plc = Json::parse(ready)["plc"].get<std::string>();
+    const auto resultBlock = [&] {
+        const CliRun status = runCli({"plc", "--plc", plc});
+        EXPECT_EQ(status.exitCode, 0) << status.standardError;
+        return status.exitCode == 0 ? Json::parse(status.standardOutput)["result_block"] : Json();
+    };
+    const CliRun located = runCli({"scan", "--plc", plc, "--lidar-port", "23875", "--site", site.string(), "--speed", "30"});
+    ASSERT_EQ(located.exitCode, 0) << located.standardError;
+    const Json before = resultBlock();
+    ASSERT_EQ(before["status"], "ok") << before.dump();
+    EXPECT_EQ(before["corners_mm"].size(), 8u);
+    const CliRun plain = runCli({"scan", "--plc", plc, "--lidar-port", "23875", "--speed", "30"});
+    ASSERT_EQ(plain.exitCode, 0) << plain.standardError;
+    const Json after = resultBlock();
+    EXPECT_EQ(after["status"], "no_result") << after.dump();
+    EXPECT_FALSE(after.contains("corners_mm"));
+    EXPECT_NE(after["sequence"], before["sequence"]);
+    EXPECT_EQ(simulator.stop(), 0);
+    std::filesystem::remove(site);
+}
+
 // Ctrl+C or SIGTERM mid-sweep: the CLI stops the platform before it exits, instead of leaving
 // it to finish its move unattended until the PLC's watchdog trips. Whether the signal lands while
 // homing or sweeping, both paths send STOP; the PLC is asked once the scan has let go of it (the

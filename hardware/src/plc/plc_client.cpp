@@ -256,6 +256,21 @@ std::optional<std::uint16_t> PlcClient::readResultSequence() {
     return sequence;
 }
 
+std::optional<ResultBlock> PlcClient::readResultBlock() {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    noteUse();
+    if (!context_) {
+        fail(PlcErrorKind::Link, "not connected to the PLC");
+        return std::nullopt;
+    }
+    ResultBlock block{};
+    if (modbus_read_registers(context_, kResultBlockAddress, kResultBlockRegisters, block.data()) != kResultBlockRegisters) {
+        failFromErrno("read the result block");
+        return std::nullopt;
+    }
+    return block;
+}
+
 bool PlcClient::fail(PlcErrorKind kind, const std::string& message) {
     error_ = {kind, message};
     return false;

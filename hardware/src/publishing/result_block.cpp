@@ -52,6 +52,19 @@ ResultBlock encodeResultBlock(const core::LocatorResult& result, std::uint16_t s
     return block;
 }
 
+const char* resultStatusName(std::uint16_t status) {
+    switch (static_cast<ResultStatus>(status)) {
+        case ResultStatus::None: return "no_result";
+        case ResultStatus::Ok: return "ok";
+        case ResultStatus::NoVehicle: return "no_vehicle";
+        case ResultStatus::ParkingAreaNotFound: return "parking_area_not_found";
+        case ResultStatus::KeyPointsFailed: return "key_points_failed";
+        case ResultStatus::Degraded: return "degraded";
+        case ResultStatus::Uncertain: return "uncertain";
+    }
+    return "unknown";
+}
+
 std::uint16_t nextResultSequence(std::uint16_t sequence) {
     return sequence == 0xFFFF ? std::uint16_t{1} : static_cast<std::uint16_t>(sequence + 1);
 }

@@ -6,6 +6,8 @@
 #include <QTableWidget>
 #include <QtTest>
 
+#include "wltcl/hardware/plc/plc_client.h"
+#include "wltcl/hardware/plc/plc_emulator.h"
 #include "wltcl/hardware/publishing/result_block.h"
 #include "wltcl/hardware/simulation/simulated_devices.h"
 #include "wltcl/ui/history/history_dock.h"
@@ -98,6 +100,32 @@ private slots:
 
     // After a reconnect (a pulled cable, a restarted PLC) block R may hold a truck that left
     // while the PC was away: the link's first job invalidates it.
+    // The program restarted (a crash, a power cut, a new shift) while block R still holds the last
+    // truck's corners under status Ok: the robot must not load by them once more.
+    void atStartUpTheBlockLeftByAnEarlierRunIsSetToNoResult() {
+        using namespace wltcl::hardware;
+        PlcEmulator plc;
+        QVERIFY(plc.start());
+        PlcClient::Settings settings;
+        settings.port = plc.port();
+        {
+            PlcClient earlierRun(settings);
+            QVERIFY(earlierRun.connect());
+            ResultBlock block{};
+            block[0] = 41;
+            block[1] = static_cast<std::uint16_t>(ResultStatus::Ok);
+            for (std::size_t corner = 6; corner < 54; ++corner) block[corner] = 0x4500;  // float32 2048 mm, high words
+            QVERIFY(earlierRun.writeResultBlock(block));
+        }
+        QCOMPARE(static_cast<ResultStatus>(plc.resultBlock()[1]), ResultStatus::Ok);
+        wltcl::ui::DeviceSession session;
+        session.connectDevices(settings, 0, QString(), nullptr);
+        QTRY_COMPARE_WITH_TIMEOUT(static_cast<ResultStatus>(plc.resultBlock()[1]), ResultStatus::None, 15000);
+        const ResultBlock cleared = plc.resultBlock();
+        QCOMPARE(cleared[0], std::uint16_t{42});  // the sequence goes on, so a robot latching on it sees the change
+        for (std::size_t corner = 6; corner < 54; ++corner) QCOMPARE(cleared[corner], std::uint16_t{0});
+    }
+
     void aReconnectToThePlcLeavesNoEarlierCornersInItsBlock() {
         using wltcl::hardware::ResultStatus;
         MainWindow window;

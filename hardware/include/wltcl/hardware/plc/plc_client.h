@@ -104,6 +104,8 @@ public:
     bool writeResultBlock(const ResultBlock& block);
     // RESULT_SEQ as the PLC holds it, to continue the sequence after a PC restart.
     std::optional<std::uint16_t> readResultSequence();
+    // Block R as the robot reads it from the PLC (one FC03 of 68 registers).
+    std::optional<ResultBlock> readResultBlock();
 
     PlcError lastError() const;
     // Sees every status read, also those of a sweep running as a job, so displays stay live.

@@ -35,6 +35,10 @@ ResultBlock encodeResultBlock(const core::LocatorResult& result, std::uint16_t s
 // any abort, so old corners are never left under status 1 (hardware-interface.md 3.4).
 ResultBlock encodeNoResult(ResultStatus status, std::uint16_t sequence, std::uint32_t unixSeconds, std::uint16_t scanId);
 
+// RESULT_STATUS as the CLI's JSON names it ("ok", "no_result", ...); "unknown" for a code the
+// register map does not define (another PC program wrote the block).
+const char* resultStatusName(std::uint16_t status);
+
 // RESULT_SEQ after `sequence`: 65535 wraps to 1, as 0 would read as "never written".
 std::uint16_t nextResultSequence(std::uint16_t sequence);
 
