@@ -1,6 +1,7 @@
 #include "wltcl/hardware/publishing/result_block.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "wltcl/hardware/publishing/register_codec.h"
 
@@ -26,6 +27,20 @@ void putFloat(ResultBlock& block, int offset, double value) {
     block[static_cast<std::size_t>(offset + 1)] = words.second;
 }
 
+// The last gate before the robot: a corner that is not a finite number of millimetres a float32
+// holds (a NaN passes every < and > check upstream) is never written under status Ok.
+bool fitsTheBlock(const core::LocatorResult& result) {
+    constexpr double kLargestMillimetres = 1.0e7;  // 10 km: far beyond any bay, well inside float32
+    const auto fits = [](double metres) { return std::isfinite(metres) && std::abs(metres * 1000.0) < kLargestMillimetres; };
+    for (const auto& corner : result.keyPoints)
+        for (int axis = 0; axis < 3; ++axis)
+            if (!fits(corner[axis])) return false;
+    const auto& box = result.loadableRegion;
+    for (const double value : {box.centre.x(), box.centre.y(), box.centre.z(), box.length, box.width, box.height, box.yawDegrees})
+        if (!fits(value)) return false;
+    return true;
+}
+
 }  // namespace
 
 ResultBlock encodeNoResult(ResultStatus status, std::uint16_t sequence, std::uint32_t unixSeconds, std::uint16_t scanId) {
@@ -37,7 +52,8 @@ ResultBlock encodeNoResult(ResultStatus status, std::uint16_t sequence, std::uin
 ResultBlock encodeResultBlock(const core::LocatorResult& result, std::uint16_t sequence, std::uint32_t unixSeconds,
                               std::uint16_t scanId) {
     if (result.uncertain()) return encodeNoResult(ResultStatus::Uncertain, sequence, unixSeconds, scanId);
-    if (!result.located()) return encodeNoResult(ResultStatus::KeyPointsFailed, sequence, unixSeconds, scanId);
+    if (!result.located() || !fitsTheBlock(result))
+        return encodeNoResult(ResultStatus::KeyPointsFailed, sequence, unixSeconds, scanId);
     ResultBlock block{};
     putHeader(block, ResultStatus::Ok, sequence, unixSeconds, scanId);
     int offset = 6;  // address 106: K1..K8 as x, y, z

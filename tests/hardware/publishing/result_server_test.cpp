@@ -1,6 +1,8 @@
 // The robot's view: a Modbus TCP client (libmodbus) reads block R from our server on loopback.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <modbus.h>
 
 #include <cerrno>
@@ -67,6 +69,21 @@ TEST(ResultBlockTest, AnUncertainResultReachesTheRobotAsStatusSixWithoutCorners)
     EXPECT_EQ(block[1], static_cast<std::uint16_t>(ResultStatus::Uncertain));
     EXPECT_EQ(block[1], 6);
     for (int i = 6; i < kResultBlockRegisters; ++i) EXPECT_EQ(block[static_cast<std::size_t>(i)], 0) << i;
+}
+
+// A NaN passes every < and > check; whatever let it through upstream, the robot never reads it
+// under status Ok.
+TEST(ResultBlockTest, ACornerThatIsNotAFiniteNumberIsNeverPublishedAsOk) {
+    for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(), 1.0e12}) {
+        core::LocatorResult located = sampleResult();
+        located.keyPoints[5].y() = bad;
+        const ResultBlock block = encodeResultBlock(located, 10, 1700000000u, 45);
+        EXPECT_EQ(block[1], static_cast<std::uint16_t>(ResultStatus::KeyPointsFailed)) << bad;
+        for (int i = 6; i < kResultBlockRegisters; ++i) EXPECT_EQ(block[static_cast<std::size_t>(i)], 0) << i;
+    }
+    core::LocatorResult badRegion = sampleResult();
+    badRegion.loadableRegion.yawDegrees = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(encodeResultBlock(badRegion, 11, 1700000000u, 46)[1], static_cast<std::uint16_t>(ResultStatus::KeyPointsFailed));
 }
 
 TEST(ResultServerTest, ARobotReadsTheLatestResultAndCannotWriteIt) {

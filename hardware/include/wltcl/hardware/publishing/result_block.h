@@ -26,7 +26,8 @@ enum class ResultStatus : std::uint16_t {
 
 using ResultBlock = std::array<std::uint16_t, kResultBlockRegisters>;
 
-// The block for a result (status Ok, or KeyPointsFailed when nothing was located), in mm and
+// The block for a result (status Ok, or KeyPointsFailed when nothing was located or a value is
+// not a finite number of millimetres), in mm and
 // float32 high word first. sequence is RESULT_SEQ, unixSeconds RESULT_TIME, scanId SCAN_ID.
 ResultBlock encodeResultBlock(const core::LocatorResult& result, std::uint16_t sequence, std::uint32_t unixSeconds,
                               std::uint16_t scanId);
