@@ -2,6 +2,7 @@
 set(CMAKE_AUTOMOC ON)
 add_library(wltcl_hardware
   src/common/pc_clock.cpp
+  src/common/termination_signals.cpp
   include/wltcl/hardware/lidar/lakibeam_receiver.h
   src/modbus/register_server.cpp
   src/publishing/register_codec.cpp

@@ -12,6 +12,7 @@
 #include <optional>
 #include <cstring>
 
+#include "wltcl/hardware/common/termination_signals.h"
 #include "wltcl/ui/view/cloud_view.h"
 #include "wltcl/ui/view/vtk_bridge_widget.h"
 #include "wltcl/ui/window/app_settings.h"
@@ -105,6 +106,9 @@ int main(int argc, char** argv) {
 
     wltcl::ui::MainWindow window;
     window.show();
+    // Stopped by a signal, the window closes as on Quit: a running sweep is cancelled, which sends
+    // the platform STOP, instead of the platform finishing its move unattended.
+    wltcl::hardware::quitOnTerminationSignals(application);
     int status = 0;
     // The saved settings, overridden by the command line for this run only.
     wltcl::ui::AppSettings settings = wltcl::ui::AppSettings::load(QSettings());

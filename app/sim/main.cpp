@@ -5,22 +5,17 @@
 #include <QCoreApplication>
 #include <QTimer>
 
-#include <atomic>
-#include <csignal>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/core/world_frame/site_file.h"
+#include "wltcl/hardware/common/termination_signals.h"
 #include "wltcl/hardware/simulation/mesh_truck_options.h"
 #include "wltcl/hardware/simulation/simulated_devices.h"
 
 namespace {
-
-std::atomic<bool> stopRequested{false};
-
-void requestStop(int) { stopRequested = true; }
 
 struct Options {
     wltcl::hardware::SimulatedDevices::Settings devices;
@@ -130,13 +125,7 @@ int main(int argc, char** argv) {
     }
     std::cout << ready.dump() << std::endl;  // one line: scripts wait for it before connecting
 
-    std::signal(SIGINT, requestStop);
-    std::signal(SIGTERM, requestStop);
-    QTimer watch;
-    QObject::connect(&watch, &QTimer::timeout, &application, [] {
-        if (stopRequested) QCoreApplication::quit();
-    });
-    watch.start(50);
+    wltcl::hardware::quitOnTerminationSignals(application);
     if (options.durationSeconds > 0)
         QTimer::singleShot(static_cast<int>(options.durationSeconds * 1000), &application, &QCoreApplication::quit);
     const int code = QCoreApplication::exec();

@@ -27,6 +27,10 @@ wltcl_add_qttest(wltcl_ui_script_test LABELS gui PLATFORM offscreen
   SOURCES window/script_test.cpp)
 target_compile_definitions(wltcl_ui_script_test PRIVATE WLTCL_BINARY_DIR="${PROJECT_BINARY_DIR}/bin")
 add_dependencies(wltcl_ui_script_test wltcl)
+wltcl_add_qttest(wltcl_ui_termination_test LABELS gui integration PLATFORM offscreen
+  SOURCES window/termination_test.cpp)
+target_compile_definitions(wltcl_ui_termination_test PRIVATE WLTCL_BINARY_DIR="${PROJECT_BINARY_DIR}/bin")
+add_dependencies(wltcl_ui_termination_test wltcl wltcl-sim wltcl-cli)
 wltcl_add_qttest(wltcl_ui_locate_test LABELS gui PLATFORM offscreen
   SOURCES window/locate_test.cpp)
 # The same operator path with the real 3-D view under Xvfb: the key points must be drawn.
