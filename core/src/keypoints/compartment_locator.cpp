@@ -4,10 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <set>
-#include <tuple>
 
 #include "wltcl/core/common/stopwatch.h"
+#include "wltcl/core/keypoints/cab_side.h"
 #include "wltcl/core/keypoints/contour_completion.h"
 #include "wltcl/core/keypoints/cross_section_fit.h"
 #include "wltcl/core/keypoints/edge_selection.h"
@@ -19,8 +18,6 @@
 namespace wltcl::core {
 namespace {
 
-// Points this far beyond a compartment end, within its width, belong to what stands there.
-constexpr double kBeyondEndMargin = 0.3;
 // The quality figure halves at this box residual.
 constexpr double kQualityResidual = 0.05;
 
@@ -42,81 +39,6 @@ std::vector<LineSegment> fuseAllPlanes(const std::vector<PlaneLines>& planes,
         all.insert(all.end(), lines.begin(), lines.end());
     }
     return all;
-}
-
-// What stands beyond one end of the compartment, in 10 cm cells: a cab is as wide as most of
-// the compartment and up to 3 m long; a post, a neighbour's corner or a tow bar beyond the rear
-// covers a narrow strip. Cells, not points: the point density falls with the distance from the
-// scanner, and a near, narrow object can outnumber a far cab. Cells in three dimensions: a cab's
-// back wall seen square-on covers a single row of cells from above.
-struct BeyondEnd {
-    std::size_t cells = 0;
-    double widthShare = 0.0;  // of the compartment's width, covered by the cells' sides
-    double length = 0.0;      // along, covered by the cells
-};
-
-constexpr double kCell = 0.1;
-constexpr double kCabReach = 3.0;
-// A cab covers at least this share of the compartment's width (the narrowest cabs are about
-// 1.5 m on 2.5 m bodies), or, seen from the side with its roof out of sight, this length
-// (the shortest cabs are about 1.4 m).
-constexpr double kCabWidthShare = 0.5;
-constexpr double kCabSeenLength = 1.0;
-constexpr std::size_t kMinimumCabCells = 20;
-// A cab rises well above the compartment's floor (cabs are 2.0-3.3 m high, floors 0.9-1.5 m);
-// a pallet, a kerb stone or a car bonnet beyond the rear does not. Only what stands this far
-// above the floor counts as cab.
-constexpr double kCabAboveFloor = 0.3;
-
-BeyondEnd beyondEnd(const PointList& points, const Eigen::Vector3d& forward, const Eigen::Vector3d& left,
-                    double end, double direction, double sideLow, double sideHigh, double floor) {
-    std::set<std::tuple<long, long, long>> cells;
-    std::set<long> sides, alongs;
-    auto cellOf = [](double value) { return std::lround(std::floor(value / kCell)); };
-    for (const auto& point : points) {
-        const Eigen::Vector3d p = point.cast<double>();
-        if (p.z() < floor + kCabAboveFloor) continue;
-        const double side = p.dot(left);
-        if (side < sideLow - kBeyondEndMargin || side > sideHigh + kBeyondEndMargin) continue;
-        const double past = direction * (p.dot(forward) - end);
-        if (past < kBeyondEndMargin || past > kCabReach) continue;
-        const long sideCell = cellOf(side), alongCell = cellOf(past);
-        cells.emplace(alongCell, sideCell, cellOf(p.z()));
-        sides.insert(sideCell);
-        alongs.insert(alongCell);
-    }
-    BeyondEnd beyond;
-    beyond.cells = cells.size();
-    beyond.widthShare = std::min(1.0, static_cast<double>(sides.size()) * kCell / std::max(kCell, sideHigh - sideLow));
-    beyond.length = static_cast<double>(alongs.size()) * kCell;
-    return beyond;
-}
-
-// The front is the cab side: the end with a cab-wide body beyond it, or, when both ends have
-// one, clearly more of it. Returns +1 when the front is along +forward, -1 against it, 0 when
-// it cannot be told.
-int cabSideFromPoints(const PointList& points, const EdgeQuad& edges, const Eigen::Vector3d& forward) {
-    const Eigen::Vector3d left = Eigen::Vector3d::UnitZ().cross(forward);
-    double low = 1e300, high = -1e300, sideLow = 1e300, sideHigh = -1e300, floor = 1e300;
-    for (const auto& line : edges)
-        for (const auto& p : {line.start, line.end}) {
-            floor = std::min(floor, p.z());
-            low = std::min(low, p.dot(forward));
-            high = std::max(high, p.dot(forward));
-            sideLow = std::min(sideLow, p.dot(left));
-            sideHigh = std::max(sideHigh, p.dot(left));
-        }
-    const BeyondEnd ahead = beyondEnd(points, forward, left, high, 1.0, sideLow, sideHigh, floor);
-    const BeyondEnd behind = beyondEnd(points, forward, left, low, -1.0, sideLow, sideHigh, floor);
-    auto cabLike = [](const BeyondEnd& b) {
-        return b.cells >= kMinimumCabCells && (b.widthShare >= kCabWidthShare || b.length >= kCabSeenLength);
-    };
-    if (cabLike(ahead) && !cabLike(behind)) return 1;
-    if (cabLike(behind) && !cabLike(ahead)) return -1;
-    if (!cabLike(ahead)) return 0;
-    if (ahead.cells > 2 * behind.cells) return 1;
-    if (behind.cells > 2 * ahead.cells) return -1;
-    return 0;
 }
 
 Eigen::Vector3d frontHint(const PointList& points, const EdgeQuad& edges, CabDirection setting,

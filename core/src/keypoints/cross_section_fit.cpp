@@ -1,6 +1,6 @@
 #include "wltcl/core/common/quantile.h"
+#include "wltcl/core/keypoints/cab_side.h"
 #include "wltcl/core/keypoints/cross_section_fit.h"
-
 #include "wltcl/core/keypoints/end_profile.h"
 #include "wltcl/core/keypoints/far_top_rail.h"
 #include "wltcl/core/keypoints/side_wall_body.h"
@@ -917,10 +917,21 @@ constexpr double kCabRoofBand = 0.06;
 constexpr double kCabRoofLevelShare = 0.8;
 constexpr std::size_t kMostPointsPastTheVehicle = 20;
 constexpr double kCabRoofEndSupport = 0.7;
+// A level roof ending the vehicle with no break in the near wall (the cab flush with the fences,
+// its gap too narrow to show) is still the cab when nothing cab-like stands beyond the other
+// end: a truck has a cab, and cargo against one end leaves the cab beyond the other. Less sure
+// than a wall break: the cab may stand outside the crop.
+constexpr double kOnlyCabRoofSupport = 0.6;
+// Without the wall's break to place it, a headboard is looked for this far in front of the roof:
+// the widest cab gaps (0.4 m) and the headboard's top.
+constexpr double kHeadboardBeforeAFlushCab = 0.6;
 
+struct CabRoof {
+    double length = 0, height = 0;
+};
 
-// The closed stretch's length when it is a cab's roof ending the vehicle.
-std::optional<double> cabRoofEndingTheVehicle(const PointList& points, const Frame& frame, const Box& box,
+// The closed stretch's length and the roof's height when it is a cab's roof ending the vehicle.
+std::optional<CabRoof> cabRoofEndingTheVehicle(const PointList& points, const Frame& frame, const Box& box,
                                               double closedFrom, double railsEnd) {
     const double length = std::abs(railsEnd - closedFrom);
     if (length < kShortestCab || length > kLongestCab) return std::nullopt;
@@ -950,7 +961,7 @@ std::optional<double> cabRoofEndingTheVehicle(const PointList& points, const Fra
     if (roof >= top + kAboveRails) return std::nullopt;
     const auto level = std::count_if(heights.begin(), heights.end(), [&](double z) { return std::abs(z - roof) < kCabRoofBand; });
     if (static_cast<double>(level) < kCabRoofLevelShare * static_cast<double>(heights.size())) return std::nullopt;
-    return length;
+    return CabRoof{length, roof};
 }
 
 // Between a headboard and the cab behind it lies a gap of up to about 0.3 m; the headboard's top
@@ -966,6 +977,42 @@ std::optional<double> headboardBefore(const PointList& points, const Compartment
         if (openShareBetween(points, span, inner, inner + outward * kWindowLength) == 0.0) return inner;
     }
     return std::nullopt;
+}
+
+// Where the compartment ends under a flush cab's roof: the roof's points, at its height between
+// the rails, run unbroken from the rails' end inwards to where it begins (a stray point seen low
+// does not end it, as it would end the closed stretch). The headboard's top, as high, stands in
+// front of the cab's gap when the gap is open to the scanner: a short run of its own, at most a
+// gap and a headboard's thickness before the roof.
+constexpr double kRoofPointBand = 0.1;
+constexpr double kRoofBreak = 0.1;
+constexpr double kHeadboardTopLength = 0.3;
+
+double flushCabsCompartmentEnd(const PointList& points, const Frame& frame, const Box& box, const CabRoof& roof,
+                               double railsEnd) {
+    const double outward = railsEnd > 0.5 * (box.front + box.rear) ? 1.0 : -1.0;
+    const double reach = roof.length + kHeadboardBeforeAFlushCab + kHeadboardTopLength;
+    std::vector<double> inward;  // distances in from the rails' end
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        const double side = frame.side(p);
+        if (side < box.right + kFootSideTolerance || side > box.left - kFootSideTolerance) continue;
+        if (std::abs(p.z() - roof.height) > kRoofPointBand) continue;
+        const double in = outward * (railsEnd - frame.along(p));
+        if (in >= 0.0 && in <= reach) inward.push_back(in);
+    }
+    std::sort(inward.begin(), inward.end());
+    // The roof: unbroken from the rails' end.
+    std::size_t i = 0;
+    while (i + 1 < inward.size() && inward[i + 1] - inward[i] <= kRoofBreak) ++i;
+    const double roofStart = inward.empty() ? roof.length : inward[i];
+    // The headboard's top: the next run inwards, short, and not far.
+    if (i + 1 < inward.size() && inward[i + 1] - roofStart <= kHeadboardBeforeAFlushCab) {
+        std::size_t j = i + 1;
+        while (j + 1 < inward.size() && inward[j + 1] - inward[j] <= kRoofBreak) ++j;
+        if (inward[j] - inward[i + 1] <= kHeadboardTopLength) return railsEnd - outward * inward[j];
+    }
+    return railsEnd - outward * roofStart;
 }
 
 // Each end goes to where the compartment's open top closes (a headboard, a gate, a cab): in,
@@ -1045,13 +1092,30 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
             std::snprintf(text, sizeof text,
                           "where the top closes in front of a level roof at the rails' height that ends the vehicle "
                           "%.1f m on (a headboard, and a cab as high and as wide as the fences)",
-                          *cabRoof);
+                          cabRoof->length);
             evidence.push_back(describe(face == Face::Front ? "front end to the headboard before a cab's roof"
                                                             : "rear end to the headboard before a cab's roof",
                                         end, *headboard));
             end = *headboard;
             faces.setClosed(face, text, kCabRoofEndSupport);
             return;
+        }
+        if (cabRoof && !breakAtTheStart) {
+            const double otherEnd = face == Face::Front ? box.rear : box.front;
+            if (!beyondEnd(points, frame.forward, frame.left, otherEnd, -outward, box.right, box.left, box.bottom).cabLike()) {
+                const double start = flushCabsCompartmentEnd(points, frame, box, *cabRoof, end);
+                char text[240];
+                std::snprintf(text, sizeof text,
+                              "where a level roof at the rails' height begins that ends the vehicle %.1f m on, with "
+                              "nothing cab-like beyond the other end: the cab's roof",
+                              std::abs(end - start));
+                evidence.push_back(describe(face == Face::Front ? "front end to where a cab's roof begins"
+                                                                : "rear end to where a cab's roof begins",
+                                            end, start));
+                end = start;
+                faces.setClosed(face, text, kOnlyCabRoofSupport);
+                return;
+            }
         }
         char text[200];
         if (!cabRoof && wall.seen && !wall.breakAt) {

@@ -334,6 +334,23 @@ TEST_F(SyntheticBenchmarkTest, ACabBehindAGapTooNarrowToOpenTheTopEndsTheCompart
     expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5101, 24)}, 0);
 }
 
+// truck_0027 of 200 of development seed 5101: a 10.4 m truck whose cab is as high and as wide as
+// its 1.7 m fences, 3 cm behind the headboard: the top closes at the headboard and stays closed
+// 2.1 m to where the rails end, the near wall runs on unbroken, and nothing stands beyond either
+// end of the rails. Withheld before as "the cab end cannot be told" with the box 2 m too long.
+// A truck has a cab, and cargo against one end leaves it beyond the other: with nothing cab-like
+// beyond the other end, the level roof ending the vehicle is the cab's.
+TEST_F(SyntheticBenchmarkTest, AFlushCabWithNothingBeyondTheOtherEndIsTakenForTheCab) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5101, 27)}, 0);
+}
+
+// truck_0098 of 200 of development seed 5102: the same, with the gap behind the headboard open
+// to the scanner for 0.35 m: the roof starts 0.5 m past the headboard, whose top closes a window
+// of its own in front of the gap; the front is there, not where the roof begins (0.5 m long).
+TEST_F(SyntheticBenchmarkTest, AFlushCabsHeadboardIsFoundInFrontOfAnOpenGap) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5102, 98)}, 0);
+}
+
 // truck_0102 of 200 of development seed 5101: cargo against the rear gate has a level top
 // 8 cm over the fences, 1.4 m deep, with another item in front of it whose top closes a window
 // like a headboard's: taken for a cab as high as the fences, it moved the rear 1.85 m in (false
