@@ -42,6 +42,8 @@ add_library(wltcl_ui
   src/window/calibration_wizard.cpp
   include/wltcl/ui/window/log_dock.h
   src/window/log_dock.cpp
+  include/wltcl/ui/window/guarded_application.h
+  src/window/guarded_application.cpp
 )
 add_library(wltcl::ui ALIAS wltcl_ui)
 target_include_directories(wltcl_ui PUBLIC

@@ -16,6 +16,7 @@
 #include "wltcl/ui/view/cloud_view.h"
 #include "wltcl/ui/view/vtk_bridge_widget.h"
 #include "wltcl/ui/window/app_settings.h"
+#include "wltcl/ui/window/guarded_application.h"
 #include "wltcl/ui/window/language.h"
 #include "wltcl/ui/window/main_window.h"
 #include "wltcl/ui/window/single_instance.h"
@@ -30,12 +31,10 @@ void selectOffscreenPlatformIfAsked(int argc, char** argv) {
         if (std::strcmp(argv[i], "--offscreen") == 0) qputenv("QT_QPA_PLATFORM", "offscreen");
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
     selectOffscreenPlatformIfAsked(argc, argv);
     wltcl::ui::VtkBridgeWidget::setDefaultSurfaceFormat();
-    QApplication application(argc, argv);
+    wltcl::ui::GuardedApplication application(argc, argv);
     QApplication::setApplicationName(QStringLiteral("wltcl"));
     QApplication::setOrganizationName(QStringLiteral("WLTCL"));
     QApplication::setApplicationVersion(QStringLiteral(WLTCL_VERSION));
@@ -105,6 +104,8 @@ int main(int argc, char** argv) {
     }
 
     wltcl::ui::MainWindow window;
+    QObject::connect(&application, &wltcl::ui::GuardedApplication::eventFailed, &window,
+                     &wltcl::ui::MainWindow::reportInternalError);
     window.show();
     // Stopped by a signal, the window closes as on Quit: a running sweep is cancelled, which sends
     // the platform STOP, instead of the platform finishing its move unattended.
@@ -198,4 +199,19 @@ int main(int argc, char** argv) {
     if (status != 0 && !parser.isSet(QStringLiteral("screenshot"))) return status;
     const int exitCode = application.exec();
     return status != 0 ? status : exitCode;
+}
+
+}  // namespace
+
+// Whatever escapes start-up or shut-down (the event loop has its own guard) ends the program
+// with a message instead of an abort.
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (const std::exception& error) {
+        std::fprintf(stderr, "wltcl: unexpected error: %s\n", error.what());
+    } catch (...) {
+        std::fprintf(stderr, "wltcl: unexpected error\n");
+    }
+    return 1;
 }

@@ -27,6 +27,8 @@ wltcl_add_qttest(wltcl_ui_script_test LABELS gui PLATFORM offscreen
   SOURCES window/script_test.cpp)
 target_compile_definitions(wltcl_ui_script_test PRIVATE WLTCL_BINARY_DIR="${PROJECT_BINARY_DIR}/bin")
 add_dependencies(wltcl_ui_script_test wltcl)
+wltcl_add_qttest(wltcl_ui_guarded_application_test LABELS gui PLATFORM offscreen
+  SOURCES window/guarded_application_test.cpp)
 wltcl_add_qttest(wltcl_ui_termination_test LABELS gui integration PLATFORM offscreen
   SOURCES window/termination_test.cpp)
 target_compile_definitions(wltcl_ui_termination_test PRIVATE WLTCL_BINARY_DIR="${PROJECT_BINARY_DIR}/bin")

@@ -414,6 +414,12 @@ void MainWindow::reportError(const QString& title, const QString& message) {
         QMessageBox::warning(this, title, message);
 }
 
+void MainWindow::reportInternalError(const QString& what) {
+    reportError(tr("Internal error"),
+                tr("%1. The action was abandoned; a running sweep goes on and can be cancelled. Please report this.")
+                    .arg(what));
+}
+
 void MainWindow::showAbout() {
     QMessageBox::about(this, tr("About WLTCL"),
                        tr("WLTCL %1\nLocates fenced truck compartments with a rotating 2-D LiDAR.")

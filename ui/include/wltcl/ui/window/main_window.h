@@ -91,6 +91,9 @@ public slots:
     // The simulated loading bay on loopback (PLC, LiDAR and a commissioned site).
     bool connectSimulatedDevices(std::uint64_t seed = 1);
     bool loadSiteFile(const QString& path);
+    // An exception escaped a slot or an event handler (GuardedApplication): the action was
+    // abandoned; the operator reads what was thrown, in the log and the status bar.
+    void reportInternalError(const QString& what);
 
 signals:
     void cloudLoaded(int pointCount);
