@@ -31,10 +31,6 @@ constexpr double kRisingShare = 0.2;
 constexpr double kMiddleInset = 0.3;
 constexpr double kMiddleCell = 0.25;
 constexpr double kClosedMiddleShare = 0.5;
-// Points this far under the lower rail are inside the body; seen in this share of the stretches,
-// the top between the rails is open, whatever stands in it.
-constexpr double kInsideDepth = 0.3;
-constexpr double kInsideSeenShare = 0.25;
 
 struct Stretch {
     double highest = -1e300;
@@ -87,28 +83,21 @@ std::optional<Candidate> railInBand(const std::vector<Eigen::Vector3d>& local, d
     return c;
 }
 
-// Between the near rail (offset 0) and the far one, at the lower rail's height and above, with
-// the inside out of sight: a roof hides everything under it, while cargo standing up to or over
-// the rails leaves gaps through which the floor or lower cargo shows.
+// Between the near rail (offset 0) and the far one, at the lower rail's height and above.
 bool middleClosed(const std::vector<Eigen::Vector3d>& local, double farOffset, double lowerTop, int stretches,
                   double first) {
     const double from = kMiddleInset, to = farOffset - kMiddleInset;
     if (to <= from) return false;
     const int across = std::max(1, static_cast<int>((to - from) / kMiddleCell));
     std::vector<unsigned char> covered(static_cast<std::size_t>(across * stretches), 0);
-    std::vector<unsigned char> inside(static_cast<std::size_t>(stretches), 0);
     for (const auto& p : local) {
-        if (p.y() < from || p.y() >= to) continue;
-        const int s = std::clamp(static_cast<int>((p.x() - first) / kStretch), 0, stretches - 1);
-        if (p.z() < lowerTop - kInsideDepth) inside[static_cast<std::size_t>(s)] = 1;
-        if (p.z() < lowerTop - kRailTopTolerance) continue;
+        if (p.y() < from || p.y() >= to || p.z() < lowerTop - kRailTopTolerance) continue;
         const int a = std::clamp(static_cast<int>((p.y() - from) / kMiddleCell), 0, across - 1);
+        const int s = std::clamp(static_cast<int>((p.x() - first) / kStretch), 0, stretches - 1);
         covered[static_cast<std::size_t>(s * across + a)] = 1;
     }
     const auto n = std::count(covered.begin(), covered.end(), 1);
-    const auto seenInside = std::count(inside.begin(), inside.end(), 1);
-    return n > kClosedMiddleShare * static_cast<double>(covered.size()) &&
-           seenInside < kInsideSeenShare * static_cast<double>(stretches);
+    return n > kClosedMiddleShare * static_cast<double>(covered.size());
 }
 
 }  // namespace

@@ -14,9 +14,8 @@ constexpr double kLength = 6.0, kWidth = 2.3, kRail = 2.2;
 
 // The near fence at y = 0 (its rail the line already found), the far fence at y = side, seen
 // over the near one: slats at three heights with gaps between, and along one stretch only its
-// top slat (cargo hides the rest). The floor shows between them unless something covers it.
-enum class Floor { Seen, Hidden };
-PointList slattedTruck(double side, Floor floor = Floor::Seen) {
+// top slat (cargo hides the rest).
+PointList slattedTruck(double side) {
     PointList points;
     addWall(points, 0.0, kLength, 0.0, 1.2, kRail);
     const double direction = side > 0 ? 1.0 : -1.0;
@@ -25,7 +24,7 @@ PointList slattedTruck(double side, Floor floor = Floor::Seen) {
         addWall(points, from, to, side, 1.90, 1.98);
     }
     addWall(points, 0.0, kLength, side, kRail - 0.08, kRail);
-    if (floor == Floor::Seen) addLevel(points, 0.0, kLength, direction * 0.1, side - direction * 0.1, 1.2);
+    addLevel(points, 0.0, kLength, direction * 0.1, side - direction * 0.1, 1.2);  // floor, below the window
     return points;
 }
 
@@ -51,23 +50,9 @@ TEST(FarTopRailTest, TheFarFenceIsFoundOnEitherSideOfTheNearOne) {
 }
 
 TEST(FarTopRailTest, ARoofBetweenTheTwoIsAVanNotAnOpenBody) {
-    PointList points = slattedTruck(kWidth, Floor::Hidden);  // nothing under a roof is in sight
+    PointList points = slattedTruck(kWidth);
     addLevel(points, 0.0, kLength, 0.0, kWidth, kRail);
     EXPECT_FALSE(search(points));
-}
-
-// Cargo standing over the rails covers most of the top between them, as a roof would, but the
-// floor shows through the gaps between the items: the top is open, and the far rail is found.
-TEST(FarTopRailTest, CargoStandingOverTheRailsLeavesTheTopOpenBetweenTheItems) {
-    PointList points = slattedTruck(kWidth, Floor::Hidden);
-    const std::pair<double, double> items[] = {{0.0, 1.1}, {1.5, 2.6}, {3.0, 4.1}, {4.5, 5.6}};
-    for (const auto& [from, to] : items) addLevel(points, from, to, 0.25, kWidth - 0.25, kRail + 0.2);
-    for (const auto& gap : {std::pair{1.1, 1.5}, std::pair{2.6, 3.0}, std::pair{4.1, 4.5}, std::pair{5.6, kLength}})
-        addLevel(points, gap.first, gap.second, 0.1, kWidth - 0.1, 1.2);
-    const auto rail = search(points);
-    ASSERT_TRUE(rail);
-    EXPECT_NEAR(rail->side, kWidth, 0.05);
-    EXPECT_NEAR(rail->height, kRail, 0.03);
 }
 
 TEST(FarTopRailTest, AWallRisingWellAboveTheNearRailIsNoFence) {
