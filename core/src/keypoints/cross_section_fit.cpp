@@ -538,6 +538,14 @@ constexpr std::size_t kMinimumRisePoints = 2;
 // stands inside the fence's thickness.
 constexpr double kInsideTolerance = 0.02;
 constexpr double kLocalSideReach = 0.25;
+// Cargo standing over the rails against a fence can rise over the rail as a cab's wall does,
+// when the fence is thin; but past cargo the rail resumes, at its side and height, and runs on,
+// while past a cab the vehicle has ended (a cab as high as the fences behind a taller headboard
+// lines its roof's edge up with the rail, for a cab's length at most). A riser with a clean run
+// of the rail starting within kLongestRiser past it and running on farther than a cab is long
+// is cargo, and the walk goes on past it.
+constexpr double kLongestRiser = 3.0;
+constexpr double kLongerThanACab = 3.0;
 
 std::vector<BandPoint>::const_iterator firstFrom(const std::vector<BandPoint>& points, double along) {
     return std::lower_bound(points.begin(), points.end(), BandPoint{along, 0.0});
@@ -589,11 +597,33 @@ RailRun contiguousReach(const RailBand& band, double outward, const std::functio
         const double gap = std::abs(rail[next].along - rail[i].along);
         return gap <= kRailGap || (gap <= kHiddenRailGap && resumesAfter(next, step));
     };
+    // The first rail point at or past `at` (walking by `step`) from which the rail runs clean
+    // (no gap over kRailGap, nothing over it) for kLongerThanACab, within kLongestRiser of `at`.
+    auto resumesPastRiser = [&](std::size_t at, int step) -> std::optional<std::size_t> {
+        const auto inRange = [&](std::size_t i, int by) { return by > 0 ? i + 1 < rail.size() : i > 0; };
+        for (std::size_t start = at; std::abs(rail[start].along - rail[at].along) <= kLongestRiser; start += step) {
+            std::size_t end = start;
+            bool clean = !risesAt(rail[start].along);
+            while (clean && std::abs(rail[end].along - rail[start].along) < kLongerThanACab) {
+                if (!inRange(end, step)) return std::nullopt;
+                const std::size_t next = end + step;
+                clean = std::abs(rail[next].along - rail[end].along) <= kRailGap && !risesAt(rail[next].along);
+                end = next;
+            }
+            if (clean) return start;
+            if (!inRange(start, step)) return std::nullopt;
+        }
+        return std::nullopt;
+    };
     const std::size_t middle = rail.size() / 2;
     std::size_t last = middle, first = middle;
     RailRun run;
     while (continues(last, 1)) {
         if (risesAt(rail[last + 1].along)) {
+            if (const auto resumed = resumesPastRiser(last + 1, 1)) {
+                last = *resumed;
+                continue;
+            }
             run.risesAtLast = true;
             break;
         }
@@ -601,6 +631,10 @@ RailRun contiguousReach(const RailBand& band, double outward, const std::functio
     }
     while (continues(first, -1)) {
         if (risesAt(rail[first - 1].along)) {
+            if (const auto resumed = resumesPastRiser(first - 1, -1)) {
+                first = *resumed;
+                continue;
+            }
             run.risesAtFirst = true;
             break;
         }

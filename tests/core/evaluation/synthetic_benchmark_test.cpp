@@ -351,6 +351,22 @@ TEST_F(SyntheticBenchmarkTest, AFlushCabsHeadboardIsFoundInFrontOfAnOpenGap) {
     expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5102, 98)}, 0);
 }
 
+// truck_0115 of 200 of development seed 5101: cargo standing over the rails against a 3 cm fence
+// rose over the rail as a cab's wall would, so the rail walk ended there and the box was 2.7 m
+// long ("no truck compartment"). Past cargo the rail resumes at its side and height and runs on
+// farther than a cab is long; past a cab the vehicle has ended.
+TEST_F(SyntheticBenchmarkTest, CargoStandingOverTheRailsAgainstAThinFenceDoesNotEndTheRail) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5101, 115)}, 0);
+}
+
+// truck_0012 of 200 of seed 7115 (held out until session 19, now development): the same with the
+// cargo 4.5 m before the headboard of a 10.5 m truck, handed on at 0.9, 63 % off.
+TEST_F(SyntheticBenchmarkTest, CargoOverTheRailsHalfWayAlongIsNotTheCab) {
+    const TruckEvaluation truck = developmentTruck(ScanVariant::Standard, 7115, 12);
+    EXPECT_FALSE(truck.falseLocalisation()) << truck.reason;
+    EXPECT_TRUE(truck.located) << truck.reason;
+}
+
 // truck_0102 of 200 of development seed 5101: cargo against the rear gate has a level top
 // 8 cm over the fences, 1.4 m deep, with another item in front of it whose top closes a window
 // like a headboard's: taken for a cab as high as the fences, it moved the rear 1.85 m in (false
