@@ -1049,6 +1049,65 @@ double flushCabsCompartmentEnd(const PointList& points, const Frame& frame, cons
     return railsEnd - outward * roofStart;
 }
 
+// Cargo standing taller than the fences closes the top as a headboard does, and its shadow hides
+// what lies behind it from the scanner: the rails break off there and, seen sparsely, go on
+// beyond. A headboard ends them (the cab behind stands lower, higher, or is flush and walked
+// along). So a rail's points at its side and height, kRailGap to kLongestRiser past a closing,
+// with nothing standing over them (a cab's side wall passes through the rail's height too, but
+// runs on up), spread over kResumedRailPast with no roof between them, make the closing
+// doubtful. How far they go on.
+constexpr double kResumedRailPast = 0.5;
+constexpr std::size_t kMinimumResumedRailPoints = 10;
+constexpr double kResumedRailSupport = 0.4;
+
+std::optional<double> railGoesOnPast(const PointList& points, const Frame& frame, const Box& box, double at,
+                                     double outward) {
+    constexpr double kClearance = 0.15;
+    constexpr double kBin = 0.2;
+    const int bins = static_cast<int>(std::ceil(kLongestRiser / kBin));
+    std::vector<char> risen(static_cast<std::size_t>(2 * bins), 0);
+    std::vector<std::pair<int, double>> rail;  // (side 0/1 and bin, beyond)
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        const double beyond = outward * (frame.along(p) - at);
+        if (beyond < kRailGap || beyond >= kLongestRiser) continue;
+        const double side = frame.side(p);
+        for (int which = 0; which < 2; ++which) {
+            const double railSide = which == 0 ? box.left : box.right;
+            const double height = which == 0 ? box.topLeft : box.topRight;
+            if (std::abs(side - railSide) >= kRailHalfBand) continue;
+            const int cell = which * bins + static_cast<int>(beyond / kBin);
+            if (std::abs(p.z() - height) < kRailHalfBand) rail.emplace_back(cell, beyond);
+            else if (p.z() > height + kClearance) risen[static_cast<std::size_t>(cell)] = 1;
+        }
+    }
+    std::vector<double> clear;
+    for (const auto& [cell, beyond] : rail)
+        if (!risen[static_cast<std::size_t>(cell)]) clear.push_back(beyond);
+    if (clear.size() < kMinimumResumedRailPoints) return std::nullopt;
+    const auto [nearest, farthest] = std::minmax_element(clear.begin(), clear.end());
+    if (*farthest - *nearest < kResumedRailPast) return std::nullopt;
+    // A cab as high as the fences lines its roof's edges up with the rails too, but its roof
+    // shows between them at about their height (up to kCabRoofOverRails over them), if only
+    // sparsely; beside a shadowed compartment nothing does.
+    constexpr double kCabRoofOverRails = 0.3;
+    constexpr double kRoofBin = 0.25;
+    constexpr double kRoofSeenShare = 0.3;
+    const int roofBins = std::max(1, static_cast<int>((*farthest - *nearest) / kRoofBin));
+    std::vector<char> roofSeen(static_cast<std::size_t>(roofBins), 0);
+    const double top = std::min(box.topLeft, box.topRight);
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        const double side = frame.side(p);
+        if (side < box.right + kFootSideTolerance || side > box.left - kFootSideTolerance) continue;
+        if (p.z() < top - kRailHalfBand || p.z() > top + kCabRoofOverRails) continue;
+        const int bin = static_cast<int>((outward * (frame.along(p) - at) - *nearest) / kRoofBin);
+        if (bin >= 0 && bin < roofBins) roofSeen[static_cast<std::size_t>(bin)] = 1;
+    }
+    if (std::count(roofSeen.begin(), roofSeen.end(), 1) >= kRoofSeenShare * roofBins) return std::nullopt;
+    return *farthest;
+}
+
 // Each end goes to where the compartment's open top closes (a headboard, a gate, a cab): in,
 // where the rails or the floor run on under or beside it, or out, where one rail still reaches
 // it and the other thinned out before it (far from the scanner, or in an unevenly thinned cloud).
@@ -1082,6 +1141,15 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
             return;
         }
         if (!railBeyond) {
+            if (const auto past = railGoesOnPast(points, frame, box, at, outward(face))) {
+                char text[200];
+                std::snprintf(text, sizeof text,
+                              "where the open top closes, with a rail's points going on %.1f m past it after a gap "
+                              "(cargo taller than the fences hiding the compartment beyond?)",
+                              *past);
+                faces.setClosed(face, text, kResumedRailSupport);
+                return;
+            }
             faces.setClosed(face, "where the open top closes (headboard, gate or cab)", 1.0);
             return;
         }

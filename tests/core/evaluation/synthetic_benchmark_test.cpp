@@ -367,6 +367,15 @@ TEST_F(SyntheticBenchmarkTest, CargoOverTheRailsHalfWayAlongIsNotTheCab) {
     EXPECT_TRUE(truck.located) << truck.reason;
 }
 
+// truck_0088 of 200 of seed 7115 (held out until session 19): cargo 0.33 m over the fences 3.5 m
+// along an 8.5 m truck closes the top like a headboard, and its shadow hides the rest; the rails
+// break off there and, seen sparsely, go on 1.6-2.7 m past it beside a top with nothing in it.
+// The box ended at the cargo, at 0.6, 58 % off. A headboard ends the rails; a flush cab's roof
+// edges go on too, but its roof shows between them.
+TEST_F(SyntheticBenchmarkTest, AClosingWithTheRailsGoingOnPastItBesideNothingIsWithheld) {
+    expectWithheldFor(developmentTruck(ScanVariant::Standard, 7115, 88), "with a rail's points going on");
+}
+
 // truck_0102 of 200 of development seed 5101: cargo against the rear gate has a level top
 // 8 cm over the fences, 1.4 m deep, with another item in front of it whose top closes a window
 // like a headboard's: taken for a cab as high as the fences, it moved the rear 1.85 m in (false
