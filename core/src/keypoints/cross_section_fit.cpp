@@ -591,26 +591,33 @@ RailRun contiguousReach(const RailBand& band, double outward, const std::functio
             if (std::abs(rail[next].along - start) >= kResumedRail) return openTopBetween(start, rail[next].along);
         }
     };
+    const auto inRange = [&](std::size_t i, int step) { return step > 0 ? i + 1 < rail.size() : i > 0; };
+    // From `start` the rail runs clean (no gap over kRailGap, nothing over it) for `length`.
+    auto runsCleanFor = [&](std::size_t start, int step, double length) {
+        if (risesAt(rail[start].along)) return false;
+        for (std::size_t end = start; std::abs(rail[end].along - rail[start].along) < length; end += step) {
+            if (!inRange(end, step)) return false;
+            const std::size_t next = end + step;
+            if (std::abs(rail[next].along - rail[end].along) > kRailGap || risesAt(rail[next].along)) return false;
+        }
+        return true;
+    };
+    // Past cargo standing over the rail, or a gap in it (the shadow of cargo standing taller
+    // than the fences), the rail resumes and runs on farther than a cab is long; past a cab the
+    // vehicle has ended, and a cab as high as the fences lines its roof's edges up with the rail
+    // for its length at most.
     auto continues = [&](std::size_t i, int step) {
+        if (!inRange(i, step)) return false;
         const std::size_t next = i + step;
-        if (next >= rail.size()) return false;
         const double gap = std::abs(rail[next].along - rail[i].along);
-        return gap <= kRailGap || (gap <= kHiddenRailGap && resumesAfter(next, step));
+        return gap <= kRailGap || (gap <= kHiddenRailGap && resumesAfter(next, step)) ||
+               (gap <= kLongestRiser && runsCleanFor(next, step, kLongerThanACab));
     };
     // The first rail point at or past `at` (walking by `step`) from which the rail runs clean
-    // (no gap over kRailGap, nothing over it) for kLongerThanACab, within kLongestRiser of `at`.
+    // for kLongerThanACab, within kLongestRiser of `at`.
     auto resumesPastRiser = [&](std::size_t at, int step) -> std::optional<std::size_t> {
-        const auto inRange = [&](std::size_t i, int by) { return by > 0 ? i + 1 < rail.size() : i > 0; };
         for (std::size_t start = at; std::abs(rail[start].along - rail[at].along) <= kLongestRiser; start += step) {
-            std::size_t end = start;
-            bool clean = !risesAt(rail[start].along);
-            while (clean && std::abs(rail[end].along - rail[start].along) < kLongerThanACab) {
-                if (!inRange(end, step)) return std::nullopt;
-                const std::size_t next = end + step;
-                clean = std::abs(rail[next].along - rail[end].along) <= kRailGap && !risesAt(rail[next].along);
-                end = next;
-            }
-            if (clean) return start;
+            if (runsCleanFor(start, step, kLongerThanACab)) return start;
             if (!inRange(start, step)) return std::nullopt;
         }
         return std::nullopt;

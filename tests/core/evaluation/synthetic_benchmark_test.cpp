@@ -367,6 +367,13 @@ TEST_F(SyntheticBenchmarkTest, CargoOverTheRailsHalfWayAlongIsNotTheCab) {
     EXPECT_TRUE(truck.located) << truck.reason;
 }
 
+// truck_0031 of 200 of development seed 5101: the shadow of cargo taller than the fences breaks
+// the far rail for more than the 1.5 m bridged beside an open top; the rail resumes and runs on
+// farther than any cab, so the compartment goes on (withheld before, with the rails disagreeing).
+TEST_F(SyntheticBenchmarkTest, ARailThatResumesPastAGapForLongerThanACabGoesOn) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5101, 31)}, 0);
+}
+
 // truck_0088 of 200 of seed 7115 (held out until session 19): cargo 0.33 m over the fences 3.5 m
 // along an 8.5 m truck closes the top like a headboard, and its shadow hides the rest; the rails
 // break off there and, seen sparsely, go on 1.6-2.7 m past it beside a top with nothing in it.
