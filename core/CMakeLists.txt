@@ -21,6 +21,7 @@ add_library(wltcl_core
   src/keypoints/line_fusion.cpp
   src/keypoints/edge_selection.cpp
   src/keypoints/cab_side.cpp
+  src/keypoints/rail_reach.cpp
   src/keypoints/contour_completion.cpp
   src/keypoints/keypoint_labelling.cpp
   src/keypoints/loadable_region.cpp
