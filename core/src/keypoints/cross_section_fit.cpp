@@ -855,6 +855,30 @@ constexpr double kResumedRailPast = 0.5;
 constexpr std::size_t kMinimumResumedRailPoints = 10;
 constexpr double kResumedRailSupport = 0.4;
 
+// A cab as high as the fences lines its roof's edges up with the rails too, but its roof shows
+// between them at about their height (up to kCabRoofOverRails over them), if only sparsely, in
+// kRoofSeenShare of the 25 cm bins `from` to `to` past `at`; beside a shadowed compartment
+// nothing does.
+constexpr double kCabRoofOverRails = 0.3;
+constexpr double kRoofBin = 0.25;
+constexpr double kRoofSeenShare = 0.3;
+
+bool roofShowsBetween(const PointList& points, const Frame& frame, const Box& box, double at, double outward,
+                      double from, double to) {
+    const int roofBins = std::max(1, static_cast<int>((to - from) / kRoofBin));
+    std::vector<char> roofSeen(static_cast<std::size_t>(roofBins), 0);
+    const double top = std::min(box.topLeft, box.topRight);
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        const double side = frame.side(p);
+        if (side < box.right + kFootSideTolerance || side > box.left - kFootSideTolerance) continue;
+        if (p.z() < top - kRailHalfBand || p.z() > top + kCabRoofOverRails) continue;
+        const int bin = static_cast<int>((outward * (frame.along(p) - at) - from) / kRoofBin);
+        if (bin >= 0 && bin < roofBins) roofSeen[static_cast<std::size_t>(bin)] = 1;
+    }
+    return std::count(roofSeen.begin(), roofSeen.end(), 1) >= kRoofSeenShare * roofBins;
+}
+
 std::optional<double> railGoesOnPast(const PointList& points, const Frame& frame, const Box& box, double at,
                                      double outward) {
     constexpr double kClearance = 0.15;
@@ -882,24 +906,7 @@ std::optional<double> railGoesOnPast(const PointList& points, const Frame& frame
     if (clear.size() < kMinimumResumedRailPoints) return std::nullopt;
     const auto [nearest, farthest] = std::minmax_element(clear.begin(), clear.end());
     if (*farthest - *nearest < kResumedRailPast) return std::nullopt;
-    // A cab as high as the fences lines its roof's edges up with the rails too, but its roof
-    // shows between them at about their height (up to kCabRoofOverRails over them), if only
-    // sparsely; beside a shadowed compartment nothing does.
-    constexpr double kCabRoofOverRails = 0.3;
-    constexpr double kRoofBin = 0.25;
-    constexpr double kRoofSeenShare = 0.3;
-    const int roofBins = std::max(1, static_cast<int>((*farthest - *nearest) / kRoofBin));
-    std::vector<char> roofSeen(static_cast<std::size_t>(roofBins), 0);
-    const double top = std::min(box.topLeft, box.topRight);
-    for (const auto& point : points) {
-        const Eigen::Vector3d p = point.cast<double>();
-        const double side = frame.side(p);
-        if (side < box.right + kFootSideTolerance || side > box.left - kFootSideTolerance) continue;
-        if (p.z() < top - kRailHalfBand || p.z() > top + kCabRoofOverRails) continue;
-        const int bin = static_cast<int>((outward * (frame.along(p) - at) - *nearest) / kRoofBin);
-        if (bin >= 0 && bin < roofBins) roofSeen[static_cast<std::size_t>(bin)] = 1;
-    }
-    if (std::count(roofSeen.begin(), roofSeen.end(), 1) >= kRoofSeenShare * roofBins) return std::nullopt;
+    if (roofShowsBetween(points, frame, box, at, outward, *nearest, *farthest)) return std::nullopt;
     return *farthest;
 }
 
