@@ -26,13 +26,11 @@ const double kLevelSine = std::sin(15.0 * M_PI / 180.0);
 constexpr double kAxisCosine = 0.97;
 constexpr double kMinimumRoofLength = 2.5;
 
-
 // Collinear pieces of one compartment edge, pooled across planes: occluders split a fence into
 // several planes, so in-plane fusion alone leaves an edge in pieces.
 struct Edge {
     double side = 0, height = 0, first = 0, last = 0, covered = 0;
 };
-
 
 // A piece joins an edge whose position in the cross-section is within this.
 constexpr double kCollinearTolerance = 0.08;
@@ -470,7 +468,6 @@ void extendToEdges(const std::vector<Edge>& edges, double height, Box& box) {
     }
 }
 
-
 // The ends of the rails: far from the scanner the top edges break up before the rails' points
 // end, and the far rail thins out before the near one, so each end goes out to where either
 // rail's points still run (continuously, with nothing rising over them). The edges' extents
@@ -505,7 +502,6 @@ void alignWithSideWalls(const std::vector<DetectedPlane>& planes, Frame& frame) 
     frame.left = left.normalized();
     frame.forward = frame.left.cross(frame.up);
 }
-
 
 // Per face of the box, where it came from, for the result and the confidence.
 enum class Face { Left, Right, Bottom, Top, Front, Rear };
@@ -730,7 +726,6 @@ bool closedAboveTheRails(const PointList& points, const Frame& frame, const Box&
     return standsHighAboveTheRails(points, frame, box, from, to);
 }
 
-
 // A top that closes and stays closed up to where the rails end is a cab's roof as high as the
 // fences, or cargo against the end: a truck's cab stands beyond its compartment, so where
 // nothing of the vehicle stands beyond the rails' end, the closed stretch holds the cab. Taken
@@ -818,8 +813,7 @@ constexpr double kRoofBreak = 0.1;
 constexpr double kHeadboardTopLength = 0.3;
 
 double flushCabsCompartmentEnd(const PointList& points, const Frame& frame, const Box& box, const CabRoof& roof,
-                               double railsEnd) {
-    const double outward = railsEnd > 0.5 * (box.front + box.rear) ? 1.0 : -1.0;
+                               double railsEnd, double outward) {
     const double reach = roof.length + kHeadboardBeforeAFlushCab + kHeadboardTopLength;
     std::vector<double> inward;  // distances in from the rails' end
     for (const auto& point : points) {
@@ -881,28 +875,21 @@ bool roofShowsBetween(const PointList& points, const Frame& frame, const Box& bo
 
 std::optional<double> railGoesOnPast(const PointList& points, const Frame& frame, const Box& box, double at,
                                      double outward) {
-    constexpr double kClearance = 0.15;
     constexpr double kBin = 0.2;
     const int bins = static_cast<int>(std::ceil(kLongestRiser / kBin));
-    std::vector<char> risen(static_cast<std::size_t>(2 * bins), 0);
-    std::vector<std::pair<int, double>> rail;  // (side 0/1 and bin, beyond)
-    for (const auto& point : points) {
-        const Eigen::Vector3d p = point.cast<double>();
-        const double beyond = outward * (frame.along(p) - at);
-        if (beyond < kRailGap || beyond >= kLongestRiser) continue;
-        const double side = frame.side(p);
-        for (int which = 0; which < 2; ++which) {
-            const double railSide = which == 0 ? box.left : box.right;
-            const double height = which == 0 ? box.topLeft : box.topRight;
-            if (std::abs(side - railSide) >= kRailHalfBand) continue;
-            const int cell = which * bins + static_cast<int>(beyond / kBin);
-            if (std::abs(p.z() - height) < kRailHalfBand) rail.emplace_back(cell, beyond);
-            else if (p.z() > height + kClearance) risen[static_cast<std::size_t>(cell)] = 1;
-        }
-    }
     std::vector<double> clear;
-    for (const auto& [cell, beyond] : rail)
-        if (!risen[static_cast<std::size_t>(cell)]) clear.push_back(beyond);
+    for (const auto& band : {topBand(points, frame, box.left, box.topLeft), topBand(points, frame, box.right, box.topRight)}) {
+        const auto binOf = [&](const BandPoint& p) -> std::optional<int> {
+            const double beyond = outward * (p.along - at);
+            if (beyond < kRailGap || beyond >= kLongestRiser) return std::nullopt;
+            return static_cast<int>(beyond / kBin);
+        };
+        std::vector<char> risen(static_cast<std::size_t>(bins), 0);
+        for (const auto& p : band.above)
+            if (const auto bin = binOf(p)) risen[static_cast<std::size_t>(*bin)] = 1;
+        for (const auto& p : band.rail)
+            if (const auto bin = binOf(p); bin && !risen[static_cast<std::size_t>(*bin)]) clear.push_back(outward * (p.along - at));
+    }
     if (clear.size() < kMinimumResumedRailPoints) return std::nullopt;
     const auto [nearest, farthest] = std::minmax_element(clear.begin(), clear.end());
     if (*farthest - *nearest < kResumedRailPast) return std::nullopt;
@@ -977,19 +964,19 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
     if (ends.rear)
         closeAt(Face::Rear, "rear end to where the top closes", box.rear, *ends.rear, rearRailBeyond, ends.rearGradual);
     auto unresolved = [&](Face face, double& end, double from) {
-        const double outward = end > from ? 1.0 : -1.0;
+        const double out = outward(face);
         const CompartmentSpan here = spanOf(box, frame);
         const auto cabRoof = cabRoofEndingTheVehicle(points, frame, box, from, end);
         // The near wall breaks between the headboard and the cab; a fence runs on past cargo.
-        const NearWall wall = nearWallAlong(points, here, box.bottom, from - outward * kHeadboardSearch, end);
+        const NearWall wall = nearWallAlong(points, here, box.bottom, from - out * kHeadboardSearch, end);
         const bool breakAtTheStart = wall.breakAt && std::abs(*wall.breakAt - from) <= kHeadboardSearch;
         std::optional<double> headboard;
         if (cabRoof && breakAtTheStart) {
             // A break past where the top closes: that closing is the headboard's top, the gap
             // behind it too narrow to open the top. A break before it: the top closes at the
             // cab's roof, and the headboard stands in front of the gap.
-            headboard = outward * (*wall.breakAt - from) >= 0.0 ? std::optional<double>(from)
-                                                                : headboardBefore(points, here, from, outward);
+            headboard = out * (*wall.breakAt - from) >= 0.0 ? std::optional<double>(from)
+                                                                : headboardBefore(points, here, from, out);
         }
         if (headboard) {
             char text[220];
@@ -1006,8 +993,8 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
         }
         if (cabRoof && !breakAtTheStart) {
             const double otherEnd = face == Face::Front ? box.rear : box.front;
-            if (!beyondEnd(points, frame.forward, frame.left, otherEnd, -outward, box.right, box.left, box.bottom).cabLike()) {
-                const double start = flushCabsCompartmentEnd(points, frame, box, *cabRoof, end);
+            if (!beyondEnd(points, frame.forward, frame.left, otherEnd, -out, box.right, box.left, box.bottom).cabLike()) {
+                const double start = flushCabsCompartmentEnd(points, frame, box, *cabRoof, end, out);
                 char text[240];
                 std::snprintf(text, sizeof text,
                               "where a level roof at the rails' height begins that ends the vehicle %.1f m on, with "
@@ -1051,7 +1038,6 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
     if (ends.frontUnresolved) unresolved(Face::Front, box.front, *ends.frontUnresolved);
     if (ends.rearUnresolved) unresolved(Face::Rear, box.rear, *ends.rearUnresolved);
 }
-
 
 // A roof seen from 3.3 m at grazing incidence thins out towards its far end, and its outline
 // can stop metres short. A van's side walls run the body's full length right up to the roof:

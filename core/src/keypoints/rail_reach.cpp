@@ -11,33 +11,6 @@
 namespace wltcl::core::cross_section {
 namespace {
 
-// The points along one top edge (a fence's top rail), by position along the box and offset
-// from the box's side; `above` gets the points standing over the rail at its side (a cab's side
-// wall, a headboard taller than the fences): the top rail is the top of its fence, so where
-// something rises over it the fence, and the compartment, have ended.
-struct BandPoint {
-    double along = 0, offset = 0;
-    bool operator<(const BandPoint& other) const { return along < other.along; }
-};
-struct RailBand {
-    std::vector<BandPoint> rail, above;
-};
-
-RailBand topBand(const PointList& points, const Frame& frame, double side, double height) {
-    constexpr double kClearance = 0.15;
-    RailBand band;
-    for (const auto& point : points) {
-        const Eigen::Vector3d p = point.cast<double>();
-        const double offset = frame.side(p) - side;
-        if (std::abs(offset) >= kRailHalfBand) continue;
-        if (std::abs(p.z() - height) < kRailHalfBand) band.rail.push_back({frame.along(p), offset});
-        else if (p.z() > height + kClearance) band.above.push_back({frame.along(p), offset});
-    }
-    std::sort(band.rail.begin(), band.rail.end());
-    std::sort(band.above.begin(), band.above.end());
-    return band;
-}
-
 // An open top seen sparsely (a cab roof at the far end of the bay) is told from the compartment
 // by what shows below the rails along this share of it.
 constexpr double kCompartmentShowsBelow = 0.25;
@@ -161,6 +134,21 @@ RailRun contiguousReach(const RailBand& band, double outward, const std::functio
 }
 
 }  // namespace
+
+RailBand topBand(const PointList& points, const Frame& frame, double side, double height) {
+    constexpr double kClearance = 0.15;
+    RailBand band;
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        const double offset = frame.side(p) - side;
+        if (std::abs(offset) >= kRailHalfBand) continue;
+        if (std::abs(p.z() - height) < kRailHalfBand) band.rail.push_back({frame.along(p), offset});
+        else if (p.z() > height + kClearance) band.above.push_back({frame.along(p), offset});
+    }
+    std::sort(band.rail.begin(), band.rail.end());
+    std::sort(band.above.begin(), band.above.end());
+    return band;
+}
 
 RailReach railReach(const PointList& points, const Frame& frame, const Box& box) {
     const RailBand left = topBand(points, frame, box.left, box.topLeft);

@@ -3,6 +3,8 @@
 // How far each top rail's points reach along the box (cross_section_fit.cpp's first step for a
 // fence truck): a walk out from each rail's middle that ends where the rail ends, bridging what
 // cargo and its shadow hide and stopping where something rises over it.
+#include <vector>
+
 #include "cross_section_geometry.h"
 #include "wltcl/core/line_detection/input_preparation.h"
 
@@ -32,5 +34,19 @@ struct RailReach {
 };
 
 RailReach railReach(const PointList& points, const Frame& frame, const Box& box);
+
+// The points along one top edge (a fence's top rail), by position along the box and offset
+// from the rail's side; `above` gets the points standing over the rail at its side (a cab's side
+// wall, a headboard taller than the fences): the top rail is the top of its fence, so where
+// something rises over it the fence, and the compartment, have ended.
+struct BandPoint {
+    double along = 0, offset = 0;
+    bool operator<(const BandPoint& other) const { return along < other.along; }
+};
+struct RailBand {
+    std::vector<BandPoint> rail, above;  // each sorted along
+};
+
+RailBand topBand(const PointList& points, const Frame& frame, double side, double height);
 
 }  // namespace wltcl::core::cross_section
