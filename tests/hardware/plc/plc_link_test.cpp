@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <memory>
 #include <condition_variable>
 #include <mutex>
 #include <optional>
@@ -162,17 +163,30 @@ TEST(PlcLinkTest, AJobPostedWhileThePlcIsDownReportsInsteadOfWaiting) {
     EXPECT_EQ(*kind, PlcErrorKind::Link);
 }
 
+// A link up on a running PLC emulator, for the tests that move the platform and break things.
+class PlcLinkDuringAMoveTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(plc.start());
+        link = std::make_unique<PlcLink>(settingsFor(plc.port()), 50ms);
+        observer = std::make_unique<Observer>(*link);
+        link->start();
+        ASSERT_TRUE(observer->waitFor([](const Observer& o) { return o.restored_ == 1; }));
+    }
+    // The PLC's status, as the link reports it, shows the platform at rest within a few seconds.
+    bool platformComesToRest() {
+        return observer->waitFor([](const Observer& o) { return !o.last_.has(kMoving) && o.last_.speedMdps == 0; }, 3s);
+    }
+    PlcEmulator plc;
+    std::unique_ptr<PlcLink> link;
+    std::unique_ptr<Observer> observer;
+};
+
 // The link drops while the platform moves: the job ends on the link error, the link comes back
 // within a fraction of a second and the PLC's watchdog never trips. The reconnect must stop the
 // platform, or it finishes its move unattended.
-TEST(PlcLinkTest, ALinkLostDuringAMoveIsFollowedByStopOnReconnect) {
-    PlcEmulator plc;
-    ASSERT_TRUE(plc.start());
-    PlcLink link(settingsFor(plc.port()), 50ms);
-    Observer observer(link);
-    link.start();
-    ASSERT_TRUE(observer.waitFor([](const Observer& o) { return o.restored_ == 1; }));
-    link.post([&](PlcClient& client) {
+TEST_F(PlcLinkDuringAMoveTest, ALinkLostDuringAMoveIsFollowedByStopOnReconnect) {
+    link->post([&](PlcClient& client) {
         ASSERT_TRUE(startALongMove(client)) << client.lastError().message;
         plc.dropConnection();
         for (int i = 0; i < 100 && client.connected(); ++i) {
@@ -180,37 +194,29 @@ TEST(PlcLinkTest, ALinkLostDuringAMoveIsFollowedByStopOnReconnect) {
             std::this_thread::sleep_for(20ms);
         }
     });
-    ASSERT_TRUE(observer.waitFor([](const Observer& o) { return !o.stops_.empty(); }));
-    EXPECT_TRUE(observer.stops_.front().first) << observer.stops_.front().second;
-    EXPECT_TRUE(observer.waitFor([](const Observer& o) { return !o.last_.has(kMoving) && o.last_.speedMdps == 0; }, 3s))
-        << "the platform is still moving at " << observer.last_.speedMdps << " mdeg/s";
+    ASSERT_TRUE(observer->waitFor([](const Observer& o) { return !o.stops_.empty(); }));
+    EXPECT_TRUE(observer->stops_.front().first) << observer->stops_.front().second;
+    EXPECT_TRUE(platformComesToRest()) << "the platform is still moving at " << observer->last_.speedMdps << " mdeg/s";
 }
 
 // A job that throws mid-move (a bug, memory exhausted) used to end the worker thread, and the
 // program with it, the platform still turning. The worker goes on: the platform is stopped,
 // the failure reported, and the next job runs.
-TEST(PlcLinkTest, AJobThatThrowsMidMoveStopsThePlatformAndTheLinkGoesOn) {
-    PlcEmulator plc;
-    ASSERT_TRUE(plc.start());
-    PlcLink link(settingsFor(plc.port()), 50ms);
-    Observer observer(link);
-    link.start();
-    ASSERT_TRUE(observer.waitFor([](const Observer& o) { return o.restored_ == 1; }));
-    link.post([](PlcClient& client) {
+TEST_F(PlcLinkDuringAMoveTest, AJobThatThrowsMidMoveStopsThePlatformAndTheLinkGoesOn) {
+    link->post([](PlcClient& client) {
         if (!startALongMove(client)) return;
         throw std::runtime_error("out of memory, say");
     });
-    ASSERT_TRUE(observer.waitFor([](const Observer& o) { return !o.stops_.empty(); }));
-    EXPECT_TRUE(observer.stops_.front().first) << observer.stops_.front().second;
-    EXPECT_NE(observer.stops_.front().second.find("a job on the PLC failed (out of memory, say)"), std::string::npos)
-        << observer.stops_.front().second;
-    ASSERT_EQ(observer.failures_.size(), 1u);
-    EXPECT_EQ(observer.failures_.front(), "out of memory, say");
-    EXPECT_TRUE(observer.waitFor([](const Observer& o) { return !o.last_.has(kMoving) && o.last_.speedMdps == 0; }, 3s))
-        << "the platform is still moving at " << observer.last_.speedMdps << " mdeg/s";
+    ASSERT_TRUE(observer->waitFor([](const Observer& o) { return !o.stops_.empty(); }));
+    EXPECT_TRUE(observer->stops_.front().first) << observer->stops_.front().second;
+    EXPECT_NE(observer->stops_.front().second.find("a job on the PLC failed (out of memory, say)"), std::string::npos)
+        << observer->stops_.front().second;
+    ASSERT_EQ(observer->failures_.size(), 1u);
+    EXPECT_EQ(observer->failures_.front(), "out of memory, say");
+    EXPECT_TRUE(platformComesToRest()) << "the platform is still moving at " << observer->last_.speedMdps << " mdeg/s";
     std::atomic<bool> ranAfter{false};
-    link.post([&](PlcClient&) { ranAfter = true; });
-    EXPECT_TRUE(observer.waitFor([&](const Observer&) { return ranAfter.load(); }, 3s));
+    link->post([&](PlcClient&) { ranAfter = true; });
+    EXPECT_TRUE(observer->waitFor([&](const Observer&) { return ranAfter.load(); }, 3s));
 }
 
 }  // namespace
