@@ -7,7 +7,6 @@
 #include "cli_command.h"
 #include "wltcl/core/common/input_error.h"
 #include "wltcl/hardware/plc/plc_client.h"
-#include "wltcl/hardware/publishing/register_codec.h"
 
 namespace wltcl::cli {
 namespace {
@@ -38,21 +37,12 @@ nlohmann::json statusJson(const hardware::PlcStatus& status) {
 // Block R as the robot reads it (hardware-interface.md 3.2): the integrator checks with this what
 // the robot would load by. Corners only under "ok", as every other status zeroes them.
 nlohmann::json resultBlockJson(const hardware::ResultBlock& block) {
-    using hardware::WordOrder;
-    const auto pair = [&](std::size_t at) { return hardware::RegisterPair{block[at], block[at + 1]}; };
-    nlohmann::json result = {{"sequence", block[0]},
-                             {"status", hardware::resultStatusName(block[1])},
-                             {"time_unix_s", hardware::unpackUint32(pair(2), WordOrder::HighWordFirst)},
-                             {"scan_id", block[5]}};
-    if (static_cast<hardware::ResultStatus>(block[1]) != hardware::ResultStatus::Ok) return result;
-    nlohmann::json corners = nlohmann::json::array();
-    for (std::size_t corner = 0; corner < 8; ++corner) {
-        nlohmann::json point = nlohmann::json::array();
-        for (std::size_t axis = 0; axis < 3; ++axis)
-            point.push_back(hardware::unpackFloat(pair(6 + 6 * corner + 2 * axis), WordOrder::HighWordFirst));
-        corners.push_back(point);
-    }
-    result["corners_mm"] = corners;
+    const hardware::ResultBlockContents contents = hardware::decodeResultBlock(block);
+    nlohmann::json result = {{"sequence", contents.sequence},
+                             {"status", hardware::resultStatusName(contents.status)},
+                             {"time_unix_s", contents.unixSeconds},
+                             {"scan_id", contents.scanId}};
+    if (static_cast<hardware::ResultStatus>(contents.status) == hardware::ResultStatus::Ok) result["corners_mm"] = contents.cornersMm;
     return result;
 }
 

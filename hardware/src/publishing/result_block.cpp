@@ -10,15 +10,20 @@ namespace {
 
 constexpr WordOrder kOrder = WordOrder::HighWordFirst;  // S7 REAL and DINT: ABCD
 
+// Register offsets in the block (addresses 100 + offset), hardware-interface.md 3.2.
+constexpr int kTimeOffset = 2;
+constexpr int kScanIdOffset = 5;
+constexpr int kCornersOffset = 6;
+
 void putHeader(ResultBlock& block, ResultStatus status, std::uint16_t sequence, std::uint32_t unixSeconds,
                std::uint16_t scanId) {
     block[0] = sequence;
     block[1] = static_cast<std::uint16_t>(status);
     const auto time = packUint32(unixSeconds, kOrder);
-    block[2] = time.first;
-    block[3] = time.second;
+    block[kTimeOffset] = time.first;
+    block[kTimeOffset + 1] = time.second;
     block[4] = 1;  // FRAME_UNITS: world frame A, millimetres
-    block[5] = scanId;
+    block[kScanIdOffset] = scanId;
 }
 
 void putFloat(ResultBlock& block, int offset, double value) {
@@ -56,7 +61,7 @@ ResultBlock encodeResultBlock(const core::LocatorResult& result, std::uint16_t s
         return encodeNoResult(ResultStatus::KeyPointsFailed, sequence, unixSeconds, scanId);
     ResultBlock block{};
     putHeader(block, ResultStatus::Ok, sequence, unixSeconds, scanId);
-    int offset = 6;  // address 106: K1..K8 as x, y, z
+    int offset = kCornersOffset;  // address 106: K1..K8 as x, y, z
     for (const auto& corner : result.keyPoints)
         for (int axis = 0; axis < 3; ++axis, offset += 2) putFloat(block, offset, corner[axis] * 1000.0);
     const auto& box = result.loadableRegion;  // address 154
@@ -66,6 +71,22 @@ ResultBlock encodeResultBlock(const core::LocatorResult& result, std::uint16_t s
         offset += 2;
     }
     return block;
+}
+
+ResultBlockContents decodeResultBlock(const ResultBlock& block) {
+    const auto pair = [&](int at) { return RegisterPair{block[static_cast<std::size_t>(at)], block[static_cast<std::size_t>(at + 1)]}; };
+    ResultBlockContents contents;
+    contents.sequence = block[0];
+    contents.status = block[1];
+    contents.unixSeconds = unpackUint32(pair(kTimeOffset), kOrder);
+    contents.scanId = block[kScanIdOffset];
+    int offset = kCornersOffset;
+    for (auto& corner : contents.cornersMm)
+        for (auto& value : corner) {
+            value = unpackFloat(pair(offset), kOrder);
+            offset += 2;
+        }
+    return contents;
 }
 
 const char* resultStatusName(std::uint16_t status) {

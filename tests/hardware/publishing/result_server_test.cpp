@@ -71,6 +71,18 @@ TEST(ResultBlockTest, AnUncertainResultReachesTheRobotAsStatusSixWithoutCorners)
     for (int i = 6; i < kResultBlockRegisters; ++i) EXPECT_EQ(block[static_cast<std::size_t>(i)], 0) << i;
 }
 
+// What a robot decodes is what was encoded: header and corners, high word first.
+TEST(ResultBlockTest, DecodingGivesBackTheEncodedHeaderAndCorners) {
+    const ResultBlockContents contents = decodeResultBlock(encodeResultBlock(sampleResult(), 7, 1700000000u, 42));
+    EXPECT_EQ(contents.sequence, 7);
+    EXPECT_EQ(contents.status, static_cast<std::uint16_t>(ResultStatus::Ok));
+    EXPECT_EQ(contents.unixSeconds, 1700000000u);
+    EXPECT_EQ(contents.scanId, 42);
+    EXPECT_FLOAT_EQ(contents.cornersMm[0][0], 1000.0f);   // K1.x
+    EXPECT_FLOAT_EQ(contents.cornersMm[0][1], -2500.0f);  // K1.y
+    EXPECT_FLOAT_EQ(contents.cornersMm[7][2], 2000.0f);   // K8.z
+}
+
 // A NaN passes every < and > check; whatever let it through upstream, the robot never reads it
 // under status Ok.
 TEST(ResultBlockTest, ACornerThatIsNotAFiniteNumberIsNeverPublishedAsOk) {

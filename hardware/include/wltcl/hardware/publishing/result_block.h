@@ -36,6 +36,14 @@ ResultBlock encodeResultBlock(const core::LocatorResult& result, std::uint16_t s
 // any abort, so old corners are never left under status 1 (hardware-interface.md 3.4).
 ResultBlock encodeNoResult(ResultStatus status, std::uint16_t sequence, std::uint32_t unixSeconds, std::uint16_t scanId);
 
+// Block R read back as a robot reads it: the header, and the corners K1..K8 in mm (frame A).
+struct ResultBlockContents {
+    std::uint16_t sequence = 0, status = 0, scanId = 0;
+    std::uint32_t unixSeconds = 0;
+    std::array<std::array<float, 3>, 8> cornersMm{};
+};
+ResultBlockContents decodeResultBlock(const ResultBlock& block);
+
 // RESULT_STATUS as the CLI's JSON names it ("ok", "no_result", ...); "unknown" for a code the
 // register map does not define (another PC program wrote the block).
 const char* resultStatusName(std::uint16_t status);
