@@ -19,7 +19,7 @@ constexpr double kStretch = 0.25;
 constexpr double kBeyondNearRail = 1.0;
 // Bands this close across see the same rail (its top is a fence's thickness wide).
 constexpr double kSameRail = 0.12;
-// A rail seen in this share of the near rail's stretches at least; slats and cargo hide the rest.
+// A rail seen in this share of the stretches searched at least; slats and cargo hide the rest.
 constexpr double kMinimumCover = 0.3;
 // The highest points of a rail's stretches lie within this of its height, in this share of them.
 constexpr double kRailTopTolerance = 0.05;
@@ -42,10 +42,17 @@ struct Candidate {
     double cover = 0;
 };
 
+// The stretches along the near rail itself. Beyond its ends a cab or a headboard rises over the
+// fences' height, so the open air above the far rail is judged within them.
+struct Span {
+    int from = 0, to = 0;
+    int size() const { return to - from; }
+};
+
 // The band [offset, offset + kBand) across from the near rail, towards `toward`: a rail when its
 // stretches' highest points agree on a height with nothing rising over them.
 std::optional<Candidate> railInBand(const std::vector<Eigen::Vector3d>& local, double offset, int stretches,
-                                    double first) {
+                                    double first, const Span& span) {
     std::vector<Stretch> along(static_cast<std::size_t>(stretches));
     std::vector<double> sides;
     for (const auto& p : local) {
@@ -55,18 +62,23 @@ std::optional<Candidate> railInBand(const std::vector<Eigen::Vector3d>& local, d
         along[static_cast<std::size_t>(s)].highest = std::max(along[static_cast<std::size_t>(s)].highest, p.z());
         sides.push_back(p.y());
     }
-    std::vector<double> tops;
-    for (const auto& s : along)
-        if (s.seen) tops.push_back(s.highest);
+    std::vector<double> tops, topsAlongNearRail;
+    for (int s = 0; s < stretches; ++s) {
+        if (!along[static_cast<std::size_t>(s)].seen) continue;
+        tops.push_back(along[static_cast<std::size_t>(s)].highest);
+        if (s >= span.from && s < span.to) topsAlongNearRail.push_back(tops.back());
+    }
+    // Seen anywhere in the window: the far rail can run on where the near one's line stopped.
     const double cover = static_cast<double>(tops.size()) / stretches;
     if (cover < kMinimumCover) return std::nullopt;
     std::vector<double> order = tops;
     const double height = quantile(order, 0.5);
     const auto atRail = std::count_if(tops.begin(), tops.end(),
                                       [&](double z) { return std::abs(z - height) <= kRailTopTolerance; });
-    const auto rising = std::count_if(tops.begin(), tops.end(), [&](double z) { return z > height + kClearance; });
+    const auto rising = std::count_if(topsAlongNearRail.begin(), topsAlongNearRail.end(),
+                                      [&](double z) { return z > height + kClearance; });
     if (atRail < kConsistentShare * static_cast<double>(tops.size())) return std::nullopt;
-    if (rising > kRisingShare * static_cast<double>(tops.size())) return std::nullopt;
+    if (rising > kRisingShare * static_cast<double>(topsAlongNearRail.size())) return std::nullopt;
     Candidate c;
     c.cover = cover;
     c.rail.height = height;
@@ -110,6 +122,9 @@ std::optional<TopRail> findFarTopRail(const PointList& points, const Eigen::Vect
     const double first = nearRail.first - kBeyondNearRail, last = nearRail.last + kBeyondNearRail;
     const double length = last - first;
     const int stretches = static_cast<int>(std::ceil(length / kStretch));
+    const Span span{static_cast<int>(kBeyondNearRail / kStretch),
+                    std::max(static_cast<int>(kBeyondNearRail / kStretch) + 1,
+                             stretches - static_cast<int>(kBeyondNearRail / kStretch))};
     // The cloud's side of the near rail first: the scanner sees the far fence across the body.
     double sideSum = 0.0;
     for (const auto& point : points) sideSum += point.cast<double>().dot(left);
@@ -131,7 +146,7 @@ std::optional<TopRail> findFarTopRail(const PointList& points, const Eigen::Vect
         // a rail, the farthest, at the band across it whose points cover most of the length.
         std::vector<std::pair<double, Candidate>> found;
         for (double offset = search.minimumWidth - kBand; offset <= search.maximumWidth; offset += kBandStep) {
-            auto candidate = railInBand(window, offset, stretches, first);
+            auto candidate = railInBand(window, offset, stretches, first, span);
             if (candidate && std::abs(candidate->rail.height - nearRail.height) <= kHeightWindow)
                 found.emplace_back(offset, *candidate);
         }

@@ -451,6 +451,16 @@ TEST_F(SyntheticBenchmarkTest, EndsFromLinesAloneAreNamedSoAndWithheld) {
     expectWithheldFor(developmentTruck(ScanVariant::NoEnds, 5101, 170), "where the top edges' lines end");
 }
 
+// truck_0163 of 200 of development seed 5102 (a headboard 0.24 m over slatted fences, a cab
+// beyond it) and truck_0192 of seed 5101 (a headboard 0.47 m over the fences): the far rail's
+// points were searched a metre past the near rail's ends, and the headboard and the cab there
+// counted as something rising over the far rail, as a neighbour's wall would along its whole
+// length. The far rail was not taken and the trucks were refused ("no pair of top edges").
+TEST_F(SyntheticBenchmarkTest, AHeadboardBeyondTheNearRailsEndDoesNotHideTheFarRail) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5102, 163)}, 0);
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5101, 192)}, 0);
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";
