@@ -24,6 +24,10 @@ constexpr double kFarFaceMargin = 0.15;
 constexpr double kMinimumBodyWidth = 1.4;
 // Seen at a grazing angle an end face's points are sparse across, but not this sparse.
 constexpr double kEndFaceGap = 0.3;
+// Points of one scan line across an end face lie within this of each other; from one line to the
+// next the gap grows by at most this factor.
+constexpr double kSameColumn = 0.03;
+constexpr double kColumnGapGrowth = 1.8;
 // Bands and cells for the wall's long edges.
 constexpr double kHeightBand = 0.05;
 constexpr double kCoverCell = 0.25;
@@ -127,13 +131,17 @@ bool measureWall(const PointList& points, const Eigen::Vector3d& forward, const 
 // How far an end face runs across from the wall without a break: an end face meets the wall at
 // the body's corner and spans the body; points of something else that happen to lie at the
 // wall's end (a flatbed's load beside a neighbour's van) leave a gap at the wall.
+// Seen at a grazing angle the face's points come in columns, one per scan line, whose gaps grow
+// steadily across the face as the angle grows; a break is a gap well beyond that growth.
 double continuousWidth(std::vector<double>& away) {
     if (away.size() < kMinimumEndFacePoints) return 0.0;
     std::sort(away.begin(), away.end());
-    double reach = 0.0;
+    double reach = 0.0, columnGap = 0.0;
     std::size_t inRun = 0;
     for (double a : away) {
-        if (a - reach > kEndFaceGap) break;
+        const double gap = a - reach;
+        if (gap > std::max(kEndFaceGap, kColumnGapGrowth * columnGap)) break;
+        if (gap > kSameColumn) columnGap = gap;
         reach = a;
         ++inRun;
     }

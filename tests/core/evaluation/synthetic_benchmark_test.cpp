@@ -461,6 +461,15 @@ TEST_F(SyntheticBenchmarkTest, AHeadboardBeyondTheNearRailsEndDoesNotHideTheFarR
     expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5101, 192)}, 0);
 }
 
+// truck_0038 of 200 of development seed 5101: a 3.9 m van whose roof is out of sight, the scanner
+// almost in line with its rear face. The face's points come in one column per scan line, 0.2 m
+// apart near the wall and 0.5 m at the far side; the width stopped at the first gap over 0.3 m,
+// 1.62 m of 2.44, and the van was handed on at 0.7, 10.4 % off. Gaps that grow steadily are
+// scan lines, not a break.
+TEST_F(SyntheticBenchmarkTest, AnEndFaceSeenEdgeOnGivesTheVansWholeWidth) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Box, 5101, 38)}, 0);
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";
