@@ -679,6 +679,50 @@ void confirmRailEndsByTheNearWall(const RailReach& rails, const PointList& point
 // rail's last points.
 constexpr double kRailPastEndConstruction = 0.7;
 
+// A plane this far beyond where the rails end may stand outside the fences.
+constexpr double kPlaneBeyondTheRails = 0.1;
+// Inside such a plane: an empty stretch (nothing above the floor but strays, in fewer than
+// kStrayCover of the width's cells) of at least kGapSeen, then a face seen across at least
+// kFaceAcrossCover of the width, within kFaceBeforeAPlane of it.
+constexpr double kGapSeen = 0.1;
+constexpr double kFaceBeforeAPlane = 0.5;
+constexpr double kFaceBin = 0.05;
+constexpr double kFaceAcrossCell = 0.1;
+constexpr double kFaceAcrossCover = 0.5;
+constexpr double kStrayCover = 0.2;
+
+bool faceInsideAcrossAGap(const PointList& points, const Frame& frame, const Box& box, double at, double outward) {
+    const double top = std::min(box.topLeft, box.topRight);
+    const double low = box.right + kFootSideTolerance, high = box.left - kFootSideTolerance;
+    const int bins = static_cast<int>(std::ceil(kFaceBeforeAPlane / kFaceBin));
+    const int cells = std::max(1, static_cast<int>((high - low) / kFaceAcrossCell));
+    std::vector<std::vector<char>> covered(static_cast<std::size_t>(bins), std::vector<char>(static_cast<std::size_t>(cells), 0));
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        const double side = frame.side(p);
+        if (side < low || side > high || p.z() < box.bottom + kGapSeen || p.z() > top + kGapSeen) continue;
+        const double in = outward * (at - frame.along(p));
+        if (in < 0.0 || in >= kFaceBeforeAPlane) continue;
+        const int cell = std::clamp(static_cast<int>((side - low) / kFaceAcrossCell), 0, cells - 1);
+        covered[static_cast<std::size_t>(in / kFaceBin)][static_cast<std::size_t>(cell)] = 1;
+    }
+    // Past the plane's own points (its thickness and scatter), the gap, then the face. A stray
+    // point or two (a post's edge, a strap) leaves the gap empty.
+    const auto seen = [&](std::size_t bin) { return std::count(covered[bin].begin(), covered[bin].end(), 1); };
+    const auto empty = [&](std::size_t bin) { return seen(bin) < kStrayCover * cells; };
+    std::size_t bin = 0;
+    while (bin < covered.size() && !empty(bin)) ++bin;
+    int gap = 0;
+    for (; bin < covered.size(); ++bin) {
+        if (empty(bin)) {
+            ++gap;
+            continue;
+        }
+        return gap * kFaceBin >= kGapSeen - 1e-9 && seen(bin) >= kFaceAcrossCover * cells;
+    }
+    return false;
+}
+
 // An end face across the box with one rail running on well past it, with nothing rising over
 // that rail, under cargo taller than the fences that hides the far rail, has the fence going on
 // beyond it (a headboard with a cab as high and as wide as the fences behind it has a rail
@@ -1379,6 +1423,12 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     const auto nothingRunsPast = [&](double outward) {
         return [&, outward](double at) {
             if (isBox) return true;
+            // The fences end at the headboard or the gate: a plane beyond where the rails end,
+            // with that face standing inside it across an empty gap, is a cab's back wall seen
+            // through the gap.
+            if (rails.valid && outward * (at - (outward > 0 ? rails.frontEither : rails.rearEither)) > kPlaneBeyondTheRails &&
+                faceInsideAcrossAGap(points, frame, box, at, outward))
+                return false;
             if (floor && floorRunsPast(points, frame, box, box.bottom, at, outward)) return false;
             if (!rails.valid) return true;
             const double railsEnd = outward > 0 ? rails.frontBoth : rails.rearBoth;

@@ -470,6 +470,17 @@ TEST_F(SyntheticBenchmarkTest, AnEndFaceSeenEdgeOnGivesTheVansWholeWidth) {
     expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Box, 5101, 38)}, 0);
 }
 
+// truck_0182 of 200 of development seed 5102: a cab 0.23 m behind a headboard as high as the
+// fences. From beside, the cab's back wall shows through the side of the gap and forms a plane
+// where the headboard, seen more sparsely, forms none; the front went to that plane, 0.26 m into
+// the gap (independent scene 000 the same, 5.0 % off). The fences end at the headboard: a plane
+// beyond where the rails end, with a face standing inside it across an empty gap, is not the end.
+TEST_F(SyntheticBenchmarkTest, ACabsBackWallSeenThroughItsGapIsNotTheFront) {
+    const TruckEvaluation truck = developmentTruck(ScanVariant::Standard, 5102, 182);
+    expectLocatedWithinFivePercent({truck}, 0);
+    EXPECT_LT(truck.score.labelledError, 2.0) << truck.id;
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";

@@ -32,7 +32,8 @@ private slots:
         QCOMPARE(wltcl.exitCode(), 0);
         QFile result(folder.filePath(QStringLiteral("r.json")));
         QVERIFY(result.open(QIODevice::ReadOnly));
-        QVERIFY(result.readAll().contains("\"status\": \"ok\""));
+        const QByteArray written = result.readAll();
+        QVERIFY2(written.contains("\"status\": \"ok\""), written.left(2000).constData());
         QFile csv(folder.filePath(QStringLiteral("c.csv")));
         QVERIFY(csv.open(QIODevice::ReadOnly));
         QCOMPARE(csv.readAll().count('\n'), 9);
@@ -58,7 +59,8 @@ private slots:
         QVERIFY(wltcl::core::loadCloud(folder.filePath(QStringLiteral("bay.pcd")).toStdString()).cloud->size() > 50000);
         QFile result(folder.filePath(QStringLiteral("r.json")));
         QVERIFY(result.open(QIODevice::ReadOnly));
-        QVERIFY(result.readAll().contains("\"status\": \"ok\""));
+        const QByteArray written = result.readAll();
+        QVERIFY2(written.contains("\"status\": \"ok\""), written.left(2000).constData());
     }
 
     void aBadScriptStopsWithTheLineNumber() {
