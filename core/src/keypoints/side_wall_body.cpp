@@ -1,5 +1,8 @@
 #include "wltcl/core/common/quantile.h"
+#include "wltcl/core/keypoints/cab_side.h"
 #include "wltcl/core/keypoints/side_wall_body.h"
+
+#include <tuple>
 
 #include <algorithm>
 #include <cmath>
@@ -183,6 +186,69 @@ bool widthFromEndFace(const PointList& points, const Eigen::Vector3d& forward, c
     return best > 0.0;
 }
 
+// Typical box bodies, by length (inner width): a 3.5 t van's below 6 m, a 7.5 t truck's up to
+// 9 m, a heavy truck's beyond (2.55 m outside is the legal limit). Bodies lie within about 0.2 m
+// of these, which moves the far corners by that much and no more.
+double typicalBodyWidth(double length) { return length < 6.0 ? 2.0 : length < 9.0 ? 2.3 : 2.45; }
+
+// Without an end face in sight (the scanner beside the body, between its ends, the roof above
+// it) the width is the typical one, on the side of the wall where the cab stands: beyond one of
+// the wall's ends a cab covers most of a body's width on that side, and on the other only what
+// stands beside the truck (a person, a post) and the cab's own side wall. Where the ends or the
+// sides do not tell one from the other, which side the body lies on is not known.
+constexpr double kCabSideShare = 0.5;
+constexpr double kOtherSideShare = 0.35;
+
+// A van's cab stands right behind the body (within a cab's gap of the wall's end: a wall seen
+// ending short of it went out of sight), in line with its side (a cab is at most a little
+// narrower than the body: a vehicle parked beside stands a gap away), and lower than the box
+// (a cab taller than the wall is a fence truck's, its fences taken for a wall).
+constexpr double kCabGapAtMost = 0.6;
+constexpr double kCabInsetAtMost = 0.3;
+constexpr double kCabBelowTheTop = 0.1;
+
+bool cabFitsTheBody(const PointList& points, const Eigen::Vector3d& forward, const Eigen::Vector3d& left,
+                    const SideWallBody& body, double end, double outward, double across) {
+    constexpr double kCabReach = 3.0, kAboveFloor = 0.3;
+    std::vector<double> pasts, insets, heights;
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        const double past = outward * (p.dot(forward) - end);
+        const double in = (p.dot(left) - body.nearSide) * (across > 0 ? 1.0 : -1.0);
+        if (past <= 0.0 || past > kCabReach || in < -kWallThickness || in > std::abs(across)) continue;
+        if (p.z() < body.bottom + kAboveFloor) continue;
+        pasts.push_back(past);
+        insets.push_back(in);
+        heights.push_back(p.z());
+    }
+    if (pasts.empty()) return false;
+    return quantile(pasts, 0.02) <= kCabGapAtMost && quantile(insets, 0.05) <= kCabInsetAtMost &&
+           quantile(heights, 0.98) <= body.top - kCabBelowTheTop;
+}
+
+bool widthFromTheCab(const PointList& points, const Eigen::Vector3d& forward, const Eigen::Vector3d& left,
+                     SideWallBody& body) {
+    const double width = typicalBodyWidth(body.front - body.rear);
+    int cabEnds = 0;
+    double towardBody = 0.0;
+    for (const double outward : {1.0, -1.0}) {
+        const double end = outward > 0 ? body.front : body.rear;
+        const BeyondEnd plus = beyondEnd(points, forward, left, end, outward, body.nearSide, body.nearSide + width, body.bottom);
+        const BeyondEnd minus = beyondEnd(points, forward, left, end, outward, body.nearSide - width, body.nearSide, body.bottom);
+        for (const auto& [cab, other, toward] : {std::tuple{plus, minus, 1.0}, std::tuple{minus, plus, -1.0}}) {
+            if (!cab.cabLike() || cab.widthShare < kCabSideShare || other.widthShare >= kOtherSideShare) continue;
+            if (!cabFitsTheBody(points, forward, left, body, end, outward, toward * width)) continue;
+            ++cabEnds;
+            towardBody = toward;
+        }
+    }
+    if (cabEnds != 1) return false;
+    body.farSide = body.nearSide + towardBody * width;
+    body.widthFromPrior = true;
+    body.widthEvidence = "a typical box body's width for its length (no end face in sight), on the cab's side";
+    return true;
+}
+
 // A closed van hides its far side from a scanner beside it; an open body with tall sides shows
 // the far side's inner face over most of its length.
 bool farSideSeen(const PointList& points, const Eigen::Vector3d& forward, const Eigen::Vector3d& left,
@@ -217,8 +283,9 @@ std::optional<SideWallBody> fitSideWallBody(const std::vector<DetectedPlane>& pl
         failure = "no pair of top edges, and the side wall is too low for a closed body";
         return std::nullopt;
     }
-    if (!widthFromEndFace(points, forward, left, body)) {
-        failure = "closed body seen from one side only: no end face shows its width";
+    if (!widthFromEndFace(points, forward, left, body) && !widthFromTheCab(points, forward, left, body)) {
+        failure = "closed body seen from one side only: no end face shows its width, and no cab beside one end "
+                  "tells on which side of the wall the body lies";
         return std::nullopt;
     }
     if (farSideSeen(points, forward, left, body)) {

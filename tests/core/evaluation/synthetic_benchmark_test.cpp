@@ -481,6 +481,27 @@ TEST_F(SyntheticBenchmarkTest, ACabsBackWallSeenThroughItsGapIsNotTheFront) {
     EXPECT_LT(truck.score.labelledError, 2.0) << truck.id;
 }
 
+// truck_0005 of 200 of development seed 5101: a van with its roof above the scanner, seen from
+// beside between its ends, so that no end face is in sight. It was refused ("no end face shows
+// its width"), as were 40 % of the development vans. The cab beyond the wall's end tells the side
+// the body lies on; the far side comes from a typical body's width for its length.
+TEST_F(SyntheticBenchmarkTest, AVanWithNoEndFaceInSightTakesATypicalWidthOnTheCabsSide) {
+    const TruckEvaluation truck = developmentTruck(ScanVariant::Box, 5101, 5);
+    expectLocatedWithinFivePercent({truck}, 0);
+    // A prior is not a seen face: the confidence stays at the prior's support.
+    EXPECT_LE(truck.confidence, 0.6 + 1e-9) << truck.id;
+}
+
+// truck_0152 of 200 of seed 7115 (development since session 19): a flatbed with a vehicle
+// parked beside it. The neighbour's wall, its ends out of sight, with the flatbed's cab beyond
+// one end, would pass for a van taking the typical width; but that cab stands a gap away from
+// the wall's line, as no van's own cab does.
+TEST_F(SyntheticBenchmarkTest, ANeighboursWallWithAFlatbedsCabBeyondItIsNoVan) {
+    const TruckEvaluation truck = developmentTruck(ScanVariant::Flatbed, 7115, 152);
+    EXPECT_FALSE(truck.located) << truck.reason;
+    EXPECT_FALSE(truck.uncertain) << truck.reason;
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";

@@ -18,7 +18,8 @@ namespace wltcl::core {
 // face gives the width. Sides are along `left`, ends along `forward` (the vehicle's frame).
 struct SideWallBody {
     double nearSide = 0, farSide = 0, bottom = 0, top = 0, rear = 0, front = 0;
-    std::string widthEvidence;  // which end face gave the width
+    std::string widthEvidence;  // which end face gave the width, or the prior
+    bool widthFromPrior = false;  // a typical width, no end face in sight
 };
 
 std::optional<SideWallBody> fitSideWallBody(const std::vector<DetectedPlane>& planes,
