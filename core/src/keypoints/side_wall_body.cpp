@@ -2,10 +2,9 @@
 #include "wltcl/core/keypoints/cab_side.h"
 #include "wltcl/core/keypoints/side_wall_body.h"
 
-#include <tuple>
-
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace wltcl::core {
 namespace {
@@ -133,9 +132,9 @@ bool measureWall(const PointList& points, const Eigen::Vector3d& forward, const 
 
 // How far an end face runs across from the wall without a break: an end face meets the wall at
 // the body's corner and spans the body; points of something else that happen to lie at the
-// wall's end (a flatbed's load beside a neighbour's van) leave a gap at the wall.
-// Seen at a grazing angle the face's points come in columns, one per scan line, whose gaps grow
-// steadily across the face as the angle grows; a break is a gap well beyond that growth.
+// wall's end (a flatbed's load beside a neighbour's van) leave a gap at the wall. Seen at a
+// grazing angle the face's points come in columns, one per scan line, whose gaps grow steadily
+// across the face as the angle grows; a break is a gap well beyond that growth.
 double continuousWidth(std::vector<double>& away) {
     if (away.size() < kMinimumEndFacePoints) return 0.0;
     std::sort(away.begin(), away.end());
@@ -191,14 +190,6 @@ bool widthFromEndFace(const PointList& points, const Eigen::Vector3d& forward, c
 // of these, which moves the far corners by that much and no more.
 double typicalBodyWidth(double length) { return length < 6.0 ? 2.0 : length < 9.0 ? 2.3 : 2.45; }
 
-// Without an end face in sight (the scanner beside the body, between its ends, the roof above
-// it) the width is the typical one, on the side of the wall where the cab stands: beyond one of
-// the wall's ends a cab covers most of a body's width on that side, and on the other only what
-// stands beside the truck (a person, a post) and the cab's own side wall. Where the ends or the
-// sides do not tell one from the other, which side the body lies on is not known.
-constexpr double kCabSideShare = 0.5;
-constexpr double kOtherSideShare = 0.35;
-
 // A van's cab stands right behind the body (within a cab's gap of the wall's end: a wall seen
 // ending short of it went out of sight), in line with its side (a cab is at most a little
 // narrower than the body: a vehicle parked beside stands a gap away), and lower than the box
@@ -209,13 +200,13 @@ constexpr double kCabBelowTheTop = 0.1;
 
 bool cabFitsTheBody(const PointList& points, const Eigen::Vector3d& forward, const Eigen::Vector3d& left,
                     const SideWallBody& body, double end, double outward, double across) {
-    constexpr double kCabReach = 3.0, kAboveFloor = 0.3;
+    constexpr double kCabLengthAtMost = 3.0, kAboveFloor = 0.3;
     std::vector<double> pasts, insets, heights;
     for (const auto& point : points) {
         const Eigen::Vector3d p = point.cast<double>();
         const double past = outward * (p.dot(forward) - end);
         const double in = (p.dot(left) - body.nearSide) * (across > 0 ? 1.0 : -1.0);
-        if (past <= 0.0 || past > kCabReach || in < -kWallThickness || in > std::abs(across)) continue;
+        if (past <= 0.0 || past > kCabLengthAtMost || in < -kWallThickness || in > std::abs(across)) continue;
         if (p.z() < body.bottom + kAboveFloor) continue;
         pasts.push_back(past);
         insets.push_back(in);
@@ -225,6 +216,14 @@ bool cabFitsTheBody(const PointList& points, const Eigen::Vector3d& forward, con
     return quantile(pasts, 0.02) <= kCabGapAtMost && quantile(insets, 0.05) <= kCabInsetAtMost &&
            quantile(heights, 0.98) <= body.top - kCabBelowTheTop;
 }
+
+// Without an end face in sight (the scanner beside the body, between its ends, the roof above
+// it) the width is the typical one, on the side of the wall where the cab stands: beyond one of
+// the wall's ends a cab covers most of a body's width on that side, and on the other only what
+// stands beside the truck (a person, a post) and the cab's own side wall. Where the ends or the
+// sides do not tell one from the other, which side the body lies on is not known.
+constexpr double kCabSideShare = 0.5;
+constexpr double kOtherSideShare = 0.35;
 
 bool widthFromTheCab(const PointList& points, const Eigen::Vector3d& forward, const Eigen::Vector3d& left,
                      SideWallBody& body) {
