@@ -1219,6 +1219,10 @@ std::optional<ShadowCaster> standingHigherBesideTheWall(const PointList& points,
     return ShadowCaster{quantile(outs, 0.1), quantile(rises, 0.9)};
 }
 
+// A box body's floor stands at most about this high (1.45 m on the highest trucks); a wall whose
+// lowest edge is higher, with no wheel or step seen under it, has its lower part hidden.
+constexpr double kHighestBodyFloor = 1.5;
+
 // A closed body whose roof is out of sight (algorithm.md): the near side wall and an end face.
 CrossSectionFit fitFromSideWall(const std::vector<DetectedPlane>& planes, const PointList& points,
                                 const Frame& frame) {
@@ -1252,6 +1256,14 @@ CrossSectionFit fitFromSideWall(const std::vector<DetectedPlane>& planes, const 
                       "the near side wall's lower edge, but something %.1f m out from the wall stands %.2f m "
                       "higher and may hide the wall's lower part",
                       higher->distance, higher->rise);
+        faces.set(Face::Bottom, "edge", text, kShadowedFootSupport);
+    } else if (body->bottom > kHighestBodyFloor &&
+               pointsUnderFoot(points, frame, Edge{body->nearSide, body->bottom, box.rear, box.front, 0.0}, box) == 0) {
+        char text[220];
+        std::snprintf(text, sizeof text,
+                      "the near side wall's lower edge, %.2f m up with nothing of the vehicle seen under it (no "
+                      "wheel, no step): the wall's lower part may be hidden",
+                      body->bottom);
         faces.set(Face::Bottom, "edge", text, kShadowedFootSupport);
     }
     faces.set(Face::Front, "edge", "the near side wall's end", kWallEdgeSupport);

@@ -502,6 +502,15 @@ TEST_F(SyntheticBenchmarkTest, ANeighboursWallWithAFlatbedsCabBeyondItIsNoVan) {
     EXPECT_FALSE(truck.uncertain) << truck.reason;
 }
 
+// truck_0105 of 200 of wide seed 7116 (held out until its first read in session 20): a vehicle
+// parked beside a van, mostly outside the parking area, hides the lower 0.7 m of the van's near
+// wall along all of it; the wall's lowest edge, 1.69 m up, was taken for the bottom and the van
+// handed on at 0.6, 10.0 % off. No box body's floor stands that high, and nothing of the van
+// (a wheel, a step) is seen under that edge.
+TEST_F(SyntheticBenchmarkTest, AVanWallsLowerEdgeHighUpWithNothingUnderItIsWithheld) {
+    expectWithheldFor(developmentTruck(ScanVariant::Box, 7116, 105), "nothing of the vehicle seen under it");
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";
