@@ -1244,10 +1244,8 @@ CrossSectionFit fitFromSideWall(const std::vector<DetectedPlane>& planes, const 
     FaceLog faces;
     const bool nearIsLeft = body->nearSide > body->farSide;
     faces.set(nearIsLeft ? Face::Left : Face::Right, "plane", "the near side wall", 1.0);
-    if (body->widthFromPrior)
-        faces.set(nearIsLeft ? Face::Right : Face::Left, "prior", body->widthEvidence, kPriorSupport);
-    else
-        faces.set(nearIsLeft ? Face::Right : Face::Left, "plane", body->widthEvidence, kEndFaceWidthSupport);
+    faces.set(nearIsLeft ? Face::Right : Face::Left, body->widthFromPrior ? "prior" : "plane", body->widthEvidence,
+              body->widthFromPrior ? kPriorSupport : kEndFaceWidthSupport);
     faces.set(Face::Top, "edge", "the near side wall's top edge", kWallEdgeSupport);
     faces.set(Face::Bottom, "edge", "the near side wall's lower edge", kWallEdgeSupport);
     if (const auto higher = standingHigherBesideTheWall(points, frame, *body)) {

@@ -199,14 +199,14 @@ constexpr double kCabInsetAtMost = 0.3;
 constexpr double kCabBelowTheTop = 0.1;
 
 bool cabFitsTheBody(const PointList& points, const Eigen::Vector3d& forward, const Eigen::Vector3d& left,
-                    const SideWallBody& body, double end, double outward, double across) {
+                    const SideWallBody& body, double end, double outward, double towardBody, double width) {
     constexpr double kCabLengthAtMost = 3.0, kAboveFloor = 0.3;
     std::vector<double> pasts, insets, heights;
     for (const auto& point : points) {
         const Eigen::Vector3d p = point.cast<double>();
         const double past = outward * (p.dot(forward) - end);
-        const double in = (p.dot(left) - body.nearSide) * (across > 0 ? 1.0 : -1.0);
-        if (past <= 0.0 || past > kCabLengthAtMost || in < -kWallThickness || in > std::abs(across)) continue;
+        const double in = towardBody * (p.dot(left) - body.nearSide);
+        if (past <= 0.0 || past > kCabLengthAtMost || in < -kWallThickness || in > width) continue;
         if (p.z() < body.bottom + kAboveFloor) continue;
         pasts.push_back(past);
         insets.push_back(in);
@@ -236,7 +236,7 @@ bool widthFromTheCab(const PointList& points, const Eigen::Vector3d& forward, co
         const BeyondEnd minus = beyondEnd(points, forward, left, end, outward, body.nearSide - width, body.nearSide, body.bottom);
         for (const auto& [cab, other, toward] : {std::tuple{plus, minus, 1.0}, std::tuple{minus, plus, -1.0}}) {
             if (!cab.cabLike() || cab.widthShare < kCabSideShare || other.widthShare >= kOtherSideShare) continue;
-            if (!cabFitsTheBody(points, forward, left, body, end, outward, toward * width)) continue;
+            if (!cabFitsTheBody(points, forward, left, body, end, outward, toward, width)) continue;
             ++cabEnds;
             towardBody = toward;
         }
