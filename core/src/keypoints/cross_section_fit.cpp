@@ -425,28 +425,40 @@ void extendToFloorEnds(const std::optional<FloorReach>& reach, double tolerance,
 // the strip beyond the face row after row, where a cab's walls at the floor's height (its back
 // wall a hand's width behind the headboard, its sides) fill a row or two. Strip 0.15-0.65 m out,
 // rows of 10 cm, cells of 10 cm across, 15 cm in from the sides.
+//
+// Cargo standing taller than the fences hides the floor right behind it from a scanner beside
+// the truck, so where a rail runs on past the face (`railPast`), the floor is looked for as far
+// as the rail goes: there it must fill kFloorRows consecutive rows, a level surface at the
+// floor's height between the fences, which no wall makes (a wall fills one row, across). The
+// near fence's shadow covers most of a floor that far behind cargo, and it shows only between
+// a slatted fence's boards or beside the far fence, so a row needs kShadowedShare of its cells.
 bool floorRunsPast(const PointList& points, const Frame& frame, const Box& box, double floorHeight, double at,
-                   double outward) {
-    constexpr double kCell = 0.1, kFrom = 0.15, kInset = 0.15, kFilledShare = 0.3;
+                   double outward, double railPast) {
+    constexpr double kCell = 0.1, kFrom = 0.15, kInset = 0.15, kFilledShare = 0.3, kShadowedShare = 0.2;
+    constexpr double kLongestSearch = 3.0;
     constexpr int kRows = 5, kFloorRows = 3;
     const double right = box.right + kInset, width = box.left - kInset - right;
     if (width < 2 * kCell) return false;
     const int columns = static_cast<int>(width / kCell);
-    std::vector<char> filled(static_cast<std::size_t>(kRows * columns), 0);
+    const int rows = std::max(kRows, static_cast<int>((std::min(railPast, kLongestSearch) - kFrom) / kCell));
+    std::vector<char> filled(static_cast<std::size_t>(rows * columns), 0);
     for (const auto& point : points) {
         const Eigen::Vector3d p = point.cast<double>();
         if (std::abs(p.z() - floorHeight) > kRoofThickness) continue;
         const double out = outward * (frame.along(p) - at) - kFrom;
         const double across = frame.side(p) - right;
-        if (out < 0.0 || out >= kRows * kCell || across < 0.0 || across >= columns * kCell) continue;
+        if (out < 0.0 || out >= rows * kCell || across < 0.0 || across >= columns * kCell) continue;
         filled[static_cast<std::size_t>(static_cast<int>(out / kCell) * columns + static_cast<int>(across / kCell))] = 1;
     }
-    int floorRows = 0;
-    for (int row = 0; row < kRows; ++row) {
+    int nearRows = 0, run = 0, longestRun = 0;
+    for (int row = 0; row < rows; ++row) {
         const auto first = filled.begin() + row * columns;
-        if (std::count(first, first + columns, 1) >= kFilledShare * columns) ++floorRows;
+        const auto cells = static_cast<double>(std::count(first, first + columns, 1));
+        nearRows += row < kRows && cells >= kFilledShare * columns;
+        run = cells >= kShadowedShare * columns ? run + 1 : 0;
+        longestRun = std::max(longestRun, run);
     }
-    return floorRows >= kFloorRows;
+    return nearRows >= kFloorRows || (rows > kRows && longestRun >= kFloorRows);
 }
 
 std::string describe(const char* what, double before, double after) {
@@ -944,7 +956,7 @@ std::optional<double> railGoesOnPast(const PointList& points, const Frame& frame
 // Each end goes to where the compartment's open top closes (a headboard, a gate, a cab): in,
 // where the rails or the floor run on under or beside it, or out, where one rail still reaches
 // it and the other thinned out before it (far from the scanner, or in an unevenly thinned cloud).
-void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReach& reach, Box& box,
+void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReach& reach, bool floorSeen, Box& box,
                      FaceLog& faces, std::vector<std::string>& evidence) {
     CompartmentSpan span = spanOf(box, frame);
     if (reach.valid) {
@@ -962,6 +974,17 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
     const bool rearRailBeyond = reach.valid && ends.rear && reach.rearEither < *ends.rear - kRailPastClosedEnd;
     const auto outward = [](Face face) { return face == Face::Front ? 1.0 : -1.0; };
     auto closeAt = [&](Face face, const char* name, double& end, double at, bool railBeyond, double gradual) {
+        // The floor seen on past the closing, between the fences and along the rail: cargo
+        // standing across the compartment, and its end lies where the rail and the floor end.
+        const double railPast = outward(face) * ((face == Face::Front ? reach.frontEither : reach.rearEither) - at);
+        if (railBeyond && floorSeen && floorRunsPast(points, frame, box, box.bottom, at, outward(face), railPast)) {
+            char text[200];
+            std::snprintf(text, sizeof text,
+                          "the top closes %.2f m in from the %s end over cargo: the floor and a rail run on past it",
+                          std::abs(end - at), face == Face::Front ? "front" : "rear");
+            evidence.push_back(text);
+            return;
+        }
         evidence.push_back(describe(name, end, at));
         end = at;
         if (!railBeyond && gradual > kGradualClosing && standsHighAboveTheRails(points, frame, box, at, at - outward(face) * gradual)) {
@@ -992,7 +1015,6 @@ void cutAtClosedEnds(const PointList& points, const Frame& frame, const RailReac
         // running on along the cab, if no farther than a cab is long. (A wall already broken
         // before it had the cab's gap there: the top closed on the cab's roof.)
         const double out = outward(face);
-        const double railPast = out * ((face == Face::Front ? reach.frontEither : reach.rearEither) - at);
         const NearWall wall = nearWallAlong(points, spanOf(box, frame), box.bottom, at - out * kFenceBeforeTheEnd,
                                             at + out * kHeadboardSearch);
         if (railPast <= kLongestCab && wall.seen && wall.breakAt && out * (*wall.breakAt - at) >= -kWallBreakBeforeTheEnd) {
@@ -1415,7 +1437,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     }
     if (!isBox) {
         confirmRailEndsByTheNearWall(rails, points, frame, box, faces);
-        cutAtClosedEnds(points, frame, rails, box, faces, fit.evidence);
+        cutAtClosedEnds(points, frame, rails, floor != nullptr, box, faces, fit.evidence);
     }
     const double endCentre = 0.5 * (box.front + box.rear);
     const bool inner = !isBox;
@@ -1442,7 +1464,9 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
             if (rails.valid && outward * (at - (outward > 0 ? rails.frontEither : rails.rearEither)) > kPlaneBeyondTheRails &&
                 faceInsideAcrossAGap(points, frame, box, at, outward))
                 return false;
-            if (floor && floorRunsPast(points, frame, box, box.bottom, at, outward)) return false;
+            const double railPast =
+                rails.valid ? outward * ((outward > 0 ? rails.frontEither : rails.rearEither) - at) : 0.0;
+            if (floor && floorRunsPast(points, frame, box, box.bottom, at, outward, railPast)) return false;
             if (!rails.valid) return true;
             const double railsEnd = outward > 0 ? rails.frontBoth : rails.rearBoth;
             if (outward * (railsEnd - at) < kRailsPastEndFace) return true;

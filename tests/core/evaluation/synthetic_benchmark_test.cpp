@@ -511,6 +511,15 @@ TEST_F(SyntheticBenchmarkTest, AVanWallsLowerEdgeHighUpWithNothingUnderItIsWithh
     expectWithheldFor(developmentTruck(ScanVariant::Box, 7116, 105), "nothing of the vehicle seen under it");
 }
 
+// truck_0132 of 200 of wide seed 7117 (held out until session 21): a slatted fence truck with
+// no rear gate and six cargo items, one of them 0.22 m taller than the fences across the width,
+// 1.0 m in from the open rear. The top closes there, and the cargo's face toward the scanner was
+// taken for the rear end: the box 2.2 m short, front and rear swapped, 183 % off at confidence
+// 0.9. The floor shows on past the cargo, between the slats, along the rail that runs on.
+TEST_F(SyntheticBenchmarkTest, CargoTallerThanTheFencesWithTheFloorSeenBeyondItIsNotTheEnd) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 7117, 132)}, 0);
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";
