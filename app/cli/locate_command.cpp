@@ -32,13 +32,17 @@ int runLocate(const QStringList& arguments) {
             parameters = core::loadLocatorParameters(parser.value(QStringLiteral("params")).toStdString());
         const std::string cloudPath = parser.value(QStringLiteral("cloud")).toStdString();
         auto loaded = core::loadCloud(cloudPath);
+        // The site tells where the scanner stood, which lets the locator measure shadows.
+        std::optional<Eigen::Vector3d> scanner;
         if (parser.isSet(QStringLiteral("site"))) {
             const core::Site site = core::loadSite(parser.value(QStringLiteral("site")).toStdString());
             *loaded.cloud = core::cropToParkingArea(*loaded.cloud, site.worldFromPlatform, site.parkingArea);
+            scanner = site.worldFromPlatform.translation();
         }
         core::LocatorResult result;
         try {
-            result = core::CompartmentLocator(parameters).locate(*loaded.cloud);
+            core::NullProgress quiet;
+            result = core::CompartmentLocator(parameters).locate(*loaded.cloud, scanner, quiet);
         } catch (const core::InputError& error) {
             throw core::InputError(cloudPath + ": " + error.what());
         }

@@ -98,6 +98,11 @@ DatasetEntry readEntry(const std::filesystem::path& path) {
     if (entry.sizeClass != "small" && entry.sizeClass != "medium" && entry.sizeClass != "large")
         throw InputError(file + ": field 'size_class' must be small, medium or large");
     entry.bodyType = optionalText(document, "body_type", "fence", file);
+    if (document.contains("scanner")) {
+        const Json& scanner = document["scanner"];
+        if (!scanner.is_object()) throw InputError(file + ": field 'scanner' must be an object");
+        entry.scanner = readVector(scanner.value("position", Json()), file + ": field 'scanner.position'");
+    }
     if (document.contains("expected")) {
         if (document["expected"] != "no_compartment")
             throw InputError(file + ": field 'expected' must be \"no_compartment\" when present");
@@ -114,12 +119,9 @@ DatasetEntry readEntry(const std::filesystem::path& path) {
     entry.length = readNumber(document, "length", file);
     entry.width = readNumber(document, "width", file);
     entry.height = readNumber(document, "height", file);
-    if (document.contains("scanner")) {
-        const Json& scanner = document["scanner"];
-        if (!scanner.is_object()) throw InputError(file + ": field 'scanner' must be an object");
-        entry.farLineSpacing = farLineSpacing(entry.keyPoints, readVector(scanner.value("position", Json()), file + ": field 'scanner.position'"),
-                                              readNumber(scanner, "line_step_deg", file + " (scanner)"));
-    }
+    if (entry.scanner)
+        entry.farLineSpacing = farLineSpacing(entry.keyPoints, *entry.scanner,
+                                              readNumber(document["scanner"], "line_step_deg", file + " (scanner)"));
     return entry;
 }
 
@@ -167,11 +169,10 @@ std::optional<DatasetEntry> readIndependentScene(const std::filesystem::path& pa
     if (document.contains("lidar") && document["lidar"].is_object()) {
         const Json& lidar = document["lidar"];
         const Json phi = lidar.value("phi_deg", Json());
+        entry.scanner = Eigen::Vector3d(readNumber(lidar, "x", file + " (lidar)"), readNumber(lidar, "y", file + " (lidar)"),
+                                        readNumber(lidar, "z", file + " (lidar)"));
         if (phi.is_array() && phi.size() == 3 && phi[2].is_number())
-            entry.farLineSpacing = farLineSpacing(entry.keyPoints,
-                                                  {readNumber(lidar, "x", file + " (lidar)"), readNumber(lidar, "y", file + " (lidar)"),
-                                                   readNumber(lidar, "z", file + " (lidar)")},
-                                                  phi[2].get<double>());
+            entry.farLineSpacing = farLineSpacing(entry.keyPoints, *entry.scanner, phi[2].get<double>());
     }
     return entry;
 }
@@ -290,7 +291,8 @@ std::vector<TruckEvaluation> evaluateDataset(const std::vector<DatasetEntry>& en
         const auto start = std::chrono::steady_clock::now();
         LocatorResult result;
         try {
-            result = locator.locate(*loaded.cloud);
+            NullProgress quiet;
+            result = locator.locate(*loaded.cloud, entry.scanner, quiet);
         } catch (const InputError& error) {
             result.reason = error.what();
         }

@@ -180,7 +180,7 @@ std::optional<EdgeQuad> CompartmentLocator::findEdges(LocatorResult& result, con
         CrossSectionSettings settings = parameters_.crossSectionSettings;
         settings.angleDegrees = parameters_.edgeSettings.angleDegrees;
         settings.maximumDistance = parameters_.edgeSettings.maximumDistance;
-        const CrossSectionFit fit = fitCrossSection(input.segments, input.planes, input.points, settings);
+        const CrossSectionFit fit = fitCrossSection(input.segments, input.planes, input.points, settings, input.scanner);
         result.reason = fit.failure;
         result.bodyType = fit.bodyType;
         result.evidence = fit.evidence;
@@ -205,6 +205,11 @@ LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud) const {
 }
 
 LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud, Progress& progress) const {
+    return locate(vehicleCloud, std::nullopt, progress);
+}
+
+LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud, const std::optional<Eigen::Vector3d>& scannerInWorld,
+                                         Progress& progress) const {
     LocatorResult result;
     Stopwatch watch;
     progress.report(0.0, "checking the cloud");
@@ -240,17 +245,19 @@ LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud, Progress& pr
                                            ? levellingFrom(result.segments, pivot)
                                            : VehicleLevelling{};
     if (!levelling.applied) {
-        locateInLevelFrame(result, {input.points, result.segments, result.planes}, detection.globalScale);
+        locateInLevelFrame(result, {input.points, result.segments, result.planes, scannerInWorld}, detection.globalScale);
         return finish(result);
     }
     // The lines' slope can also be a shadow's outline on a level body: the levelled fit is kept
     // only when its evidence is at least as good as the fit in the world frame.
     LocatorResult levelled = result;
-    locateInLevelFrame(result, {input.points, result.segments, result.planes}, detection.globalScale);
+    locateInLevelFrame(result, {input.points, result.segments, result.planes, scannerInWorld}, detection.globalScale);
     const PointList points = transformed(input.points, levelling.levelFromWorld);
     const auto segments = transformed(result.segments, levelling.levelFromWorld);
     const auto planes = transformed(result.planes, levelling.levelFromWorld);
-    locateInLevelFrame(levelled, {points, segments, planes}, detection.globalScale);
+    std::optional<Eigen::Vector3d> scannerLevel;
+    if (scannerInWorld) scannerLevel = levelling.levelFromWorld * *scannerInWorld;
+    locateInLevelFrame(levelled, {points, segments, planes, scannerLevel}, detection.globalScale);
     returnToWorld(levelled, levelling);
     if (betterSupported(levelled, result)) {
         // Handed on by both fits, the two boxes must agree: which one is right, the cloud

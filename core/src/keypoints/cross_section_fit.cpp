@@ -1222,32 +1222,114 @@ constexpr double kShadowCasterReach = 3.0;
 constexpr double kShadowCasterCell = 0.25;
 constexpr double kShadowCasterCover = 0.5;
 
-std::optional<ShadowCaster> standingHigherBesideTheWall(const PointList& points, const Frame& frame,
-                                                        const SideWallBody& body) {
-    const double outward = body.nearSide > body.farSide ? 1.0 : -1.0;
-    const int cells = std::max(1, static_cast<int>((body.front - body.rear) / kShadowCasterCell));
+// `outward`: from the wall away from the body, towards the scanner.
+std::optional<ShadowCaster> standingHigherBesideTheWall(const PointList& points, const Frame& frame, const Edge& lowest,
+                                                        double outward) {
+    const int cells = std::max(1, static_cast<int>((lowest.last - lowest.first) / kShadowCasterCell));
     std::vector<char> covered(static_cast<std::size_t>(cells), 0);
     std::vector<double> outs, rises;
     for (const auto& point : points) {
         const Eigen::Vector3d p = point.cast<double>();
-        const double out = outward * (frame.side(p) - body.nearSide);
-        const int cell = static_cast<int>((frame.along(p) - body.rear) / kShadowCasterCell);
-        if (out < kNeighbourGap || out > kShadowCasterReach || cell < 0 || cell >= cells || p.z() <= body.bottom) continue;
+        const double out = outward * (frame.side(p) - lowest.side);
+        const int cell = static_cast<int>((frame.along(p) - lowest.first) / kShadowCasterCell);
+        if (out < kNeighbourGap || out > kShadowCasterReach || cell < 0 || cell >= cells || p.z() <= lowest.height) continue;
         covered[static_cast<std::size_t>(cell)] = 1;
         outs.push_back(out);
-        rises.push_back(p.z() - body.bottom);
+        rises.push_back(p.z() - lowest.height);
     }
     if (std::count(covered.begin(), covered.end(), 1) < kShadowCasterCover * cells) return std::nullopt;
     return ShadowCaster{quantile(outs, 0.1), quantile(rises, 0.9)};
+}
+
+// With the scanner's place known (the site's), what a neighbour hides is measured, not guessed:
+// the ray from the scanner over each of its points meets the wall at a height and an along
+// position; in each 25 cm cell the highest of them is the shadow's line. Where that line lies
+// within kShadowLineBand of the edge along half the body or more, the edge is the shadow's
+// line. Where a shadow falls along half the body or more and misses the edge in most of it, the
+// neighbour does not make the edge (a car too low to hide a high van's) and the edge is the
+// bottom. Anything between, the points decide as without the scanner: the cloud holds only what
+// lies in the parking area, so a neighbour is often seen along part of the body only, and a
+// short shadow (a post's, a person's) can end at the edge's height by chance.
+constexpr double kShadowLineBand = 0.15;
+// A point this close to the scanner's side of the wall, or beyond it, casts no shadow onto it.
+constexpr double kNearestToTheScanner = 0.2;
+
+struct ShadowOnTheWall {
+    int cells = 0, cast = 0, onTheEdge = 0;
+};
+
+ShadowOnTheWall shadowOnTheWall(const PointList& points, const Frame& frame, const Edge& lowest, double outward,
+                                const Eigen::Vector3d& scanner) {
+    const double scannerOut = outward * (frame.side(scanner) - lowest.side);
+    const double scannerAlong = frame.along(scanner);
+    const int cells = std::max(1, static_cast<int>((lowest.last - lowest.first) / kShadowCasterCell));
+    std::vector<double> line(static_cast<std::size_t>(cells), -std::numeric_limits<double>::infinity());
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>();
+        const double out = outward * (frame.side(p) - lowest.side);
+        if (out < kNeighbourGap || out > scannerOut - kNearestToTheScanner || p.z() >= scanner.z()) continue;
+        // Similar triangles from the scanner, over the point, on to the wall.
+        const double stretch = scannerOut / (scannerOut - out);
+        const double along = scannerAlong + (frame.along(p) - scannerAlong) * stretch;
+        const int cell = static_cast<int>(std::floor((along - lowest.first) / kShadowCasterCell));
+        if (cell < 0 || cell >= cells) continue;
+        auto& highest = line[static_cast<std::size_t>(cell)];
+        highest = std::max(highest, scanner.z() + (p.z() - scanner.z()) * stretch);
+    }
+    ShadowOnTheWall shadow;
+    shadow.cells = cells;
+    for (double height : line) {
+        if (!std::isfinite(height)) continue;
+        ++shadow.cast;
+        shadow.onTheEdge += std::abs(height - lowest.height) <= kShadowLineBand;
+    }
+    return shadow;
 }
 
 // A box body's floor stands at most about this high (1.45 m on the highest trucks); a wall whose
 // lowest edge is higher, with no wheel or step seen under it, has its lower part hidden.
 constexpr double kHighestBodyFloor = 1.5;
 
+// Why a van's near wall's lowest edge, taken along the body (`lowest.first` to `.last`), may
+// not be the body's bottom; nothing when the points do not doubt it. `scanner`: where it stood,
+// in the fit's frame, when known.
+std::optional<std::string> hiddenLowerWall(const PointList& points, const Frame& frame, const Box& box,
+                                           const Edge& lowest, const std::optional<Eigen::Vector3d>& scanner) {
+    const double outward = lowest.side > 0.5 * (box.left + box.right) ? 1.0 : -1.0;
+    char text[220];
+    bool shadowMissesTheEdge = false;
+    if (scanner && outward * (frame.side(*scanner) - lowest.side) > kNeighbourGap + kNearestToTheScanner) {
+        const ShadowOnTheWall shadow = shadowOnTheWall(points, frame, lowest, outward, *scanner);
+        if (shadow.onTheEdge >= kShadowCasterCover * shadow.cells) {
+            std::snprintf(text, sizeof text,
+                          "seen from the scanner, the shadow of something beside the wall ends at that edge along "
+                          "%.0f %% of the body: the wall's lower part may be hidden",
+                          100.0 * shadow.onTheEdge / shadow.cells);
+            return text;
+        }
+        shadowMissesTheEdge = shadow.cast >= kShadowCasterCover * shadow.cells && shadow.onTheEdge < 0.5 * shadow.cast;
+    }
+    if (!shadowMissesTheEdge) {
+        if (const auto higher = standingHigherBesideTheWall(points, frame, lowest, outward)) {
+            std::snprintf(text, sizeof text,
+                          "something %.1f m out from the wall stands %.2f m higher and may hide the wall's lower part",
+                          higher->distance, higher->rise);
+            return text;
+        }
+    }
+    if (lowest.height > kHighestBodyFloor && pointsUnderFoot(points, frame, lowest, box) == 0) {
+        std::snprintf(text, sizeof text,
+                      "it is %.2f m up with nothing of the vehicle seen under it (no wheel, no step): the wall's "
+                      "lower part may be hidden",
+                      lowest.height);
+        return text;
+    }
+    return std::nullopt;
+}
+
 // A closed body whose roof is out of sight (algorithm.md): the near side wall and an end face.
 CrossSectionFit fitFromSideWall(const std::vector<DetectedPlane>& planes, const PointList& points,
-                                const Frame& frame) {
+                                const Frame& frame, const std::optional<Eigen::Vector3d>& scanner) {
     CrossSectionFit fit;
     std::string why;
     const auto body = fitSideWallBody(planes, points, frame.forward, frame.left, why);
@@ -1269,23 +1351,11 @@ CrossSectionFit fitFromSideWall(const std::vector<DetectedPlane>& planes, const 
     faces.set(nearIsLeft ? Face::Right : Face::Left, body->widthFromPrior ? "prior" : "plane", body->widthEvidence,
               body->widthFromPrior ? kPriorSupport : kEndFaceWidthSupport);
     faces.set(Face::Top, "edge", "the near side wall's top edge", kWallEdgeSupport);
-    faces.set(Face::Bottom, "edge", "the near side wall's lower edge", kWallEdgeSupport);
-    if (const auto higher = standingHigherBesideTheWall(points, frame, *body)) {
-        char text[220];
-        std::snprintf(text, sizeof text,
-                      "the near side wall's lower edge, but something %.1f m out from the wall stands %.2f m "
-                      "higher and may hide the wall's lower part",
-                      higher->distance, higher->rise);
-        faces.set(Face::Bottom, "edge", text, kShadowedFootSupport);
-    } else if (body->bottom > kHighestBodyFloor &&
-               pointsUnderFoot(points, frame, Edge{body->nearSide, body->bottom, box.rear, box.front, 0.0}, box) == 0) {
-        char text[220];
-        std::snprintf(text, sizeof text,
-                      "the near side wall's lower edge, %.2f m up with nothing of the vehicle seen under it (no "
-                      "wheel, no step): the wall's lower part may be hidden",
-                      body->bottom);
-        faces.set(Face::Bottom, "edge", text, kShadowedFootSupport);
-    }
+    if (const auto doubt =
+            hiddenLowerWall(points, frame, box, Edge{body->nearSide, body->bottom, box.rear, box.front, 0.0}, scanner))
+        faces.set(Face::Bottom, "edge", "the near side wall's lower edge, but " + *doubt, kShadowedFootSupport);
+    else
+        faces.set(Face::Bottom, "edge", "the near side wall's lower edge", kWallEdgeSupport);
     faces.set(Face::Front, "edge", "the near side wall's end", kWallEdgeSupport);
     faces.set(Face::Rear, "edge", "the near side wall's end", kWallEdgeSupport);
     fit.evidence.push_back("closed body, roof not seen: near side, top, bottom and ends from the side wall, "
@@ -1299,7 +1369,7 @@ CrossSectionFit fitFromSideWall(const std::vector<DetectedPlane>& planes, const 
 
 CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
                                 const std::vector<DetectedPlane>& planes, const PointList& points,
-                                const CrossSectionSettings& settings) {
+                                const CrossSectionSettings& settings, const std::optional<Eigen::Vector3d>& scanner) {
     CrossSectionFit fit;
     const LineSegment* longest = nullptr;
     for (const auto& line : lines)
@@ -1366,7 +1436,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
                           kLineEndSupport);
         }
     } else {
-        return fitFromSideWall(planes, points, frame);
+        return fitFromSideWall(planes, points, frame, scanner);
     }
     if (isBox) extendToEdges(edges, box.topLeft, box);
     const double top = std::min(box.topLeft, box.topRight);
@@ -1411,7 +1481,11 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
         box.bottom = foot;
         fit.evidence.push_back("bottom from the lowest edge");
         extendToEdges(edges, box.bottom, box);
-        faces.set(Face::Bottom, "edge", "the lowest edge of the body", 1.0);
+        const Edge alongTheBody{footEdge->side, foot, box.rear, box.front, 0.0};
+        if (const auto doubt = hiddenLowerWall(points, frame, box, alongTheBody, scanner))
+            faces.set(Face::Bottom, "edge", "the lowest edge of the body, but " + *doubt, kShadowedFootSupport);
+        else
+            faces.set(Face::Bottom, "edge", "the lowest edge of the body", 1.0);
     } else if (hasFoot) {
         box.bottom = foot + settings.typicalFloorThickness;
         fit.evidence.push_back("floor not seen: bottom from the wall foot plus a typical floor slab");

@@ -61,7 +61,7 @@ LocateTruckOutcome locateTruck(PlcClient& plc, SweepOrchestrator& orchestrator, 
     try {
         // The PLC client beats on its own timer while this runs (a long locate once latched
         // PC_COMM_LOST).
-        outcome.result = locator.locate(outcome.vehicle, locateProgress);
+        outcome.result = locator.locate(outcome.vehicle, site.worldFromPlatform.translation(), locateProgress);
     } catch (const core::Cancelled&) {
         publishNoResult(publisher, ResultStatus::None, scanId, outcome);
         outcome.summary = "Locating cancelled";

@@ -520,6 +520,25 @@ TEST_F(SyntheticBenchmarkTest, CargoTallerThanTheFencesWithTheFloorSeenBeyondItI
     expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 7117, 132)}, 0);
 }
 
+// truck_0001 of 200 of wide seed 7117 (held out until session 21): a vehicle parked between
+// the scanner and a 11.4 m van hides the lower 0.7-0.9 m of the van's near wall along most of
+// it; the line where the wall comes into sight over it was taken for the bottom and the van
+// handed on at confidence 0.99, 12.5 % off. From the scanner's place (the truth's, as the site
+// gives it in the product) the neighbour's shadow on the wall ends at that edge.
+TEST_F(SyntheticBenchmarkTest, AVanWallsLowerEdgeAtANeighboursShadowLineIsWithheld) {
+    expectWithheldFor(developmentTruck(ScanVariant::Box, 7117, 1), "the shadow of something beside the wall ends at that edge");
+}
+
+// truck_0122 of 200 of wide seed 7116: a vehicle 2.7 m tall stands beside the front half of a
+// van and hides its wall up to 2.45 m there; the rear half is seen down to the wheels. Judged
+// from the points alone, something standing higher than the wall's lowest edge may hide the
+// wall's lower part, and the van was withheld. From the scanner's place, that shadow falls along
+// more than half the body and nowhere ends at the edge: the edge is seen, and is the bottom.
+TEST_F(SyntheticBenchmarkTest, AShadowThatNowhereEndsAtAVansLowerEdgeLeavesItTheBottom) {
+    const TruckEvaluation truck = developmentTruck(ScanVariant::Box, 7116, 122);
+    expectLocatedWithinFivePercent({truck}, 0);
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";

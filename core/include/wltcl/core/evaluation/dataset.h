@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct DatasetEntry {
     // Metres between neighbouring scan lines at the compartment's corner farthest from the
     // scanner (issue 14: the accuracy against line spacing); 0 when the truth does not say.
     double farLineSpacing = 0.0;
+    // Where the scanner stood, in the world frame, when the truth says: what a site tells the
+    // locator in the product.
+    std::optional<Eigen::Vector3d> scanner;
 };
 
 struct DatasetSettings {

@@ -20,6 +20,10 @@ public:
 
     LocatorResult locate(const Cloud& vehicleCloud, Progress& progress) const;
     LocatorResult locate(const Cloud& vehicleCloud) const;
+    // scannerInWorld: where the scanner stood (the site's platform origin). With it the locator
+    // measures what a vehicle beside the truck hides; without it, it judges from the points.
+    LocatorResult locate(const Cloud& vehicleCloud, const std::optional<Eigen::Vector3d>& scannerInWorld,
+                         Progress& progress) const;
 
     const LocatorParameters& parameters() const { return parameters_; }
 
@@ -30,6 +34,7 @@ private:
         const PointList& points;
         const std::vector<LineSegment>& segments;
         const std::vector<DetectedPlane>& planes;
+        std::optional<Eigen::Vector3d> scanner;
     };
     // From the edges to a located (or uncertain) result, or a failure with its reason.
     void locateInLevelFrame(LocatorResult& result, const FitInput& input, double globalScale) const;

@@ -42,9 +42,11 @@ struct CrossSectionFit {
 // inner wall and end planes to refine the sides and ends, and the line extents for the ends.
 // A roof plane between the top edges marks a box body (van), whose outer box is returned.
 // points (the vehicle cloud) lets a van's roof be measured from all its points, including the
-// sparse far ones that no plane region takes.
+// sparse far ones that no plane region takes. scanner (where it stood, in the points' frame, when
+// the site tells) lets the fit measure what a vehicle beside the truck hides from it.
 CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
                                 const std::vector<DetectedPlane>& planes, const PointList& points,
-                                const CrossSectionSettings& settings);
+                                const CrossSectionSettings& settings,
+                                const std::optional<Eigen::Vector3d>& scanner = std::nullopt);
 
 }  // namespace wltcl::core
