@@ -367,7 +367,27 @@ bool refineWithPlanes(const std::vector<DetectedPlane>& planes, const Eigen::Vec
 constexpr double kFloorBand = 0.04;
 constexpr double kFloorBandReach = 0.5;
 
-std::optional<double> floorBandBelow(const PointList& points, const Frame& frame, const Box& box, double below, double lowest) {
+//
+// With the scanner's place known, a point counts only if the ray to it crosses the near side's
+// line no lower than `below`: the floor between cargo is seen over (or through) the near fence,
+// while under a deck that the level plane really is, the scanner beside the truck sees the
+// chassis below the deck's edge (held-out wide 7117/0181: a band 0.56 m under the floor).
+bool seenAboveAtTheNearSide(const Eigen::Vector3d& p, const Frame& frame, const Box& box, double height,
+                            const std::optional<Eigen::Vector3d>& scanner) {
+    if (!scanner) return true;
+    const double scannerSide = frame.side(*scanner);
+    const bool leftIsNear = scannerSide > 0.5 * (box.left + box.right);
+    const double outward = leftIsNear ? 1.0 : -1.0;
+    const double nearSide = leftIsNear ? box.left : box.right;
+    const double scannerOut = outward * (scannerSide - nearSide);
+    const double pointIn = std::max(0.0, outward * (nearSide - frame.side(p)));
+    if (scannerOut <= 0.0) return true;
+    const double share = scannerOut / (scannerOut + pointIn);  // of the way from the scanner to p
+    return scanner->z() + (p.z() - scanner->z()) * share >= height;
+}
+
+std::optional<double> floorBandBelow(const PointList& points, const Frame& frame, const Box& box, double below, double lowest,
+                                     const std::optional<Eigen::Vector3d>& scanner) {
     constexpr double kBin = 0.02, kCell = 0.1;
     if (below <= lowest) return std::nullopt;
     const int bins = static_cast<int>(std::ceil((below - lowest) / kBin));
@@ -375,6 +395,7 @@ std::optional<double> floorBandBelow(const PointList& points, const Frame& frame
     for (const auto& point : points) {
         const Eigen::Vector3d p = point.cast<double>();
         if (p.z() < lowest || p.z() >= below || !isInside(box, frame, p, kFloorWellInside)) continue;
+        if (!seenAboveAtTheNearSide(p, frame, box, below, scanner)) continue;
         const double along = frame.along(p);
         if (along < box.rear + kFloorWellInside || along > box.front - kFloorWellInside) continue;
         byBin[static_cast<std::size_t>(std::min(bins - 1, static_cast<int>((p.z() - lowest) / kBin)))].push_back(p);
@@ -1451,7 +1472,7 @@ CrossSectionFit fitCrossSection(const std::vector<LineSegment>& lines,
     if (floor) {
         box.bottom = floor->centroid.z();
         const double lowest = hasFoot ? foot - kFloorUnderCargo : box.bottom - kMaximumFloorAboveFoot - 0.3;
-        if (const auto under = floorBandBelow(points, frame, box, box.bottom - kFloorUnderCargo, lowest)) {
+        if (const auto under = floorBandBelow(points, frame, box, box.bottom - kFloorUnderCargo, lowest, scanner)) {
             char text[160];
             std::snprintf(text, sizeof text, "the floor's points between the cargo, %.2f m under a cargo top's plane",
                           box.bottom - *under);

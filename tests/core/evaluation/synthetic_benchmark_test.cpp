@@ -539,6 +539,16 @@ TEST_F(SyntheticBenchmarkTest, AShadowThatNowhereEndsAtAVansLowerEdgeLeavesItThe
     expectLocatedWithinFivePercent({truck}, 0);
 }
 
+// truck_0181 of 200 of wide seed 7117 (held out until session 21): a small slatted truck with
+// three cargo items and no rear gate. Its floor plane was taken for a cargo top, and a level band
+// 0.56 m lower, well inside the box, for the floor between the cargo: the chassis under the
+// deck, which the scanner beside the truck sees below the deck's edge. Handed on at 0.7, 10.6 %
+// off. Seen from the scanner's place, the rays to that band pass under the deck.
+TEST_F(SyntheticBenchmarkTest, TheChassisSeenUnderTheDecksEdgeIsNotTheFloorBetweenCargo) {
+    const TruckEvaluation truck = developmentTruck(ScanVariant::Standard, 7117, 181);
+    expectLocatedWithinFivePercent({truck}, 0);
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";
