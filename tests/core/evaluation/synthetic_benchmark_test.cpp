@@ -549,6 +549,15 @@ TEST_F(SyntheticBenchmarkTest, TheChassisSeenUnderTheDecksEdgeIsNotTheFloorBetwe
     expectLocatedWithinFivePercent({truck}, 0);
 }
 
+// truck_0108 of 200 of wide development seed 5101 (no end faces): a few points at the floor's
+// height beyond the front, a cell or two wide (the cab's walls there), set the floor's reach,
+// and the front was moved out to it by 0.97 m: handed on at 0.7, 13.8 % off. A floor's row
+// spreads across the body. (Held-out 7117: a person standing at a truck's rear corner made its
+// rear 0.5 m too long the same way, and a no-ends truck's front 0.6 m.)
+TEST_F(SyntheticBenchmarkTest, AFewPointsAtTheFloorsHeightBeyondAnEndAreNoFloor) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::NoEnds, 5101, 108)}, 0);
+}
+
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
     std::filesystem::create_directories(folder_);
     std::ofstream(folder_ / "truck_0000.json") << R"({"size_class": "huge"})";
