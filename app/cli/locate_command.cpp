@@ -8,6 +8,19 @@
 #include "wltcl/core/world_frame/site_file.h"
 
 namespace wltcl::cli {
+namespace {
+
+Eigen::Vector3d parseScannerPosition(const QString& text) {
+    const QStringList parts = text.split(QLatin1Char(','));
+    Eigen::Vector3d position;
+    bool ok = parts.size() == 3;
+    for (int i = 0; ok && i < 3; ++i) position[i] = parts[i].trimmed().toDouble(&ok);
+    if (!ok || !position.allFinite())
+        throw core::InputError("--scanner: expected three numbers x,y,z in metres, got '" + text.toStdString() + "'");
+    return position;
+}
+
+}  // namespace
 
 int runLocate(const QStringList& arguments) {
     QCommandLineParser parser;
@@ -20,6 +33,10 @@ int runLocate(const QStringList& arguments) {
                       QStringLiteral("file")});
     parser.addOption({QStringLiteral("site"), QStringLiteral("Site file (from wltcl-cli site)."),
                       QStringLiteral("file")});
+    parser.addOption({QStringLiteral("scanner"),
+                      QStringLiteral("Without --site: where the scanner stood in the cloud's world frame, "
+                                     "x,y,z in metres (lets the locator measure shadows)."),
+                      QStringLiteral("x,y,z")});
     parser.addOption({QStringLiteral("params"), QStringLiteral("Locator parameters (JSON)."),
                       QStringLiteral("file")});
     parser.addOption({QStringLiteral("output"), QStringLiteral("Write the result JSON here."),
@@ -38,6 +55,10 @@ int runLocate(const QStringList& arguments) {
             const core::Site site = core::loadSite(parser.value(QStringLiteral("site")).toStdString());
             *loaded.cloud = core::cropToParkingArea(*loaded.cloud, site.worldFromPlatform, site.parkingArea);
             scanner = site.worldFromPlatform.translation();
+        }
+        if (parser.isSet(QStringLiteral("scanner"))) {
+            if (scanner) throw core::InputError("--scanner: the site already says where the scanner stood; give one of the two");
+            scanner = parseScannerPosition(parser.value(QStringLiteral("scanner")));
         }
         core::LocatorResult result;
         try {

@@ -98,6 +98,22 @@ TEST_F(CliLocateTest, BadInputExitsWithTwoAndOneLineNamingTheFile) {
     EXPECT_EQ(std::count(run.standardError.begin(), run.standardError.end(), '\n'), 1);
 }
 
+TEST_F(CliLocateTest, TakesTheScannersPlaceAndRefusesOneThatIsNotThreeNumbers) {
+    // Where the dataset's truth says the scanner stood.
+    std::ifstream truth((folder() / "truck_0000.json").string());
+    const auto position = nlohmann::json::parse(truth)["scanner"]["position"];
+    const std::string scanner = std::to_string(position[0].get<double>()) + "," +
+                                std::to_string(position[1].get<double>()) + "," +
+                                std::to_string(position[2].get<double>());
+    auto run = runCli({"locate", "--cloud", truck(0), "--scanner", scanner});
+    ASSERT_EQ(run.exitCode, 0) << run.standardError;
+    EXPECT_EQ(nlohmann::json::parse(run.standardOutput)["status"], "ok");
+
+    run = runCli({"locate", "--cloud", truck(0), "--scanner", "1.5,two,3.3"});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_EQ(run.standardError, "wltcl-cli: --scanner: expected three numbers x,y,z in metres, got '1.5,two,3.3'\n");
+}
+
 TEST_F(CliLocateTest, EvalPrintsThePapersTable) {
     const auto run = runCli({"eval", "--data", folder().string()});
     ASSERT_EQ(run.exitCode, 0) << run.standardError;
