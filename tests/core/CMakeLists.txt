@@ -20,7 +20,7 @@ wltcl_add_gtest(wltcl_core_keypoints_test LABELS unit
   SOURCES keypoints/line_fusion_test.cpp keypoints/edge_selection_test.cpp
           keypoints/locator_parameters_test.cpp keypoints/compartment_locator_test.cpp
           keypoints/plane_labels_test.cpp keypoints/end_profile_test.cpp keypoints/far_top_rail_test.cpp
-          keypoints/result_confidence_test.cpp
+          keypoints/result_confidence_test.cpp keypoints/vehicle_levelling_test.cpp
   LIBRARIES wltcl_test_support)
 wltcl_add_gtest(wltcl_core_evaluation_test LABELS unit
   SOURCES evaluation/add_metric_test.cpp simulation/scanner_test.cpp

@@ -250,15 +250,58 @@ LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud, const std::o
     }
     // The lines' slope can also be a shadow's outline on a level body: the levelled fit is kept
     // only when its evidence is at least as good as the fit in the world frame.
-    LocatorResult levelled = result;
+    const LocatorResult unfitted = result;
     locateInLevelFrame(result, {input.points, result.segments, result.planes, scannerInWorld}, detection.globalScale);
-    const PointList points = transformed(input.points, levelling.levelFromWorld);
-    const auto segments = transformed(result.segments, levelling.levelFromWorld);
-    const auto planes = transformed(result.planes, levelling.levelFromWorld);
-    std::optional<Eigen::Vector3d> scannerLevel;
-    if (scannerInWorld) scannerLevel = levelling.levelFromWorld * *scannerInWorld;
-    locateInLevelFrame(levelled, {points, segments, planes, scannerLevel}, detection.globalScale);
-    returnToWorld(levelled, levelling);
+    const auto fitLevelled = [&](const VehicleLevelling& frame, LocatorResult& out) {
+        out = unfitted;
+        const PointList points = transformed(input.points, frame.levelFromWorld);
+        std::optional<Eigen::Vector3d> scannerLevel;
+        if (scannerInWorld) scannerLevel = frame.levelFromWorld * *scannerInWorld;
+        locateInLevelFrame(out, {points, transformed(unfitted.segments, frame.levelFromWorld),
+                                 transformed(unfitted.planes, frame.levelFromWorld), scannerLevel},
+                           detection.globalScale);
+        // A fence's rails lie level in the body's own frame; left sloping, they measure what the
+        // lines' slope missed.
+        if (out.bodyType != "fence" || !(out.located() || out.uncertain())) return std::optional<double>{};
+        const auto rails = railsSlopeDegrees(points, out.keyPoints, frame.heading);
+        return rails && std::abs(*rails) > kRailsSlopeShowsPitch ? rails : std::optional<double>{};
+    };
+    LocatorResult levelled;
+    VehicleLevelling frame = levelling;
+    if (const auto railsSlope = fitLevelled(frame, levelled)) {
+        // Refuted by its rails, the fit along the lines' slope still tells how far the box moves
+        // when the frame tilts by a few tenths of a degree: more than kFramesDisagreement, and
+        // the world fit rests on where the bands around rails and floor happen to cut.
+        LocatorResult linesFit = levelled;
+        returnToWorld(linesFit, frame);
+        const auto keepWorldFit = [&](const char* why) -> LocatorResult& {
+            result.evidence.insert(result.evidence.begin(), why);
+            withholdWhenFramesDisagree(result, linesFit, parameters_.confidence);
+            return finish(result);
+        };
+        const double linesPitch = frame.pitchDegrees;
+        frame = levellingByPitch(frame.heading, linesPitch + *railsSlope, pivot);
+        char text[240];
+        if (std::abs(frame.pitchDegrees) < kMinimumPitchDegrees) {
+            std::snprintf(text, sizeof text,
+                          "fitted in the world frame: levelled by the lines' slope (%+.1f deg), the top rails would "
+                          "slope by %+.1f deg, so the body stands level within %.1f deg",
+                          linesPitch, *railsSlope, kMinimumPitchDegrees);
+            return keepWorldFit(text);
+        }
+        if (fitLevelled(frame, levelled)) {
+            std::snprintf(text, sizeof text,
+                          "fitted in the world frame: levelled by the lines' slope (%+.1f deg) or by the top rails' "
+                          "(%+.1f deg), the rails are left sloping, so neither is the body's",
+                          linesPitch, frame.pitchDegrees);
+            return keepWorldFit(text);
+        }
+        std::snprintf(text, sizeof text,
+                      "levelled by the top rails: the lines' slope (%+.1f deg) left them sloping by %+.1f deg",
+                      linesPitch, *railsSlope);
+        levelled.evidence.insert(levelled.evidence.begin(), text);
+    }
+    returnToWorld(levelled, frame);
     if (betterSupported(levelled, result)) {
         // Handed on by both fits, the two boxes must agree: which one is right, the cloud
         // does not tell.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace wltcl::core {
 namespace {
@@ -14,9 +15,6 @@ const double kHeadingCosine = std::cos(3.0 * M_PI / 180.0);
 // ...and slope by less than this (a slope of 1-2 deg is what bays have; a line steeper than
 // 5 deg is not along the vehicle).
 const double kMaximumSlope = std::tan(5.0 * M_PI / 180.0);
-// Below this the vehicle is taken as level: long lines scatter by about 0.1 deg, and the
-// ends of a 14 m compartment move by less than 2.5 cm.
-constexpr double kMinimumPitchDegrees = 0.3;
 // The longest line must be at least this long for its heading to be the vehicle's.
 constexpr double kMinimumReferenceLength = 2.0;
 // Bays slope by 1-2 deg; a median beyond this is lines that are not along the vehicle (a cab's
@@ -24,6 +22,33 @@ constexpr double kMinimumReferenceLength = 2.0;
 constexpr double kMaximumPitchDegrees = 3.0;
 
 double horizontalLength(const Eigen::Vector3d& d) { return std::hypot(d.x(), d.y()); }
+
+// The rail's top is the highest point in each stretch within its side band (rays at grazing
+// incidence also hit its inner face, lower down, and more of it nearer the scanner), and only
+// a little above or below the fitted corner's height (cargo standing taller stays out).
+constexpr double kRailSideBand = 0.06;
+constexpr double kRailHeightBand = 0.25;
+constexpr double kRailStretch = 0.5;
+constexpr double kRailBeyondCorner = 0.5;
+// The stretches with a top must span this share of the rail, at least kMinimumRailStretches.
+constexpr double kRailSeenShare = 0.6;
+constexpr std::size_t kMinimumRailStretches = 4;
+// The rails' tops, read this way on 400 development fence trucks in the world frame, sloped
+// within 0.15 deg of the truth for 9 in 10 (a cab's or cargo's top in the band put a few
+// beyond 1 deg): the two rails count only when they agree within this.
+constexpr double kRailSlopesAgree = 0.3;
+
+// Theil-Sen: the median of the pairwise slopes, which a few stretches topped by something
+// else do not move.
+double medianPairwiseSlope(const std::vector<Eigen::Vector2d>& samples) {
+    std::vector<double> slopes;
+    for (std::size_t i = 0; i < samples.size(); ++i)
+        for (std::size_t j = i + 1; j < samples.size(); ++j)
+            slopes.push_back((samples[j].y() - samples[i].y()) / (samples[j].x() - samples[i].x()));
+    const auto middle = slopes.begin() + static_cast<std::ptrdiff_t>(slopes.size() / 2);
+    std::nth_element(slopes.begin(), middle, slopes.end());
+    return *middle;
+}
 
 }  // namespace
 
@@ -61,14 +86,57 @@ VehicleLevelling levellingFrom(const std::vector<LineSegment>& segments, const E
             break;
         }
     }
+    levelling.heading = heading;
     levelling.pitchDegrees = std::atan(median) * 180.0 / M_PI;
     if (std::abs(levelling.pitchDegrees) < kMinimumPitchDegrees ||
         std::abs(levelling.pitchDegrees) > kMaximumPitchDegrees)
         return levelling;
+    return levellingByPitch(heading, levelling.pitchDegrees, pivot);
+}
+
+std::optional<double> railSlopeDegrees(const PointList& points, const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+    Eigen::Vector3d along = to - from;
+    along.z() = 0.0;
+    const double length = along.norm();
+    if (length < 1e-6) return std::nullopt;
+    along /= length;
+    const Eigen::Vector3d across(-along.y(), along.x(), 0.0);
+    const double height = 0.5 * (from.z() + to.z());
+    const auto stretches = static_cast<std::size_t>(std::ceil((length + 2.0 * kRailBeyondCorner) / kRailStretch));
+    std::vector<double> top(stretches, -std::numeric_limits<double>::infinity());
+    for (const auto& point : points) {
+        const Eigen::Vector3d p = point.cast<double>() - from;
+        const double s = p.dot(along) + kRailBeyondCorner;
+        if (s < 0.0 || std::abs(p.dot(across)) >= kRailSideBand || std::abs(point.z() - height) >= kRailHeightBand) continue;
+        const auto index = static_cast<std::size_t>(s / kRailStretch);
+        if (index < stretches) top[index] = std::max(top[index], static_cast<double>(point.z()));
+    }
+    std::vector<Eigen::Vector2d> samples;
+    for (std::size_t i = 0; i < stretches; ++i)
+        if (std::isfinite(top[i])) samples.emplace_back((static_cast<double>(i) + 0.5) * kRailStretch, top[i]);
+    if (samples.size() < kMinimumRailStretches || samples.back().x() - samples.front().x() < kRailSeenShare * length)
+        return std::nullopt;
+    return std::atan(medianPairwiseSlope(samples)) * 180.0 / M_PI;
+}
+
+std::optional<double> railsSlopeDegrees(const PointList& points, const KeyPoints& keyPoints, const Eigen::Vector2d& heading) {
+    // Top corners: 4 front-left, 5 front-right, 6 rear-right, 7 rear-left.
+    const auto left = railSlopeDegrees(points, keyPoints[7], keyPoints[4]);
+    const auto right = railSlopeDegrees(points, keyPoints[6], keyPoints[5]);
+    if (!left || !right || std::abs(*left - *right) > kRailSlopesAgree) return std::nullopt;
+    const Eigen::Vector3d rearToFront = keyPoints[4] - keyPoints[7];
+    const double sense = heading.dot(rearToFront.head<2>()) >= 0.0 ? 1.0 : -1.0;
+    return sense * 0.5 * (*left + *right);
+}
+
+VehicleLevelling levellingByPitch(const Eigen::Vector2d& heading, double pitchDegrees, const Eigen::Vector3d& pivot) {
+    VehicleLevelling levelling;
+    levelling.heading = heading;
+    levelling.pitchDegrees = pitchDegrees;
     // Rotating about the horizontal axis across the heading by -pitch lays the lines level.
     const Eigen::Vector3d forward(heading.x(), heading.y(), 0.0);
     const Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(forward);
-    const Eigen::AngleAxisd rotation(std::atan(median), across);
+    const Eigen::AngleAxisd rotation(pitchDegrees * M_PI / 180.0, across);
     levelling.levelFromWorld = Eigen::Translation3d(pivot) * rotation * Eigen::Translation3d(-pivot);
     levelling.applied = true;
     return levelling;

@@ -159,11 +159,10 @@ TEST_F(SyntheticBenchmarkTest, AVehicleParkedBesideDoesNotHideTheFenceTops) {
 // standing across the compartment 0.7-0.8 m short of the rear. Its face was taken for the rear
 // end, and both were handed on at confidence 0.9, 14-18 % off. The floor runs on past a cargo
 // face, and never past a gate or a headboard.
+// (truck_0150 is now fitted in the world frame, where its rails lie level, and withheld: see
+// EndsFromLinesAloneAreNamedSoAndWithheld.)
 TEST_F(SyntheticBenchmarkTest, ACargoFaceWithTheFloorRunningOnPastItIsNotTheEnd) {
-    const auto results = evaluate(ScanVariant::Standard, 200, 5101, TruckPopulation::Wide, {150, 197});
-    ASSERT_EQ(results.size(), 2u);
-    expectLocatedWithinFivePercent(results, 0);
-    expectLocatedWithinFivePercent(results, 1);
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::Standard, 5101, 197)}, 0);
 }
 
 // truck_0133 of 200 of development seed 5102: tall fences hide the floor, and a cargo item's
@@ -447,8 +446,16 @@ TEST_F(SyntheticBenchmarkTest, AVanWallsLowerEdgeBehindAVehicleBesideIsNotTakenF
 // which ran 0.8 m on along the cab, and the result said "where both top rails end" at 0.7
 // (17 % off). A line's extent is the weakest end there is, and the result now says that it
 // rests on one.
+// Since the top rails check the levelling, 5101/0170 (level, its lines reading +2.5 deg) is
+// fitted in the world frame, where its rail ends disagree by 1.2 m: still withheld. truck_0150
+// of the same seed with its end faces (level, its lines -0.4 deg) was handed on within 5 % by
+// the fit along that slope; in the world frame the rails' points are too few to follow and
+// both ends rest on the lines' extent.
 TEST_F(SyntheticBenchmarkTest, EndsFromLinesAloneAreNamedSoAndWithheld) {
-    expectWithheldFor(developmentTruck(ScanVariant::NoEnds, 5101, 170), "where the top edges' lines end");
+    const TruckEvaluation noEnds = developmentTruck(ScanVariant::NoEnds, 5101, 170);
+    EXPECT_FALSE(noEnds.located) << noEnds.reason;
+    EXPECT_FALSE(noEnds.falseLocalisation()) << noEnds.reason;
+    expectWithheldFor(developmentTruck(ScanVariant::Standard, 5101, 150), "where the top edges' lines end");
 }
 
 // truck_0163 of 200 of development seed 5102 (a headboard 0.24 m over slatted fences, a cab
@@ -556,6 +563,28 @@ TEST_F(SyntheticBenchmarkTest, TheChassisSeenUnderTheDecksEdgeIsNotTheFloorBetwe
 // rear 0.5 m too long the same way, and a no-ends truck's front 0.6 m.)
 TEST_F(SyntheticBenchmarkTest, AFewPointsAtTheFloorsHeightBeyondAnEndAreNoFloor) {
     expectLocatedWithinFivePercent({developmentTruck(ScanVariant::NoEnds, 5101, 108)}, 0);
+}
+
+// truck_0012 of 200 of wide seed 7118 (read once as held out, development since): a level truck
+// seen from 12 m behind its rear, whose near wall's lower edge (-0.65 deg, the longest line)
+// and top rail (+0.36 deg) disagree. Levelled by the lines' -0.65 deg, the fit lost the rails'
+// points 3 m before the front and took the body's own front for a cab: handed on at 0.6, 32 %
+// off. In that frame the rails slope by -0.8 deg; a body's rails lie level in its own frame, so
+// they level it instead (+0.1 deg in all: level), and the world fit, which cannot tell the cab
+// end, is withheld. truck_0099 of wide 5102 (no end faces) is the same, and right.
+TEST_F(SyntheticBenchmarkTest, ALevelTruckIsNotTiltedByTheSlopeOfAWallsLowerEdge) {
+    const TruckEvaluation truck = developmentTruck(ScanVariant::Standard, 7118, 12);
+    EXPECT_FALSE(truck.falseLocalisation()) << truck.reason;
+    EXPECT_FALSE(truck.located) << truck.reason;
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::NoEnds, 5102, 99)}, 0);
+}
+
+// truck_0123 of 200 of wide seed 7115 (no end faces): a truck pitched by 1.9 deg whose lines
+// read 1.3 deg; levelled by them its rails still sloped by 0.5 deg, the cab beyond its end was
+// not found and the result was withheld. Levelled by the lines' slope plus the rails' (1.8 deg)
+// it is handed on within 5 %.
+TEST_F(SyntheticBenchmarkTest, TheTopRailsCorrectAPitchTheLinesMisread) {
+    expectLocatedWithinFivePercent({developmentTruck(ScanVariant::NoEnds, 7115, 123)}, 0);
 }
 
 TEST_F(SyntheticBenchmarkTest, ACorruptTruthFileIsNamed) {
