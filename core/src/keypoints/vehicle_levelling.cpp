@@ -45,9 +45,11 @@ double medianPairwiseSlope(const std::vector<Eigen::Vector2d>& samples) {
     for (std::size_t i = 0; i < samples.size(); ++i)
         for (std::size_t j = i + 1; j < samples.size(); ++j)
             slopes.push_back((samples[j].y() - samples[i].y()) / (samples[j].x() - samples[i].x()));
+    // The median; with an even count, the mean of the two middle slopes.
     const auto middle = slopes.begin() + static_cast<std::ptrdiff_t>(slopes.size() / 2);
     std::nth_element(slopes.begin(), middle, slopes.end());
-    return *middle;
+    if (slopes.size() % 2 == 1) return *middle;
+    return 0.5 * (*middle + *std::max_element(slopes.begin(), middle));
 }
 
 }  // namespace
