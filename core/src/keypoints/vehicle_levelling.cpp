@@ -100,7 +100,9 @@ std::optional<double> railSlopeDegrees(const PointList& points, const Eigen::Vec
     Eigen::Vector3d along = to - from;
     along.z() = 0.0;
     const double length = along.norm();
-    if (length < 1e-6) return std::nullopt;
+    // No vehicle's rail is longer than this; a degenerate box is not read at all.
+    constexpr double kLongestRail = 30.0;
+    if (!std::isfinite(length) || length < 1e-6 || length > kLongestRail) return std::nullopt;
     along /= length;
     const Eigen::Vector3d across(-along.y(), along.x(), 0.0);
     const double height = 0.5 * (from.z() + to.z());

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "wltcl/core/keypoints/vehicle_levelling.h"
 
@@ -57,6 +58,15 @@ TEST(VehicleLevellingTest, ARailSeenOverLessThanMostOfItsLengthTellsNoSlope) {
     for (const auto& p : points)
         if (p.x() < kLength / 3.0) firstThird.push_back(p);
     EXPECT_FALSE(railSlopeDegrees(firstThird, {0.0, 0.0, kRailHeight}, {kLength, 0.0, kRailHeight}).has_value());
+}
+
+TEST(VehicleLevellingTest, ADegenerateRailIsNotRead) {
+    PointList points;
+    addRail(points, 0.0, 1.0);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_FALSE(railSlopeDegrees(points, {0.0, 0.0, kRailHeight}, {nan, 0.0, kRailHeight}).has_value());
+    EXPECT_FALSE(railSlopeDegrees(points, {1.0, 0.0, kRailHeight}, {1.0, 0.0, kRailHeight}).has_value());
+    EXPECT_FALSE(railSlopeDegrees(points, {0.0, 0.0, kRailHeight}, {1e9, 0.0, kRailHeight}).has_value());
 }
 
 TEST(VehicleLevellingTest, BothRailsGiveTheSlopeAlongTheHeadingOnlyWhenTheyAgree) {
