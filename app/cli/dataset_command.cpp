@@ -87,7 +87,8 @@ int runDataset(const QStringList& arguments) {
                       QStringLiteral("name")});
     parser.addOption({QStringLiteral("scenes"),
                       QStringLiteral("Also write the raw sweeps in the platform frame to <out>/scenes: "
-                                     "yard_empty.pcd for the site set-up, one scene per truck, yard.json.")});
+                                     "yard_empty.pcd for the site set-up, one scene per truck, yard.json "
+                                     "(classic population only: a wide truck has a bay of its own).")});
     parser.addOption({QStringLiteral("population"),
                       QStringLiteral("classic (default: the trucks the locator was designed on) or "
                                      "wide (tall fences and headboards, cabs as high and wide as the "

@@ -123,6 +123,15 @@ TEST_F(CliLocateTest, EvalPrintsThePapersTable) {
     EXPECT_EQ(ablation.exitCode, 0);
 }
 
+TEST_F(CliLocateTest, DatasetRefusesScenesForTheWidePopulationBeforeWritingAnything) {
+    const auto out = folder() / "wide_scenes";
+    const auto run = runCli({"dataset", "--out", out.string(), "--count", "2", "--population", "wide", "--scenes"});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.standardError.find("scenes cannot be written for the wide population"), std::string::npos)
+        << run.standardError;
+    EXPECT_TRUE(!std::filesystem::exists(out) || std::filesystem::is_empty(out));
+}
+
 TEST_F(CliLocateTest, DatasetRefusesAnUnknownVariant) {
     const auto run = runCli({"dataset", "--out", (folder() / "x").string(), "--variant", "bus"});
     EXPECT_EQ(run.exitCode, 2);

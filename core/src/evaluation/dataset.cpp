@@ -211,6 +211,12 @@ SizeClass sizeClassForIndex(std::size_t index, const DatasetSettings& settings) 
 
 void writeDataset(const std::filesystem::path& folder, const DatasetSettings& settings,
                   Progress& progress) {
+    // The scenes are written in one platform frame beside one empty yard; a wide scene is
+    // scanned from a bay and a scanner place of its own, which that frame does not describe.
+    if (settings.writeScenes && settings.yard.population == TruckPopulation::Wide)
+        throw InputError("scenes cannot be written for the wide population: each of its trucks stands in a bay "
+                         "with a scanner place of its own, so the scenes share no platform frame and no empty "
+                         "yard (write scenes with the classic population; eval-site commissions wide bays)");
     std::filesystem::create_directories(folder);
     if (settings.writeScenes) std::filesystem::create_directories(folder / "scenes");
     const Eigen::Isometry3d platformFromWorld = platformFromWorldOf(settings.scanner, settings.platformHeadingDegrees);
