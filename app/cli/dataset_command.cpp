@@ -87,8 +87,9 @@ int runDataset(const QStringList& arguments) {
                       QStringLiteral("name")});
     parser.addOption({QStringLiteral("scenes"),
                       QStringLiteral("Also write the raw sweeps in the platform frame to <out>/scenes: "
-                                     "yard_empty.pcd for the site set-up, one scene per truck, yard.json "
-                                     "(classic population only: a wide truck has a bay of its own).")});
+                                     "yard_empty.pcd for the site set-up, one scene per truck, yard.json; with "
+                                     "the wide population, where each truck has a bay of its own, each scene "
+                                     "in its own platform frame with its own <id>_yard.json.")});
     parser.addOption({QStringLiteral("population"),
                       QStringLiteral("classic (default: the trucks the locator was designed on) or "
                                      "wide (tall fences and headboards, cabs as high and wide as the "

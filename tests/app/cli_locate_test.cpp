@@ -1,12 +1,16 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <Eigen/Core>
+
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include <unistd.h>
 
 #include "cli_runner.h"
+#include "wltcl/core/io/cloud_io.h"
 
 namespace wltcl::testing {
 namespace {
@@ -123,13 +127,39 @@ TEST_F(CliLocateTest, EvalPrintsThePapersTable) {
     EXPECT_EQ(ablation.exitCode, 0);
 }
 
-TEST_F(CliLocateTest, DatasetRefusesScenesForTheWidePopulationBeforeWritingAnything) {
-    const auto out = folder() / "wide_scenes";
-    const auto run = runCli({"dataset", "--out", out.string(), "--count", "2", "--population", "wide", "--scenes"});
-    EXPECT_EQ(run.exitCode, 2);
-    EXPECT_NE(run.standardError.find("scenes cannot be written for the wide population"), std::string::npos)
-        << run.standardError;
-    EXPECT_TRUE(!std::filesystem::exists(out) || std::filesystem::is_empty(out));
+// A wide truck stands in a bay of its own, scanned from a place and heading of its own: its
+// scene comes in its own platform frame, with its own yard file, and the two put the truck
+// where its truth says.
+TEST_F(CliLocateTest, WideScenesComeInTheirOwnPlatformFrameWithTheirOwnYard) {
+    const auto out = scratch("wide");
+    const auto run = runCli({"dataset", "--out", out.string(), "--count", "1", "--seed", "5011", "--population",
+                             "wide", "--scenes"});
+    ASSERT_EQ(run.exitCode, 0) << run.standardError;
+    std::ifstream truthFile((out / "truck_0000.json").string());
+    const auto truth = nlohmann::json::parse(truthFile);
+    std::ifstream yardFile((out / "scenes" / "truck_0000_yard.json").string());
+    ASSERT_TRUE(yardFile.good());
+    const auto yard = nlohmann::json::parse(yardFile);
+    Eigen::Matrix4d worldFromPlatform;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) worldFromPlatform(r, c) = yard["T_world_from_platform"][r][c].get<double>();
+    for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(worldFromPlatform(i, 3), truth["scanner"]["position"][i].get<double>(), 1e-9);
+
+    Eigen::Vector3d low = Eigen::Vector3d::Constant(1e9), high = Eigen::Vector3d::Constant(-1e9);
+    for (const auto& corner : truth["keypoints"])
+        for (int i = 0; i < 3; ++i) {
+            low[i] = std::min(low[i], corner[i].get<double>());
+            high[i] = std::max(high[i], corner[i].get<double>());
+        }
+    const auto scene = core::loadCloud(out / "scenes" / "truck_0000_scene.pcd");
+    std::size_t onTheTruck = 0;
+    for (const auto& p : scene.cloud->points) {
+        const Eigen::Vector3d world = (worldFromPlatform * Eigen::Vector4d(p.x, p.y, p.z, 1.0)).head<3>();
+        onTheTruck += (world.array() >= low.array() - 0.1).all() && (world.array() <= high.array() + 0.1).all();
+    }
+    EXPECT_GT(onTheTruck, 1000u);
+    EXPECT_FALSE(std::filesystem::exists(out / "scenes" / "yard.json"));
 }
 
 TEST_F(CliLocateTest, DatasetRefusesAnUnknownVariant) {

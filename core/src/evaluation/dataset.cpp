@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -177,6 +178,22 @@ std::optional<DatasetEntry> readIndependentScene(const std::filesystem::path& pa
     return entry;
 }
 
+// The truth of a sweep's site, in the sweep's platform frame: where the boards lie, the frame's
+// place in the world, the parking area.
+Json yardDocument(const YardSettings& yard, const std::array<Eigen::Vector3d, 4>& reflectorCentres,
+                  const Eigen::Isometry3d& platformFromWorld) {
+    Json centres = Json::array();
+    for (const auto& c : reflectorCentres) centres.push_back(toJson(platformFromWorld * c));
+    Json transform = Json::array();
+    const Eigen::Matrix4d worldFromPlatform = platformFromWorld.inverse().matrix();
+    for (int r = 0; r < 4; ++r)
+        transform.push_back({worldFromPlatform(r, 0), worldFromPlatform(r, 1), worldFromPlatform(r, 2), worldFromPlatform(r, 3)});
+    return Json{{"reflector_centres_platform", centres},
+                {"T_world_from_platform", transform},
+                {"reflector_radius", yard.reflectorRadius},
+                {"parking_area", {{"length", yard.parkingLength}, {"width", yard.parkingWidth}}}};
+}
+
 void writeYard(const std::filesystem::path& folder, const DatasetSettings& settings,
                const Eigen::Isometry3d& platformFromWorld) {
     std::mt19937_64 random(settings.seed * 1'000'003ull + 999'999ull);
@@ -185,18 +202,8 @@ void writeYard(const std::filesystem::path& folder, const DatasetSettings& setti
     fine.thetaStepDegrees = 0.1;
     fine.phiStepDegrees = 0.1;
     saveCloud(scanScene(yard, fine, platformFromWorld, settings.seed), folder / "yard_empty.pcd");
-    Json centres = Json::array();
-    for (const auto& c : yard.reflectorCentres) centres.push_back(toJson(platformFromWorld * c));
-    Json transform = Json::array();
-    const Eigen::Matrix4d worldFromPlatform = platformFromWorld.inverse().matrix();
-    for (int r = 0; r < 4; ++r)
-        transform.push_back({worldFromPlatform(r, 0), worldFromPlatform(r, 1), worldFromPlatform(r, 2), worldFromPlatform(r, 3)});
     writeTextAtomically(folder / "yard.json",
-                        Json{{"reflector_centres_platform", centres},
-                             {"T_world_from_platform", transform},
-                             {"reflector_radius", settings.yard.reflectorRadius},
-                             {"parking_area", {{"length", settings.yard.parkingLength}, {"width", settings.yard.parkingWidth}}}}
-                                .dump(2) + "\n");
+                        yardDocument(settings.yard, yard.reflectorCentres, platformFromWorld).dump(2) + "\n");
 }
 
 }  // namespace
@@ -211,16 +218,14 @@ SizeClass sizeClassForIndex(std::size_t index, const DatasetSettings& settings) 
 
 void writeDataset(const std::filesystem::path& folder, const DatasetSettings& settings,
                   Progress& progress) {
-    // The scenes are written in one platform frame beside one empty yard; a wide scene is
-    // scanned from a bay and a scanner place of its own, which that frame does not describe.
-    if (settings.writeScenes && settings.yard.population == TruckPopulation::Wide)
-        throw InputError("scenes cannot be written for the wide population: each of its trucks stands in a bay "
-                         "with a scanner place of its own, so the scenes share no platform frame and no empty "
-                         "yard (write scenes with the classic population; eval-site commissions wide bays)");
     std::filesystem::create_directories(folder);
     if (settings.writeScenes) std::filesystem::create_directories(folder / "scenes");
     const Eigen::Isometry3d platformFromWorld = platformFromWorldOf(settings.scanner, settings.platformHeadingDegrees);
-    if (settings.writeScenes) writeYard(folder / "scenes", settings, platformFromWorld);
+    // The classic scenes share one bay and one scanner place: one empty yard and one yard file.
+    // A wide truck stands in a bay of its own, scanned from a place and heading of its own: its
+    // scene is written in its own platform frame, with its own yard file.
+    const bool wide = settings.yard.population == TruckPopulation::Wide;
+    if (settings.writeScenes && !wide) writeYard(folder / "scenes", settings, platformFromWorld);
     const BodyType body = settings.variant == ScanVariant::Box ? BodyType::Box : BodyType::Fence;
     for (std::size_t i = 0; i < settings.count; ++i) {
         if (!settings.onlyScenes.empty() &&
@@ -243,9 +248,13 @@ void writeDataset(const std::filesystem::path& folder, const DatasetSettings& se
         const Cloud cloud = scanVehicle(scene, settings.variant, yard, scanner, sceneSeed);
         const std::string id = sceneId(i);
         saveCloud(cloud, folder / (id + ".pcd"));
-        if (settings.writeScenes)
-            saveCloud(scanScene(scene, scanner, platformFromWorld, sceneSeed),
-                      folder / "scenes" / (id + "_scene.pcd"));
+        if (settings.writeScenes) {
+            const Eigen::Isometry3d scenePlatform = wide ? platformFromWorldOf(scanner, scanner.headingDegrees) : platformFromWorld;
+            saveCloud(scanScene(scene, scanner, scenePlatform, sceneSeed), folder / "scenes" / (id + "_scene.pcd"));
+            if (wide)
+                writeTextAtomically(folder / "scenes" / (id + "_yard.json"),
+                                    yardDocument(yard, scene.reflectorCentres, scenePlatform).dump(2) + "\n");
+        }
         writeTextAtomically(folder / (id + ".json"),
                             truthDocument(id, scene, settings.variant, sceneSeed, cloud.size(), scanner).dump(2) + "\n");
     }
