@@ -269,14 +269,10 @@ LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud, const std::o
     LocatorResult levelled;
     VehicleLevelling frame = levelling;
     if (const auto railsSlope = fitLevelled(frame, levelled)) {
-        // Refuted by its rails, the fit along the lines' slope still tells how far the box moves
-        // when the frame tilts by a few tenths of a degree: more than kFramesDisagreement, and
-        // the world fit rests on where the bands around rails and floor happen to cut.
-        LocatorResult linesFit = levelled;
-        returnToWorld(linesFit, frame);
+        // A fit in a frame its own rails refute is no rival: where the lines mislead, it loses
+        // the rails and disagrees with a right world fit.
         const auto keepWorldFit = [&](const char* why) -> LocatorResult& {
             result.evidence.insert(result.evidence.begin(), why);
-            withholdWhenFramesDisagree(result, linesFit, parameters_.confidence);
             return finish(result);
         };
         const double linesPitch = frame.pitchDegrees;
