@@ -270,7 +270,7 @@ LocatorResult CompartmentLocator::locate(const Cloud& vehicleCloud, const std::o
     VehicleLevelling frame = levelling;
     if (const auto railsSlope = fitLevelled(frame, levelled)) {
         // A fit in a frame its own rails refute is no rival: where the lines mislead, it loses
-        // the rails and disagrees with a right world fit.
+        // the rails and disagrees with the world fit whether that is right or not.
         const auto keepWorldFit = [&](const char* why) -> LocatorResult& {
             result.evidence.insert(result.evidence.begin(), why);
             return finish(result);
